@@ -1,0 +1,60 @@
+#include "framework/trace/trace.h"
+
+#include <cmath>
+
+namespace rpd::trace {
+namespace {
+
+// NaN-aware equality: two absent (NaN) values compare equal.
+bool SameValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+}  // namespace
+
+bool TraceSample::operator==(const TraceSample& other) const {
+  if (!SameValue(t, other.t) || !SameValue(bowl_grip, other.bowl_grip) ||
+      !SameValue(grip_width, other.grip_width) || !SameValue(grip_counts, other.grip_counts)) {
+    return false;
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (!SameValue(bowl[i], other.bowl[i])) return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!SameValue(p_WT[i], other.p_WT[i])) return false;
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (!SameValue(q_WT[i], other.q_WT[i])) return false;
+  }
+  return label == other.label && group == other.group;
+}
+
+bool TraceMetadata::operator==(const TraceMetadata& other) const {
+  return scenario == other.scenario && seed == other.seed && profile == other.profile &&
+         robot == other.robot && sample_rate_hz == other.sample_rate_hz &&
+         setpoint_rate_hz == other.setpoint_rate_hz && versions == other.versions &&
+         extra == other.extra;
+}
+
+bool Trace::HasLabels() const {
+  if (samples.empty()) return false;
+  for (const TraceSample& s : samples) {
+    if (!s.label) return false;
+  }
+  return true;
+}
+
+bool Trace::operator==(const Trace& other) const {
+  return form == other.form && samples == other.samples && metadata == other.metadata;
+}
+
+const std::vector<std::string>& TraceColumns(TraceForm form) {
+  static const std::vector<std::string> kFull = {
+      "t",     "bowl_x", "bowl_y", "bowl_z", "bowl_rx", "bowl_ry",    "bowl_rz",
+      "bowl_grip", "tcp_x", "tcp_y", "tcp_z", "tcp_qw", "tcp_qx",     "tcp_qy",
+      "tcp_qz", "grip_width", "grip_counts", "label", "group"};
+  static const std::vector<std::string> kMinimal = {
+      "t",     "bowl_x", "bowl_y", "bowl_z", "bowl_rx",    "bowl_ry",
+      "bowl_rz", "tcp_x", "tcp_y", "tcp_z", "grip_counts"};
+  return form == TraceForm::kFull ? kFull : kMinimal;
+}
+
+}  // namespace rpd::trace

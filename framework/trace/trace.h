@@ -1,0 +1,86 @@
+#pragma once
+
+// A demonstration trace (DESIGN.md section 7): one sample per recording period with the teach
+// bowl, the tool centre point (TCP) pose, the gripper and, for generated demonstrations, the
+// ground-truth BO label and object-group index. Files: see trace_io.h.
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "framework/trace/bo_kind.h"
+
+namespace rpd::trace {
+
+/// Which columns a trace carries. kFull has all 19 columns of DESIGN.md section 7; kMinimal has
+/// only what the seed's hardware records: t, bowl_x..bowl_rz, tcp_x..tcp_z, grip_counts.
+enum class TraceForm { kFull, kMinimal };
+
+/// One sample. In a kMinimal trace the columns it lacks are absent in memory as follows:
+/// bowl_grip, grip_width = NaN; q_WT = NaN in all four components; label, group = nullopt.
+struct TraceSample {
+  /// Time since the start of the recording, seconds.
+  double t = 0.0;
+  /// Teach-bowl deflection in device counts: x, y, z, rx, ry, rz (columns bowl_x .. bowl_rz).
+  std::array<double, 6> bowl{};
+  /// Teach-bowl gripper button/command in device units (column bowl_grip).
+  double bowl_grip = std::numeric_limits<double>::quiet_NaN();
+  /// TCP position in the world (robot base) frame, metres (tcp_x, tcp_y, tcp_z).
+  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
+  /// TCP orientation as a unit quaternion (w, x, y, z) (tcp_qw .. tcp_qz).
+  Eigen::Vector4d q_WT = Eigen::Vector4d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Jaw width, metres (grip_width).
+  double grip_width = std::numeric_limits<double>::quiet_NaN();
+  /// Gripper encoder reading in encoder counts (grip_counts; ~4939 open, ~2692 closed on the
+  /// seed's cylinder).
+  double grip_counts = 0.0;
+  /// Ground-truth BO of this sample (empty in a trace without ground truth).
+  std::optional<BoKind> label;
+  /// Ground-truth object-group index (empty in a trace without ground truth).
+  std::optional<int> group;
+
+  bool operator==(const TraceSample& other) const;
+};
+
+/// The JSON sidecar of a trace file. Known fields are typed; every other field of the sidecar is
+/// kept, unchanged, in `extra` (an object) and written back.
+struct TraceMetadata {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::string profile;
+  std::string robot;
+  /// Trace sampling rate, Hz (10 by default in the demonstrator).
+  double sample_rate_hz = 0.0;
+  /// Set-point (control) rate of the recording, Hz; 0 when unknown.
+  double setpoint_rate_hz = 0.0;
+  /// Software and library versions, name -> version text.
+  std::map<std::string, std::string> versions;
+  /// Every further sidecar field (always a JSON object; empty by default).
+  nlohmann::json extra = nlohmann::json::object();
+
+  bool operator==(const TraceMetadata& other) const;
+};
+
+/// A whole trace: samples in increasing time plus the sidecar.
+struct Trace {
+  TraceForm form = TraceForm::kFull;
+  std::vector<TraceSample> samples;
+  TraceMetadata metadata;
+
+  /// True when every sample has a label (and the trace has at least one sample).
+  bool HasLabels() const;
+
+  bool operator==(const Trace& other) const;
+};
+
+/// The column names of `form`, in file order.
+const std::vector<std::string>& TraceColumns(TraceForm form);
+
+}  // namespace rpd::trace

@@ -1,0 +1,2 @@
+rpd_add_test(trace_bo_kind_test SOURCES bo_kind_test.cc DEPS rpd::trace)
+rpd_add_test(trace_io_test SOURCES trace_io_test.cc DEPS rpd::trace)
