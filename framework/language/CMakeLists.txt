@@ -1,0 +1,10 @@
+rpd_add_library(language
+  SOURCES
+    term.cc
+    condition.cc
+    symbolic_state.cc
+    operator.cc
+    text_format.cc
+    json_format.cc
+    translator.cc
+  PUBLIC_DEPS rpd::core rpd::world Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
