@@ -1,0 +1,13 @@
+find_package(benchmark REQUIRED CONFIG)
+
+file(GLOB _rpd_bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT _rpd_bench_dirs)
+foreach(dir IN LISTS _rpd_bench_dirs)
+  get_filename_component(_name ${dir} NAME)
+  if(RPD_ONLY_FOLDERS AND NOT _name IN_LIST RPD_ONLY_FOLDERS AND NOT _name STREQUAL "integration")
+    continue()
+  endif()
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,66 @@
+# Finds every external library as Debian 12 ships it (see ../shared/notes/dependencies.md).
+# scripts/install-deps installs them all.
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(spdlog REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+# Simbody: shared libraries only; targets without namespace. Debian's build has no NDEBUG, so every
+# source that includes Simbody headers must be compiled without it (rpd_simbody_sources below).
+find_package(Simbody REQUIRED CONFIG)
+
+# urdfdom ships no version file: no version argument
+find_package(urdfdom REQUIRED CONFIG)
+
+# NLopt: two config files share the name; take the C++ one only
+find_package(NLopt 2.7 REQUIRED CONFIG
+             PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt NO_DEFAULT_PATH)
+
+# SUNDIALS: linked statically (its C symbols clash with the copy inside libSimTKmath.so)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG
+             COMPONENTS cvode nvecserial sunmatrixsparse sunlinsolklu sunmatrixdense sunlinsoldense)
+
+# SuiteSparse 5.12 has no CMake config and no pkg-config file: wrap it in an imported target of ours
+find_path(RPD_SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+set(_rpd_ss_libs)
+foreach(_lib cholmod klu amd colamd camd ccolamd btf suitesparseconfig)
+  find_library(RPD_SUITESPARSE_${_lib}_LIBRARY NAMES ${_lib} REQUIRED)
+  list(APPEND _rpd_ss_libs "${RPD_SUITESPARSE_${_lib}_LIBRARY}")
+endforeach()
+if(NOT TARGET rpd::suitesparse)
+  add_library(rpd::suitesparse INTERFACE IMPORTED)
+  set_target_properties(rpd::suitesparse PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${RPD_SUITESPARSE_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${_rpd_ss_libs}")
+endif()
+file(STRINGS "${RPD_SUITESPARSE_INCLUDE_DIR}/SuiteSparse_config.h" _ss_version_lines
+     REGEX "#define SUITESPARSE_MAIN_VERSION|#define SUITESPARSE_SUB_VERSION|#define SUITESPARSE_SUBSUB_VERSION")
+
+# SUNDIALS static, with its symbols kept out of any dynamic symbol table
+if(NOT TARGET rpd::sundials)
+  add_library(rpd::sundials INTERFACE IMPORTED)
+  set_target_properties(rpd::sundials PROPERTIES
+    INTERFACE_LINK_LIBRARIES "SUNDIALS::cvode_static;SUNDIALS::nvecserial_static;SUNDIALS::sunmatrixsparse_static;SUNDIALS::sunlinsolklu_static;SUNDIALS::sunmatrixdense_static;SUNDIALS::sunlinsoldense_static;rpd::suitesparse"
+    INTERFACE_LINK_OPTIONS "LINKER:--exclude-libs,ALL")
+endif()
+
+# optional extras: MPI (distributed runs) and PLplot (figures)
+find_package(MPI COMPONENTS C)
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(PLPLOT IMPORTED_TARGET plplot-c++)
+endif()
+
+# versions recorded by `rpd version` that have no run-time query
+set(RPD_URDFDOM_VERSION "unknown")
+execute_process(COMMAND dpkg-query -W "-f=\${Version}" liburdfdom-dev
+                OUTPUT_VARIABLE RPD_URDFDOM_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT RPD_URDFDOM_VERSION)
+  set(RPD_URDFDOM_VERSION "${urdfdom_VERSION}")
+endif()
+set(RPD_SIMBODY_CONFIG_VERSION "${Simbody_VERSION}")

@@ -1,0 +1,12 @@
+# rpd::demo_ode: CVODE behind an interface without SUNDIALS types, as a shared library that links
+# SUNDIALS statically with its symbols hidden (see ode_solver.h for why).
+add_library(rpd_demo_ode SHARED ode_solver.cc)
+add_library(rpd::demo_ode ALIAS rpd_demo_ode)
+set_target_properties(rpd_demo_ode PROPERTIES OUTPUT_NAME rpd_demo_ode EXPORT_NAME demo_ode
+                      CXX_VISIBILITY_PRESET default)
+target_include_directories(rpd_demo_ode PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/rpd>)
+target_compile_options(rpd_demo_ode PRIVATE ${RPD_WARNING_FLAGS})
+target_link_libraries(rpd_demo_ode PUBLIC rpd::core Eigen3::Eigen PRIVATE rpd::sundials)
+target_link_options(rpd_demo_ode PRIVATE "LINKER:--no-undefined")
+set_property(GLOBAL APPEND PROPERTY RPD_LIBRARY_TARGETS rpd_demo_ode)

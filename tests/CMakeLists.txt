@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED CONFIG)
+include(GoogleTest)
+
+# one folder per framework folder (mirroring the source tree), plus cross-cutting suites
+file(GLOB _rpd_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT _rpd_test_dirs)
+foreach(dir IN LISTS _rpd_test_dirs)
+  get_filename_component(_name ${dir} NAME)
+  if(RPD_ONLY_FOLDERS AND NOT _name IN_LIST RPD_ONLY_FOLDERS AND NOT _name STREQUAL "integration")
+    continue()
+  endif()
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

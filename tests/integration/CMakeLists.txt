@@ -1,0 +1,17 @@
+# cross-cutting tests that are not about one framework folder
+
+# SUNDIALS (static, symbols hidden) and Simbody (shared) in one process
+rpd_add_test(integration_sundials_simbody_test SOURCES sundials_simbody_coexistence_test.cc
+             DEPS rpd::demo_ode SimTKsimbody SimTKmath SimTKcommon)
+rpd_simbody_sources(sundials_simbody_coexistence_test.cc)
+
+# cmake --install + find_package(rpd) from another project
+add_test(NAME integration_install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.cmake)
+set_tests_properties(integration_install_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# the rpd executable: --help, version names the six libraries of the design card, bad usage exits 2
+add_test(NAME integration_rpd_cli
+         COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_cli_test.cmake)
