@@ -1,0 +1,945 @@
+// Compiled as C++17 without NDEBUG (framework/robot/CMakeLists.txt): it includes Simbody.
+#include "framework/robot/simulated_robot.h"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <fmt/format.h>
+
+#include "framework/core/error.h"
+#include "framework/robot/inverse_kinematics.h"
+
+namespace rpd::robot {
+
+const char* MotionStatusName(MotionStatus status) {
+  switch (status) {
+    case MotionStatus::kOk:
+      return "ok";
+    case MotionStatus::kUnreachable:
+      return "unreachable";
+    case MotionStatus::kNotSettled:
+      return "not_settled";
+    case MotionStatus::kSimulationFailed:
+      return "simulation_failed";
+  }
+  return "?";
+}
+
+void SimulationConfig::Validate() const {
+  const auto& names = IntegratorNames();
+  if (std::find(names.begin(), names.end(), integrator) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw ConfigError(fmt::format("integrator: expected one of [{}]; got '{}'", list, integrator));
+  }
+  auto positive = [](const char* field, double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw ConfigError(fmt::format("{}: expected a positive number; got {}", field, v));
+    }
+  };
+  auto non_negative = [](const char* field, double v) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      throw ConfigError(fmt::format("{}: expected a number >= 0; got {}", field, v));
+    }
+  };
+  positive("accuracy", accuracy);
+  non_negative("fixed_step", fixed_step);
+  positive("setpoint_rate_hz", setpoint_rate_hz);
+  non_negative("gravity", gravity);
+  positive("servo_bandwidth_hz", servo_bandwidth_hz);
+  non_negative("servo_damping_ratio", servo_damping_ratio);
+  positive("stop_frequency_hz", stop_frequency_hz);
+  non_negative("stop_damping_ratio", stop_damping_ratio);
+  non_negative("dls_damping", dls_damping);
+  non_negative("cartesian_gain", cartesian_gain);
+  non_negative("settle_time", settle_time);
+  non_negative("settle_tolerance", settle_tolerance);
+  if (integrator == "SemiExplicitEuler" && fixed_step <= 0.0) {
+    throw ConfigError("fixed_step: SemiExplicitEuler needs fixed_step > 0");
+  }
+}
+
+TrapezoidProfile TrapezoidProfile::Make(double v_max, double a_max) {
+  RPD_DEMAND(v_max > 0.0 && a_max > 0.0, "trapezoid profile needs positive limits");
+  TrapezoidProfile p;
+  p.a_max = a_max;
+  if (v_max * v_max / a_max >= 1.0) {
+    // triangular: accelerate to the middle, then decelerate
+    p.t_accel = std::sqrt(1.0 / a_max);
+    p.v_max = a_max * p.t_accel;
+    p.t_cruise = 0.0;
+  } else {
+    p.v_max = v_max;
+    p.t_accel = v_max / a_max;
+    p.t_cruise = (1.0 - v_max * p.t_accel) / v_max;
+  }
+  p.duration = 2.0 * p.t_accel + p.t_cruise;
+  return p;
+}
+
+double TrapezoidProfile::Position(double t) const {
+  if (t <= 0.0) return 0.0;
+  if (t >= duration) return 1.0;
+  const double s_accel = 0.5 * a_max * t_accel * t_accel;
+  if (t < t_accel) return 0.5 * a_max * t * t;
+  if (t < t_accel + t_cruise) return s_accel + v_max * (t - t_accel);
+  const double td = duration - t;
+  return std::clamp(1.0 - 0.5 * a_max * td * td, 0.0, 1.0);
+}
+
+double TrapezoidProfile::Velocity(double t) const {
+  if (t <= 0.0 || t >= duration) return 0.0;
+  if (t < t_accel) return a_max * t;
+  if (t < t_accel + t_cruise) return v_max;
+  return a_max * (duration - t);
+}
+
+namespace {
+
+SimTK::Vec3 ToVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+
+SimTK::Rotation ToRotation(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return SimTK::Rotation(SimTK::Quaternion(q.w(), q.x(), q.y(), q.z()));
+}
+
+SimTK::Transform ToTransform(const Eigen::Isometry3d& X) {
+  return SimTK::Transform(ToRotation(X.linear()), ToVec3(X.translation()));
+}
+
+Eigen::Isometry3d FromTransform(const SimTK::Transform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out.linear()(r, c) = X.R()[r][c];
+    out.translation()[r] = X.p()[r];
+  }
+  return out;
+}
+
+SimTK::MassProperties ToMassProperties(const Inertial& in) {
+  const Eigen::Matrix3d I = InertiaAboutOrigin(in);
+  return SimTK::MassProperties(in.mass, ToVec3(in.p_BCm),
+                               SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+}
+
+Inertial ObjectInertial(const ObjectSpec& spec) {
+  Inertial in;
+  in.mass = spec.mass;
+  const Eigen::Vector3d& s = spec.size;
+  if (spec.shape == ObjectShape::kBox) {
+    in.I_Cm_B.diagonal() << spec.mass / 12.0 * (s.y() * s.y() + s.z() * s.z()),
+        spec.mass / 12.0 * (s.x() * s.x() + s.z() * s.z()),
+        spec.mass / 12.0 * (s.x() * s.x() + s.y() * s.y());
+  } else {
+    const double r = 0.5 * s.x(), h = s.z();
+    const double ixx = spec.mass * (3.0 * r * r + h * h) / 12.0;
+    in.I_Cm_B.diagonal() << ixx, ixx, 0.5 * spec.mass * r * r;
+  }
+  return in;
+}
+
+// half extent of an object along the unit direction d (expressed in the object frame)
+double HalfExtentAlong(const ObjectSpec& spec, const Eigen::Vector3d& d_O) {
+  if (spec.shape == ObjectShape::kBox) {
+    return 0.5 * (std::abs(d_O.x()) * spec.size.x() + std::abs(d_O.y()) * spec.size.y() +
+                  std::abs(d_O.z()) * spec.size.z());
+  }
+  const double axial = std::abs(d_O.z());
+  return 0.5 * spec.size.x() * std::sqrt(std::max(0.0, 1.0 - axial * axial)) +
+         0.5 * spec.size.z() * axial;
+}
+
+// the joint servo: PD on a first-order-hold set-point plus gravity compensation, evaluated at
+// every integrator stage; the set-point [t0, q_sp (n), qdot_sp (n)] is a discrete state variable
+class ServoForce : public SimTK::Force::Custom::Implementation {
+ public:
+  ServoForce(const SimTK::GeneralForceSubsystem& forces, std::vector<SimTK::MobilizedBody> arm,
+             const KinematicChain* chain, Eigen::VectorXd kp, Eigen::VectorXd kd,
+             Eigen::Vector3d g_W, bool enabled)
+      : forces_(forces),
+        arm_(std::move(arm)),
+        chain_(chain),
+        kp_(std::move(kp)),
+        kd_(std::move(kd)),
+        g_W_(g_W),
+        enabled_(enabled) {}
+
+  void realizeTopology(SimTK::State& state) const override {
+    const int n = chain_->num_joints();
+    index_ = forces_.allocateDiscreteVariable(state, SimTK::Stage::Dynamics,
+                                              new SimTK::Value<SimTK::Vector>(SimTK::Vector(2 * n + 1, 0.0)));
+  }
+
+  SimTK::DiscreteVariableIndex index() const { return index_; }
+  void set_payload(const Inertial& payload) { payload_ = payload; }
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+    if (!enabled_) return;
+    const int n = chain_->num_joints();
+    const SimTK::Vector& sp =
+        SimTK::Value<SimTK::Vector>::downcast(forces_.getDiscreteVariable(state, index_)).get();
+    const double dt = state.getTime() - sp[0];
+    Eigen::VectorXd q(n);
+    for (int i = 0; i < n; ++i) q[i] = arm_[i].getOneQ(state, SimTK::MobilizerQIndex(0));
+    const Eigen::VectorXd g = chain_->CalcGravityCompensation(q, g_W_, payload_);
+    for (int i = 0; i < n; ++i) {
+      const double u = arm_[i].getOneU(state, SimTK::MobilizerUIndex(0));
+      const double q_ref = sp[1 + i] + sp[1 + n + i] * dt;
+      const double tau = kp_[i] * (q_ref - q[i]) + kd_[i] * (sp[1 + n + i] - u) + g[i];
+      arm_[i].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau, mobility_forces);
+    }
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+ private:
+  const SimTK::GeneralForceSubsystem& forces_;
+  std::vector<SimTK::MobilizedBody> arm_;
+  const KinematicChain* chain_;
+  Eigen::VectorXd kp_, kd_;
+  Eigen::Vector3d g_W_;
+  bool enabled_;
+  Inertial payload_;
+  mutable SimTK::DiscreteVariableIndex index_;
+};
+
+Eigen::Vector3d PoseRotationError(const Eigen::Isometry3d& X_a, const Eigen::Isometry3d& X_b) {
+  return RotationError(X_a.linear(), X_b.linear());
+}
+
+}  // namespace
+
+struct ObjectRecord {
+  ObjectSpec spec;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // pose at the last rebuild
+};
+
+class SimulatedRobot::Impl {
+ public:
+  Impl(const RobotModel& model, const SimulationConfig& config)
+      : model_(model), config_(config), n_(model.chain.num_joints()) {}
+
+  // ----- building -----------------------------------------------------------------------------
+
+  void Build(const Eigen::VectorXd& q, const Eigen::VectorXd& u, double t) {
+    const KinematicChain& chain = model_.chain;
+    system_ = std::make_unique<SimTK::MultibodySystem>();
+    matter_ = std::make_unique<SimTK::SimbodyMatterSubsystem>(*system_);
+    forces_ = std::make_unique<SimTK::GeneralForceSubsystem>(*system_);
+    if (config_.gravity > 0.0) {
+      SimTK::Force::UniformGravity(*forces_, *matter_, SimTK::Vec3(0, 0, -config_.gravity));
+    }
+    arm_.clear();
+    SimTK::MobilizedBody parent = matter_->Ground();
+    for (int i = 0; i < n_; ++i) {
+      const ChainJoint& j = chain.joint(i);
+      // rotate both mobilizer frames so that the URDF axis becomes the pin's Z / the slider's X
+      const Eigen::Vector3d native =
+          j.type == JointType::kRevolute ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+      Eigen::Isometry3d X_JA = Eigen::Isometry3d::Identity();
+      X_JA.linear() = Eigen::Quaterniond::FromTwoVectors(native, j.axis).toRotationMatrix();
+      const SimTK::Body::Rigid body(ToMassProperties(chain.bodies()[i]));
+      const SimTK::Transform X_PF = ToTransform(j.X_PJ * X_JA);
+      const SimTK::Transform X_BM = ToTransform(X_JA);
+      if (j.type == JointType::kRevolute) {
+        arm_.push_back(SimTK::MobilizedBody::Pin(parent, X_PF, body, X_BM));
+      } else {
+        arm_.push_back(SimTK::MobilizedBody::Slider(parent, X_PF, body, X_BM));
+      }
+      parent = arm_.back();
+    }
+    // joint stops and damping, scaled to the inertia each joint sees at q
+    const Eigen::VectorXd inertia = chain.CalcMassMatrixDiagonal(q);
+    for (int i = 0; i < n_; ++i) {
+      const ChainJoint& j = chain.joint(i);
+      if (config_.joint_stops && std::isfinite(j.lower) && std::isfinite(j.upper)) {
+        const double w = 2.0 * SimTK::Pi * config_.stop_frequency_hz;
+        const double k = inertia[i] * w * w;
+        const double d = 2.0 * config_.stop_damping_ratio / w;
+        SimTK::Force::MobilityLinearStop(*forces_, arm_[i], SimTK::MobilizerQIndex(0), k, d,
+                                         j.lower, j.upper);
+      }
+      if (config_.joint_damping && j.damping > 0.0) {
+        SimTK::Force::MobilityLinearDamper(*forces_, arm_[i], SimTK::MobilizerUIndex(0), j.damping);
+      }
+    }
+    // the servo
+    const double w = 2.0 * SimTK::Pi * config_.servo_bandwidth_hz;
+    kp_ = inertia * w * w;
+    kd_ = inertia * 2.0 * config_.servo_damping_ratio * w;
+    auto* servo = new ServoForce(*forces_, arm_, &model_.chain, kp_, kd_,
+                                 Eigen::Vector3d(0, 0, -config_.gravity), config_.servo);
+    servo_ = servo;
+    SimTK::Force::Custom(*forces_, servo);  // the force subsystem owns it
+    // objects: ground -> free object body -> free handle body (welded to the tool when gripped)
+    object_bodies_.clear();
+    handles_.clear();
+    welds_.clear();
+    for (const ObjectRecord& rec : objects_) {
+      const SimTK::Body::Rigid body(ToMassProperties(ObjectInertial(rec.spec)));
+      SimTK::MobilizedBody::Free obj(matter_->Ground(), SimTK::Transform(), body, SimTK::Transform());
+      const double hm = 1e-3 * rec.spec.mass;
+      const SimTK::Body::Rigid handle_body(
+          SimTK::MassProperties(hm, SimTK::Vec3(0), SimTK::Inertia(hm * 1e-4)));
+      SimTK::MobilizedBody::Free handle(obj, SimTK::Transform(), handle_body, SimTK::Transform());
+      SimTK::Constraint::Weld weld(arm_.back(), ToTransform(chain.X_LT()), handle,
+                                   SimTK::Transform());
+      weld.setDisabledByDefault(true);
+      object_bodies_.push_back(obj);
+      handles_.push_back(handle);
+      welds_.push_back(weld);
+    }
+    SimTK::State state = system_->realizeTopology();
+    system_->realizeModel(state);
+    state.setTime(t);
+    for (int i = 0; i < n_; ++i) {
+      arm_[i].setOneQ(state, SimTK::MobilizerQIndex(0), q[i]);
+      arm_[i].setOneU(state, SimTK::MobilizerUIndex(0), u[i]);
+    }
+    for (size_t k = 0; k < objects_.size(); ++k) {
+      object_bodies_[k].setQToFitTransform(state, ToTransform(objects_[k].X_WO));
+      object_bodies_[k].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+      object_bodies_[k].lock(state, SimTK::Motion::Position);
+      handles_[k].lock(state, SimTK::Motion::Position);
+    }
+    WriteSetpoint(&state, t, q_sp_, qd_sp_);
+    integ_ = MakeIntegrator();
+    integ_->initialize(state);
+    if (gripped_) Attach(*gripped_);
+  }
+
+  std::unique_ptr<SimTK::Integrator> MakeIntegrator() const {
+    std::unique_ptr<SimTK::Integrator> integ;
+    const std::string& name = config_.integrator;
+    if (name == "RungeKuttaMerson") integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(*system_);
+    else if (name == "RungeKutta3") integ = std::make_unique<SimTK::RungeKutta3Integrator>(*system_);
+    else if (name == "RungeKuttaFeldberg") integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(*system_);
+    else if (name == "SemiExplicitEuler") {
+      integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(*system_, config_.fixed_step);
+    } else if (name == "SemiExplicitEuler2") integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(*system_);
+    else if (name == "Verlet") integ = std::make_unique<SimTK::VerletIntegrator>(*system_);
+    RPD_DEMAND(integ != nullptr, "unknown integrator survived validation");
+    integ->setAccuracy(config_.accuracy);
+    if (config_.fixed_step > 0.0) integ->setFixedStepSize(config_.fixed_step);
+    return integ;
+  }
+
+  void WriteSetpoint(SimTK::State* state, double t0, const Eigen::VectorXd& q_sp,
+                     const Eigen::VectorXd& qd_sp) const {
+    SimTK::Vector& sp = SimTK::Value<SimTK::Vector>::updDowncast(
+                            forces_->updDiscreteVariable(*state, servo_->index()))
+                            .upd();
+    sp[0] = t0;
+    for (int i = 0; i < n_; ++i) {
+      sp[1 + i] = q_sp[i];
+      sp[1 + n_ + i] = qd_sp[i];
+    }
+  }
+
+  // ----- state access -------------------------------------------------------------------------
+
+  const SimTK::State& state() const { return integ_->getState(); }
+
+  Eigen::VectorXd Q() const {
+    Eigen::VectorXd q(n_);
+    for (int i = 0; i < n_; ++i) q[i] = arm_[i].getOneQ(state(), SimTK::MobilizerQIndex(0));
+    return q;
+  }
+  Eigen::VectorXd U() const {
+    Eigen::VectorXd u(n_);
+    for (int i = 0; i < n_; ++i) u[i] = arm_[i].getOneU(state(), SimTK::MobilizerUIndex(0));
+    return u;
+  }
+
+  Eigen::Isometry3d ObjectPoseNow(size_t k) const {
+    system_->realize(state(), SimTK::Stage::Position);
+    return FromTransform(object_bodies_[k].getBodyTransform(state()));
+  }
+
+  // ----- stepping -----------------------------------------------------------------------------
+
+  // integrates to t_end; false (and failed_) on NaN or integrator failure
+  bool Integrate(double t_end) {
+    if (failed_) return false;
+    try {
+      while (integ_->getTime() < t_end - 1e-12) {
+        const auto status = integ_->stepTo(t_end, t_end);
+        ++steps_;
+        if (status == SimTK::Integrator::EndOfSimulation || integ_->isSimulationOver()) {
+          return Fail(fmt::format("integrator stopped at t = {:.6f} s: {}", integ_->getTime(),
+                                  SimTK::Integrator::getTerminationReasonString(
+                                      integ_->getTerminationReason())));
+        }
+        const SimTK::State& s = integ_->getState();
+        for (int i = 0; i < s.getNQ(); ++i) {
+          if (!std::isfinite(s.getQ()[i])) {
+            return Fail(fmt::format("NaN in the positions at t = {:.6f} s", integ_->getTime()));
+          }
+        }
+        for (int i = 0; i < s.getNU(); ++i) {
+          if (!std::isfinite(s.getU()[i])) {
+            return Fail(fmt::format("NaN in the velocities at t = {:.6f} s", integ_->getTime()));
+          }
+        }
+      }
+    } catch (const std::exception& e) {
+      return Fail(fmt::format("Simbody failed at t = {:.6f} s: {}", integ_->getTime(), e.what()));
+    }
+    return true;
+  }
+
+  bool Fail(const std::string& why) {
+    failed_ = true;
+    failure_ = why;
+    return false;
+  }
+
+  double tick() const { return 1.0 / config_.setpoint_rate_hz; }
+
+  // one set-point interval: hold (q_sp_ -> q_next linearly) for dt, update the jaws
+  bool Tick(const Eigen::VectorXd& q_next, double dt) {
+    const double t0 = integ_->getTime();
+    qd_sp_ = (q_next - q_sp_) / dt;
+    WriteSetpoint(&integ_->updAdvancedState(), t0, q_sp_, qd_sp_);
+    integ_->reinitialize(SimTK::Stage::Dynamics, false);
+    const bool ok = Integrate(t0 + dt);
+    q_sp_ = q_next;
+    UpdateGripper(dt);
+    return ok;
+  }
+
+  // holds the set-point for `duration` (whole ticks)
+  bool Hold(double duration) {
+    const int ticks = std::max(1, static_cast<int>(std::ceil(duration / tick() - 1e-9)));
+    const double dt = duration / ticks;
+    for (int k = 0; k < ticks; ++k) {
+      if (!Tick(q_sp_, dt)) return false;
+    }
+    return true;
+  }
+
+  // ----- gripper ------------------------------------------------------------------------------
+
+  // the object between the jaws (nearest the tool origin) and its width along the closing axis
+  std::optional<std::pair<size_t, double>> ObjectBetweenJaws() const {
+    if (!model_.gripper) return std::nullopt;
+    const GripperParams& g = *model_.gripper;
+    const Eigen::Isometry3d X_WT = model_.chain.CalcToolPose(Q());
+    const Eigen::Vector3d c_T = g.closing_axis_T;
+    const Eigen::Vector3d z_T = Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d e_T = z_T.cross(c_T).normalized();
+    std::optional<std::pair<size_t, double>> best;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < objects_.size(); ++k) {
+      const Eigen::Isometry3d X_TO = X_WT.inverse() * ObjectPoseNow(k);
+      const Eigen::Matrix3d R_OT = X_TO.linear().transpose();
+      const Eigen::Vector3d p = X_TO.translation();
+      const ObjectSpec& spec = objects_[k].spec;
+      const double half_c = HalfExtentAlong(spec, R_OT * c_T);
+      const double half_z = HalfExtentAlong(spec, R_OT * z_T);
+      const double half_e = HalfExtentAlong(spec, R_OT * e_T);
+      const bool inside = std::abs(p.dot(c_T)) + half_c <= 0.5 * width_ + 1e-6 &&
+                          std::abs(p.dot(z_T)) <= 0.5 * g.finger_length + half_z &&
+                          std::abs(p.dot(e_T)) <= 0.5 * g.finger_depth + half_e;
+      if (inside && p.norm() < best_distance) {
+        best_distance = p.norm();
+        best = std::make_pair(k, 2.0 * half_c);
+      }
+    }
+    return best;
+  }
+
+  void UpdateGripper(double dt) {
+    if (!model_.gripper) return;
+    const GripperParams& g = *model_.gripper;
+    const double step = g.speed * dt;
+    if (!closing_) {
+      width_ = std::min(g.max_width, width_ + step);
+      return;
+    }
+    if (gripped_) return;  // jaws rest on the gripped object
+    const auto between = ObjectBetweenJaws();
+    const double stop = between ? std::max(g.min_width, between->second) : g.min_width;
+    width_ = std::max(stop, width_ - step);
+    if (between && width_ <= stop + 1e-12) {
+      gripped_ = between->first;
+      Attach(between->first);
+    }
+  }
+
+  // weld object k to the tool where it is now
+  void Attach(size_t k) {
+    SimTK::State s = integ_->getState();
+    system_->realize(s, SimTK::Stage::Position);
+    const SimTK::Transform X_WO = object_bodies_[k].getBodyTransform(s);
+    const SimTK::Transform X_WT = arm_.back().getBodyTransform(s) * ToTransform(model_.chain.X_LT());
+    handles_[k].unlock(s);
+    handles_[k].setQToFitTransform(s, ~X_WO * X_WT);
+    handles_[k].lock(s, SimTK::Motion::Position);
+    object_bodies_[k].unlock(s);
+    welds_[k].enable(s);
+    system_->realize(s, SimTK::Stage::Position);
+    // the payload for gravity compensation, in the tool frame
+    Inertial payload = ObjectInertial(objects_[k].spec);
+    payload = TransformInertial(payload, FromTransform(~X_WT * X_WO));
+    servo_->set_payload(payload);
+    integ_->initialize(s);
+  }
+
+  void Detach() {
+    if (!gripped_) return;
+    const size_t k = *gripped_;
+    SimTK::State s = integ_->getState();
+    welds_[k].disable(s);
+    system_->realize(s, SimTK::Stage::Position);
+    const SimTK::Transform X_WO = object_bodies_[k].getBodyTransform(s);
+    object_bodies_[k].setQToFitTransform(s, X_WO);
+    object_bodies_[k].setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    object_bodies_[k].lock(s, SimTK::Motion::Position);
+    servo_->set_payload(Inertial{});
+    gripped_.reset();
+    integ_->initialize(s);
+  }
+
+  // ----- motions ------------------------------------------------------------------------------
+
+  MotionResult Settle(const Eigen::Isometry3d& X_target, double t_start, bool check_rotation) {
+    MotionResult r;
+    const double t_end = integ_->getTime() + config_.settle_time;
+    while (true) {
+      const Eigen::Isometry3d X = model_.chain.CalcToolPose(Q());
+      r.position_error = (X.translation() - X_target.translation()).norm();
+      r.rotation_error = check_rotation ? PoseRotationError(X, X_target).norm() : 0.0;
+      if (r.position_error <= config_.settle_tolerance) break;
+      if (integ_->getTime() >= t_end - 1e-12) {
+        r.status = MotionStatus::kNotSettled;
+        r.reason = fmt::format("tool {:.3g} m from the target after settling {:.3g} s",
+                               r.position_error, config_.settle_time);
+        break;
+      }
+      if (!Tick(q_sp_, tick())) break;
+    }
+    if (failed_) {
+      r.status = MotionStatus::kSimulationFailed;
+      r.reason = failure_;
+    }
+    r.duration = integ_->getTime() - t_start;
+    X_cmd_ = model_.chain.CalcToolPose(q_sp_);
+    return r;
+  }
+
+  MotionResult FailedResult() const {
+    MotionResult r;
+    r.status = MotionStatus::kSimulationFailed;
+    r.reason = failure_;
+    return r;
+  }
+
+  MotionResult MoveJoints(const Eigen::VectorXd& q_target, const MotionLimits& limits) {
+    if (failed_) return FailedResult();
+    if (q_target.size() != n_) {
+      throw DataError(fmt::format("MoveJoints: target of size {} for a {}-joint chain",
+                                  q_target.size(), n_));
+    }
+    MotionResult r;
+    const KinematicChain& chain = model_.chain;
+    if (!chain.WithinLimits(q_target, 1e-12)) {
+      r.status = MotionStatus::kUnreachable;
+      for (int i = 0; i < n_; ++i) {
+        const ChainJoint& j = chain.joint(i);
+        if (q_target[i] < j.lower || q_target[i] > j.upper) {
+          r.reason = fmt::format("joint '{}': target {:.6g} outside [{:.6g}, {:.6g}]", j.name,
+                                 q_target[i], j.lower, j.upper);
+          break;
+        }
+      }
+      return r;
+    }
+    const double t_start = integ_->getTime();
+    const Eigen::VectorXd q0 = q_sp_;
+    const Eigen::VectorXd d = q_target - q0;
+    double v_s = std::numeric_limits<double>::infinity(), a_s = v_s;
+    for (int i = 0; i < n_; ++i) {
+      if (std::abs(d[i]) < 1e-15) continue;
+      const double v_lim = chain.joint(i).velocity_limit > 0.0 ? chain.joint(i).velocity_limit : 1.0;
+      v_s = std::min(v_s, limits.joint_speed_fraction * v_lim / std::abs(d[i]));
+      a_s = std::min(a_s, limits.joint_acceleration / std::abs(d[i]));
+    }
+    if (std::isfinite(v_s)) {
+      const TrapezoidProfile p = TrapezoidProfile::Make(v_s, a_s);
+      const int ticks = std::max(1, static_cast<int>(std::ceil(p.duration / tick() - 1e-9)));
+      const double dt = p.duration / ticks;
+      for (int k = 1; k <= ticks; ++k) {
+        if (!Tick(q0 + d * p.Position(k * dt), dt)) return FailedResult();
+      }
+    }
+    return Settle(chain.CalcToolPose(q_target), t_start, true);
+  }
+
+  MotionResult MoveLinear(const Eigen::Isometry3d& X_target, const MotionLimits& limits) {
+    if (failed_) return FailedResult();
+    MotionResult r;
+    const KinematicChain& chain = model_.chain;
+    const bool full_pose = n_ >= 6;
+    const Eigen::Isometry3d X0 = chain.CalcToolPose(q_sp_);
+    const Eigen::Vector3d dp = X_target.translation() - X0.translation();
+    const Eigen::Quaterniond r0(X0.linear()), r1(X_target.linear());
+    const double angle = full_pose ? r0.angularDistance(r1) : 0.0;
+    double v_s = std::numeric_limits<double>::infinity(), a_s = v_s;
+    if (dp.norm() > 1e-12) {
+      v_s = limits.linear_speed / dp.norm();
+      a_s = limits.linear_acceleration / dp.norm();
+    }
+    if (angle > 1e-12) {
+      v_s = std::min(v_s, limits.angular_speed / angle);
+      a_s = std::min(a_s, limits.angular_acceleration / angle);
+    }
+    const double t_start = integ_->getTime();
+    IkOptions ik;
+    ik.task = full_pose ? IkTask::kPose : IkTask::kPosition;
+    if (!std::isfinite(v_s)) {
+      const IkResult sol = SolveIk(model_, X_target, q_sp_, ik);
+      if (!sol.ok()) {
+        r.status = MotionStatus::kUnreachable;
+        r.reason = sol.reason;
+        return r;
+      }
+      return Settle(X_target, t_start, full_pose);
+    }
+    // plan the whole joint path first (nothing moves if any point is unreachable); slow down
+    // until the joint velocity limits hold
+    std::vector<Eigen::VectorXd> path;
+    double dt = 0.0;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      const TrapezoidProfile p = TrapezoidProfile::Make(v_s, a_s);
+      const int ticks = std::max(1, static_cast<int>(std::ceil(p.duration / tick() - 1e-9)));
+      dt = p.duration / ticks;
+      path.clear();
+      Eigen::VectorXd seed = q_sp_;
+      double ratio = 0.0;
+      for (int k = 1; k <= ticks; ++k) {
+        const double s = p.Position(k * dt);
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.translation() = X0.translation() + s * dp;
+        X.linear() = r0.slerp(s, r1).toRotationMatrix();
+        const IkResult sol = SolveIk(model_, X, seed, ik);
+        if (!sol.ok()) {
+          r.status = MotionStatus::kUnreachable;
+          r.reason = fmt::format("the straight line is not feasible at {:.0f}% of its length: {}",
+                                 100.0 * s, sol.reason);
+          return r;
+        }
+        for (int i = 0; i < n_; ++i) {
+          const double v_lim =
+              chain.joint(i).velocity_limit > 0.0 ? chain.joint(i).velocity_limit : 1.0;
+          ratio = std::max(ratio, std::abs(sol.q[i] - seed[i]) / dt / v_lim);
+        }
+        path.push_back(sol.q);
+        seed = sol.q;
+      }
+      if (ratio <= 1.0) break;
+      if (attempt == 3) {
+        r.status = MotionStatus::kUnreachable;
+        r.reason = fmt::format(
+            "the straight line needs {:.3g} times the joint velocity limits (near a singularity)",
+            ratio);
+        return r;
+      }
+      v_s /= 1.2 * ratio;
+      a_s /= 1.44 * ratio * ratio;
+    }
+    for (const Eigen::VectorXd& q : path) {
+      if (!Tick(q, dt)) return FailedResult();
+    }
+    return Settle(X_target, t_start, full_pose);
+  }
+
+  TeleopReport StepTeleop(const Eigen::Matrix<double, 6, 1>& V, double period) {
+    TeleopReport rep;
+    if (failed_) {
+      rep.status = MotionStatus::kSimulationFailed;
+      rep.reason = failure_;
+      return rep;
+    }
+    if (!(period > 0.0)) throw DataError(fmt::format("StepTeleop: period must be > 0; got {}", period));
+    const KinematicChain& chain = model_.chain;
+    const bool full_pose = n_ >= 6;
+    const int rows = full_pose ? 6 : 3;
+    const int ticks = std::max(1, static_cast<int>(std::lround(period / tick())));
+    const double dt = period / ticks;
+    const double lambda2 = config_.dls_damping * config_.dls_damping;
+    for (int k = 0; k < ticks; ++k) {
+      // integrate the command over this tick
+      X_cmd_.translation() += V.tail<3>() * dt;
+      const double w = V.head<3>().norm();
+      if (full_pose && w > 0.0) {
+        X_cmd_.linear() =
+            Eigen::AngleAxisd(w * dt, V.head<3>() / w).toRotationMatrix() * X_cmd_.linear();
+      }
+      // damped least squares with pose-error feedback, from the set-point
+      Eigen::Isometry3d X_sp;
+      Eigen::MatrixXd J;
+      chain.CalcToolPoseAndJacobian(q_sp_, &X_sp, &J);
+      Eigen::Matrix<double, 6, 1> e;
+      e.head<3>() = RotationError(X_cmd_.linear(), X_sp.linear());
+      e.tail<3>() = X_cmd_.translation() - X_sp.translation();
+      Eigen::VectorXd task(rows);
+      Eigen::MatrixXd Jt(rows, n_);
+      if (full_pose) {
+        task = V + config_.cartesian_gain * e;
+        Jt = J;
+      } else {
+        task = V.tail<3>() + config_.cartesian_gain * e.tail<3>();
+        Jt = J.bottomRows<3>();
+      }
+      const Eigen::MatrixXd A =
+          Jt * Jt.transpose() + lambda2 * Eigen::MatrixXd::Identity(rows, rows);
+      Eigen::VectorXd qd = Jt.transpose() * A.ldlt().solve(task);
+      // velocity limits: scale the whole vector
+      double scale = 1.0;
+      for (int i = 0; i < n_; ++i) {
+        const double v_lim = chain.joint(i).velocity_limit;
+        if (v_lim > 0.0 && std::abs(qd[i]) > v_lim) scale = std::min(scale, v_lim / std::abs(qd[i]));
+      }
+      if (scale < 1.0) rep.limited = true;
+      qd *= scale;
+      Eigen::VectorXd q_next = q_sp_ + qd * dt;
+      const Eigen::VectorXd clamped = chain.Clamp(q_next);
+      if ((clamped - q_next).cwiseAbs().maxCoeff() > 0.0) rep.limited = true;
+      if (!Tick(clamped, dt)) break;
+      if (rep.limited) X_cmd_ = chain.CalcToolPose(q_sp_);  // re-anchor: do not wind up
+    }
+    if (failed_) {
+      rep.status = MotionStatus::kSimulationFailed;
+      rep.reason = failure_;
+      return rep;
+    }
+    const Eigen::Isometry3d X = chain.CalcToolPose(Q());
+    rep.position_error = (X.translation() - X_cmd_.translation()).norm();
+    rep.rotation_error = full_pose ? PoseRotationError(X, X_cmd_).norm() : 0.0;
+    return rep;
+  }
+
+  RobotModel model_;
+  SimulationConfig config_;
+  int n_;
+  std::unique_ptr<SimTK::MultibodySystem> system_;
+  std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter_;
+  std::unique_ptr<SimTK::GeneralForceSubsystem> forces_;
+  std::vector<SimTK::MobilizedBody> arm_;
+  ServoForce* servo_ = nullptr;
+  std::vector<ObjectRecord> objects_;
+  std::vector<SimTK::MobilizedBody::Free> object_bodies_, handles_;
+  std::vector<SimTK::Constraint::Weld> welds_;
+  std::unique_ptr<SimTK::Integrator> integ_;
+  Eigen::VectorXd kp_, kd_;
+  Eigen::VectorXd q_sp_, qd_sp_;
+  Eigen::Isometry3d X_cmd_ = Eigen::Isometry3d::Identity();
+  double width_ = 0.0;
+  bool closing_ = false;
+  std::optional<size_t> gripped_;
+  bool failed_ = false;
+  std::string failure_;
+  long long steps_ = 0;
+};
+
+// ----- SimulatedRobot -------------------------------------------------------------------------
+
+SimulatedRobot::SimulatedRobot() = default;
+SimulatedRobot::~SimulatedRobot() = default;
+
+std::unique_ptr<SimulatedRobot> SimulatedRobot::Create(const RobotModel& model,
+                                                       const SimulationConfig& config,
+                                                       const Eigen::VectorXd& q0_in) {
+  config.Validate();
+  const KinematicChain& chain = model.chain;
+  const int n = chain.num_joints();
+  Eigen::VectorXd q0 = q0_in.size() == 0 ? chain.Clamp(Eigen::VectorXd::Zero(n)) : q0_in;
+  if (q0.size() != n) {
+    throw DataError(fmt::format("SimulatedRobot: q0 of size {} for a {}-joint chain", q0.size(), n));
+  }
+  if (!chain.WithinLimits(q0)) {
+    throw DataError("SimulatedRobot: q0 lies outside the joint limits");
+  }
+  std::unique_ptr<SimulatedRobot> robot(new SimulatedRobot());
+  robot->impl_ = std::make_unique<Impl>(model, config);
+  Impl& impl = *robot->impl_;
+  impl.q_sp_ = q0;
+  impl.qd_sp_ = Eigen::VectorXd::Zero(n);
+  impl.width_ = model.gripper ? model.gripper->max_width : 0.0;
+  impl.Build(q0, Eigen::VectorXd::Zero(n), 0.0);
+  impl.X_cmd_ = chain.CalcToolPose(q0);
+  return robot;
+}
+
+const RobotModel& SimulatedRobot::model() const { return impl_->model_; }
+const SimulationConfig& SimulatedRobot::config() const { return impl_->config_; }
+double SimulatedRobot::time() const { return impl_->integ_->getTime(); }
+Eigen::VectorXd SimulatedRobot::q() const { return impl_->Q(); }
+Eigen::VectorXd SimulatedRobot::v() const { return impl_->U(); }
+Eigen::VectorXd SimulatedRobot::setpoint() const { return impl_->q_sp_; }
+Eigen::Isometry3d SimulatedRobot::CommandedToolPose() const { return impl_->X_cmd_; }
+
+Eigen::Isometry3d SimulatedRobot::ToolPose() const {
+  return impl_->model_.chain.CalcToolPose(impl_->Q());
+}
+
+Eigen::Isometry3d SimulatedRobot::SimbodyToolPose() const {
+  const SimTK::State& s = impl_->state();
+  impl_->system_->realize(s, SimTK::Stage::Position);
+  return FromTransform(impl_->arm_.back().getBodyTransform(s)) * impl_->model_.chain.X_LT();
+}
+
+void SimulatedRobot::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  Impl& m = *impl_;
+  if (q.size() != m.n_ || v.size() != m.n_) {
+    throw DataError(fmt::format("SetState: sizes {} and {} for a {}-joint chain", q.size(),
+                                v.size(), m.n_));
+  }
+  SimTK::State s = m.integ_->getState();
+  for (int i = 0; i < m.n_; ++i) {
+    m.arm_[i].setOneQ(s, SimTK::MobilizerQIndex(0), q[i]);
+    m.arm_[i].setOneU(s, SimTK::MobilizerUIndex(0), v[i]);
+  }
+  m.q_sp_ = m.model_.chain.Clamp(q);
+  m.qd_sp_.setZero();
+  m.WriteSetpoint(&s, s.getTime(), m.q_sp_, m.qd_sp_);
+  m.integ_->initialize(s);
+  m.X_cmd_ = m.model_.chain.CalcToolPose(q);
+}
+
+double SimulatedRobot::KineticEnergy() const {
+  const SimTK::State& s = impl_->state();
+  impl_->system_->realize(s, SimTK::Stage::Velocity);
+  return impl_->system_->calcKineticEnergy(s);
+}
+
+double SimulatedRobot::TotalEnergy() const {
+  const SimTK::State& s = impl_->state();
+  impl_->system_->realize(s, SimTK::Stage::Dynamics);
+  return impl_->system_->calcEnergy(s);
+}
+
+void SimulatedRobot::AddObject(const ObjectSpec& spec, const Eigen::Isometry3d& X_WO) {
+  Impl& m = *impl_;
+  if (spec.name.empty()) throw DataError("AddObject: the object needs a name");
+  for (const ObjectRecord& rec : m.objects_) {
+    if (rec.spec.name == spec.name) {
+      throw DataError(fmt::format("AddObject: object '{}' exists already", spec.name));
+    }
+  }
+  if (!(spec.mass > 0.0) || !(spec.size.minCoeff() > 0.0)) {
+    throw DataError(fmt::format("AddObject: object '{}' needs a positive mass and sizes", spec.name));
+  }
+  // keep every object where it is now, then rebuild with the new one
+  for (size_t k = 0; k < m.objects_.size(); ++k) m.objects_[k].X_WO = m.ObjectPoseNow(k);
+  ObjectRecord rec;
+  rec.spec = spec;
+  rec.X_WO = X_WO;
+  m.objects_.push_back(rec);
+  const Eigen::VectorXd q = m.Q(), u = m.U();
+  const double t = m.integ_->getTime();
+  m.Build(q, u, t);
+}
+
+void SimulatedRobot::AddObject(const std::string& name, ObjectShape shape,
+                               const Eigen::Vector3d& size, double mass,
+                               const Eigen::Isometry3d& X_WO) {
+  ObjectSpec spec;
+  spec.name = name;
+  spec.shape = shape;
+  spec.size = size;
+  spec.mass = mass;
+  AddObject(spec, X_WO);
+}
+
+std::vector<std::string> SimulatedRobot::ObjectNames() const {
+  std::vector<std::string> names;
+  for (const ObjectRecord& rec : impl_->objects_) names.push_back(rec.spec.name);
+  return names;
+}
+
+Eigen::Isometry3d SimulatedRobot::ObjectPose(const std::string& name) const {
+  for (size_t k = 0; k < impl_->objects_.size(); ++k) {
+    if (impl_->objects_[k].spec.name == name) return impl_->ObjectPoseNow(k);
+  }
+  throw DataError(fmt::format("ObjectPose: no object named '{}'", name));
+}
+
+std::optional<std::string> SimulatedRobot::GrippedObject() const {
+  if (!impl_->gripped_) return std::nullopt;
+  return impl_->objects_[*impl_->gripped_].spec.name;
+}
+
+void SimulatedRobot::CommandGripper(bool close) {
+  impl_->closing_ = close;
+  if (!close) impl_->Detach();
+}
+
+MotionResult SimulatedRobot::OpenGripper() {
+  Impl& m = *impl_;
+  if (m.failed_) return m.FailedResult();
+  const double t0 = time();
+  CommandGripper(false);
+  if (m.model_.gripper) {
+    while (m.width_ < m.model_.gripper->max_width && !m.failed_) m.Tick(m.q_sp_, m.tick());
+  }
+  MotionResult r = m.failed_ ? m.FailedResult() : MotionResult{};
+  r.duration = time() - t0;
+  return r;
+}
+
+MotionResult SimulatedRobot::CloseGripper() {
+  Impl& m = *impl_;
+  if (m.failed_) return m.FailedResult();
+  const double t0 = time();
+  CommandGripper(true);
+  if (m.model_.gripper) {
+    while (!m.gripped_ && m.width_ > m.model_.gripper->min_width && !m.failed_) {
+      m.Tick(m.q_sp_, m.tick());
+    }
+  }
+  MotionResult r = m.failed_ ? m.FailedResult() : MotionResult{};
+  r.duration = time() - t0;
+  return r;
+}
+
+double SimulatedRobot::GripperWidth() const { return impl_->width_; }
+
+double SimulatedRobot::GripperCounts() const {
+  return impl_->model_.gripper ? impl_->model_.gripper->CountsFromWidth(impl_->width_) : 0.0;
+}
+
+MotionResult SimulatedRobot::Advance(double duration) {
+  Impl& m = *impl_;
+  if (m.failed_) return m.FailedResult();
+  const double t0 = time();
+  MotionResult r;
+  if (duration > 0.0 && !m.Hold(duration)) r = m.FailedResult();
+  r.duration = time() - t0;
+  return r;
+}
+
+TeleopReport SimulatedRobot::StepTeleop(const Eigen::Matrix<double, 6, 1>& V_WT, double period) {
+  return impl_->StepTeleop(V_WT, period);
+}
+
+MotionResult SimulatedRobot::MoveJoints(const Eigen::VectorXd& q_target, const MotionLimits& limits) {
+  return impl_->MoveJoints(q_target, limits);
+}
+
+MotionResult SimulatedRobot::MoveLinear(const Eigen::Isometry3d& X_WT_target,
+                                        const MotionLimits& limits) {
+  return impl_->MoveLinear(X_WT_target, limits);
+}
+
+bool SimulatedRobot::failed() const { return impl_->failed_; }
+const std::string& SimulatedRobot::failure() const { return impl_->failure_; }
+long long SimulatedRobot::num_steps() const { return impl_->steps_; }
+
+}  // namespace rpd::robot

@@ -1,0 +1,245 @@
+#pragma once
+
+// The robot simulated in Simbody (hidden behind a pimpl: no Simbody header leaks from here).
+//
+// Model: one body per chain joint (Pin or Slider mobilizers whose frames are rotated so that the
+// URDF axis becomes Simbody's pin Z / slider X), mass properties re-expressed about the body origin,
+// uniform gravity, compliant joint stops (MobilityLinearStop) whose stiffness is scaled to each
+// joint's inertia (stop_frequency_hz), URDF joint damping.
+// Control: the joint servo is a Force::Custom evaluated at every integrator stage: PD on the
+// set-point with first-order hold (q_sp + q̇_sp (t - t_k)) plus gravity compensation from the chain
+// (including a gripped payload). The set-points live in a discrete state variable of that force and
+// change every 1/setpoint_rate_hz seconds. The gains are scaled per joint to the diagonal of the
+// mass matrix at the start configuration (servo_bandwidth_hz, servo_damping_ratio).
+// Objects: each object is a free body that is locked (held in place) while it rests, and is carried
+// by the gripper through a Constraint::Weld while gripped; released, it is locked again where it is.
+// Contact is not simulated (README.md). The gripper's jaws are kinematic: the width moves at
+// GripperParams::speed toward its command and stops on an object between the jaws.
+//
+// Errors: invalid configs throw rpd::ConfigError; expected failures (unreachable targets, a
+// simulation that produced NaN) are returned in MotionResult with a reason. After a NaN the robot
+// is marked failed() and every further motion returns kSimulationFailed.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "framework/core/yaml_archive.h"
+#include "framework/robot/robot_model.h"
+
+namespace rpd::robot {
+
+/// Integrators offered (names as in Simbody).
+inline const std::vector<std::string>& IntegratorNames() {
+  static const std::vector<std::string> names = {"RungeKuttaMerson",   "RungeKutta3",
+                                                 "RungeKuttaFeldberg", "SemiExplicitEuler",
+                                                 "SemiExplicitEuler2", "Verlet"};
+  return names;
+}
+
+struct SimulationConfig {
+  std::string integrator = "RungeKuttaMerson";  ///< one of IntegratorNames()
+  double accuracy = 1e-3;          ///< relative accuracy of error-controlled integration
+  double fixed_step = 0.0;         ///< s; > 0: fixed step without error control; SemiExplicitEuler needs it
+  double setpoint_rate_hz = 100.0; ///< servo set-point update rate
+  double gravity = 9.81;           ///< m/s², along -z of the world
+  bool servo = true;               ///< joint servo on
+  double servo_bandwidth_hz = 8.0;
+  double servo_damping_ratio = 1.0;
+  bool joint_stops = true;
+  double stop_frequency_hz = 50.0;  ///< natural frequency of a joint against its stop
+  double stop_damping_ratio = 0.5;
+  bool joint_damping = true;        ///< apply URDF <dynamics damping>
+  double dls_damping = 0.02;        ///< λ of damped least squares (resolved rate), m
+  double cartesian_gain = 10.0;     ///< 1/s, pose-error feedback of resolved-rate control
+  double settle_time = 0.5;         ///< s, longest wait at the end of a move for the servo to settle
+  double settle_tolerance = 1e-4;   ///< m, tool position error that ends the settling early
+
+  /// Throws rpd::ConfigError naming the field when a value is invalid.
+  void Validate() const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using core::Doc;
+    using core::Range;
+    a->Visit("integrator", &integrator, core::OneOf{IntegratorNames()}, Doc{"Simbody integrator"});
+    a->Visit("accuracy", &accuracy, Range{1e-14, 1.0}, Doc{"relative accuracy (error control)"});
+    a->Visit("fixed_step", &fixed_step, Range{0.0, 1.0}, Doc{"s; > 0: fixed step, no error control"});
+    a->Visit("setpoint_rate_hz", &setpoint_rate_hz, Range{1.0, 1e5}, Doc{"servo set-point rate"});
+    a->Visit("gravity", &gravity, Range{0.0, 100.0}, Doc{"m/s^2 along -z"});
+    a->Visit("servo", &servo, Doc{"joint servo on"});
+    a->Visit("servo_bandwidth_hz", &servo_bandwidth_hz, Range{0.01, 1000.0});
+    a->Visit("servo_damping_ratio", &servo_damping_ratio, Range{0.0, 10.0});
+    a->Visit("joint_stops", &joint_stops, Doc{"compliant stops at the URDF limits"});
+    a->Visit("stop_frequency_hz", &stop_frequency_hz, Range{0.01, 10000.0});
+    a->Visit("stop_damping_ratio", &stop_damping_ratio, Range{0.0, 10.0});
+    a->Visit("joint_damping", &joint_damping, Doc{"apply URDF <dynamics damping>"});
+    a->Visit("dls_damping", &dls_damping, Range{0.0, 10.0}, Doc{"damped least squares lambda"});
+    a->Visit("cartesian_gain", &cartesian_gain, Range{0.0, 1000.0}, Doc{"1/s"});
+    a->Visit("settle_time", &settle_time, Range{0.0, 100.0}, Doc{"s"});
+    a->Visit("settle_tolerance", &settle_tolerance, Range{0.0, 1.0}, Doc{"m"});
+    if (a->reading() && integrator == "SemiExplicitEuler" && fixed_step <= 0.0) {
+      a->Fail("fixed_step", "SemiExplicitEuler needs fixed_step > 0");
+    }
+  }
+};
+
+/// Velocity and acceleration limits of programmed moves (VAL II SPEED, in SI).
+struct MotionLimits {
+  double linear_speed = 0.25;          ///< m/s (MoveLinear)
+  double linear_acceleration = 1.0;    ///< m/s²
+  double angular_speed = 1.5;          ///< rad/s (MoveLinear)
+  double angular_acceleration = 6.0;   ///< rad/s²
+  double joint_speed_fraction = 0.5;   ///< of each URDF velocity limit (MoveJoints); 1 rad/s if none
+  double joint_acceleration = 4.0;     ///< rad/s² or m/s² (MoveJoints)
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("linear_speed", &linear_speed);
+    a->Visit("linear_acceleration", &linear_acceleration);
+    a->Visit("angular_speed", &angular_speed);
+    a->Visit("angular_acceleration", &angular_acceleration);
+    a->Visit("joint_speed_fraction", &joint_speed_fraction);
+    a->Visit("joint_acceleration", &joint_acceleration);
+  }
+};
+
+enum class MotionStatus {
+  kOk,
+  kUnreachable,       ///< a target (or a point of the path) has no IK solution; nothing moved past it
+  kNotSettled,        ///< the move ran but the tool did not settle within settle_time
+  kSimulationFailed,  ///< NaN or integrator failure (the robot is now failed())
+};
+
+const char* MotionStatusName(MotionStatus status);
+
+struct MotionResult {
+  MotionStatus status = MotionStatus::kOk;
+  std::string reason;
+  double duration = 0.0;        ///< simulated seconds
+  double position_error = 0.0;  ///< m, tool position vs the target at the end
+  double rotation_error = 0.0;  ///< rad
+  bool ok() const { return status == MotionStatus::kOk; }
+};
+
+/// What one teleoperation period did.
+struct TeleopReport {
+  MotionStatus status = MotionStatus::kOk;
+  std::string reason;
+  double position_error = 0.0;  ///< m, actual tool position vs the integrated command
+  double rotation_error = 0.0;  ///< rad
+  bool limited = false;         ///< a joint limit or velocity limit cut the command
+};
+
+enum class ObjectShape { kBox, kCylinder };
+
+/// A rigid object: a box (size = full lengths along its x, y, z) or a cylinder (axis z;
+/// size = (diameter, diameter, height)). Its frame O sits at the geometric centre.
+struct ObjectSpec {
+  std::string name;
+  ObjectShape shape = ObjectShape::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.03);  ///< m
+  double mass = 0.05;                                      ///< kg
+};
+
+class SimulatedRobot {
+ public:
+  /// Builds the Simbody system for `model` at configuration q0 (size n; empty: mid-range clamped
+  /// zero), at rest, with the set-point at q0 and the gripper open. Throws rpd::ConfigError for an
+  /// invalid config and rpd::DataError for a q0 of the wrong size or outside the limits.
+  static std::unique_ptr<SimulatedRobot> Create(const RobotModel& model,
+                                                const SimulationConfig& config = {},
+                                                const Eigen::VectorXd& q0 = {});
+  ~SimulatedRobot();
+  SimulatedRobot(const SimulatedRobot&) = delete;
+  SimulatedRobot& operator=(const SimulatedRobot&) = delete;
+
+  const RobotModel& model() const;
+  const SimulationConfig& config() const;
+
+  double time() const;                 ///< s
+  Eigen::VectorXd q() const;           ///< joint positions, size n
+  Eigen::VectorXd v() const;           ///< joint velocities, size n
+  Eigen::VectorXd setpoint() const;    ///< current servo set-point, size n
+  /// Tool pose from the simulated joint positions (forward kinematics of the chain).
+  Eigen::Isometry3d ToolPose() const;
+  /// Tool pose as Simbody computes it (realizes positions; for cross-checks).
+  Eigen::Isometry3d SimbodyToolPose() const;
+  /// The integrated Cartesian command of teleoperation (starts at the tool pose).
+  Eigen::Isometry3d CommandedToolPose() const;
+
+  /// Sets positions and velocities (sizes n), the set-point to q, resets the teleop command.
+  /// Throws DataError on wrong sizes.
+  void SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+
+  /// Kinetic and total (kinetic + gravity + stop) energy of the whole system, J.
+  double KineticEnergy() const;
+  double TotalEnergy() const;
+
+  /// Adds a free rigid object resting (held) at X_WO. Throws DataError for a duplicate name, a
+  /// non-positive mass or size. Rebuilds the Simbody system (cost ~ms), keeping the state.
+  void AddObject(const ObjectSpec& spec, const Eigen::Isometry3d& X_WO);
+  /// Same, with the parts given separately.
+  void AddObject(const std::string& name, ObjectShape shape, const Eigen::Vector3d& size,
+                 double mass, const Eigen::Isometry3d& X_WO);
+  std::vector<std::string> ObjectNames() const;
+  /// Throws DataError for an unknown name.
+  Eigen::Isometry3d ObjectPose(const std::string& name) const;
+  /// The gripped object, if any.
+  std::optional<std::string> GrippedObject() const;
+
+  /// Non-blocking: the jaws move toward open (false) or closed (true) during the following steps;
+  /// closing stops on an object between the jaws and welds it to the gripper; opening releases it.
+  void CommandGripper(bool close);
+  /// Blocking: opens (releases any object) and simulates, holding the arm, until the jaws stop.
+  MotionResult OpenGripper();
+  /// Blocking: closes and simulates until the jaws stop (on an object: gripped, welded).
+  MotionResult CloseGripper();
+  double GripperWidth() const;   ///< m (0 when the model has no gripper)
+  double GripperCounts() const;  ///< encoder counts (device units)
+
+  /// Holds the current set-point for `duration` seconds.
+  MotionResult Advance(double duration);
+
+  /// Resolved-rate teleoperation: the tool twist V_WT = [ω; v] (world frame, rad/s and m/s at the
+  /// tool origin) is commanded for the next `period` seconds (e.g. 0.01). The command pose is
+  /// integrated; set-points follow it by damped least squares with pose-error feedback at every
+  /// set-point tick. For chains with fewer than 6 joints only the translational rows are used.
+  TeleopReport StepTeleop(const Eigen::Matrix<double, 6, 1>& V_WT, double period);
+
+  /// Joint-interpolated move (VAL II MOVE): synchronized trapezoidal profile, then settling.
+  MotionResult MoveJoints(const Eigen::VectorXd& q_target, const MotionLimits& limits = {});
+
+  /// Straight-line Cartesian move (VAL II MOVES): position on a line, orientation by slerp, one
+  /// trapezoidal profile, IK at every set-point tick (nearest branch), then settling. For chains
+  /// with fewer than 6 joints the orientation is not constrained (position-only IK).
+  MotionResult MoveLinear(const Eigen::Isometry3d& X_WT_target, const MotionLimits& limits = {});
+
+  bool failed() const;
+  const std::string& failure() const;
+
+  /// Number of Simbody integrator steps taken so far (for benchmarks).
+  long long num_steps() const;
+
+ private:
+  SimulatedRobot();
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A trapezoidal (or triangular) velocity profile of a normalized path parameter s: 0 -> 1.
+struct TrapezoidProfile {
+  double v_max = 0.0;  ///< 1/s
+  double a_max = 0.0;  ///< 1/s²
+  double t_accel = 0.0, t_cruise = 0.0, duration = 0.0;
+  /// Profile for ds/dt <= v_max, |d²s/dt²| <= a_max (both > 0).
+  static TrapezoidProfile Make(double v_max, double a_max);
+  double Position(double t) const;  ///< s(t), clamped to [0, 1]
+  double Velocity(double t) const;  ///< ds/dt
+};
+
+}  // namespace rpd::robot
