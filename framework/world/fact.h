@@ -21,7 +21,7 @@ struct Value {
   Kind kind = Kind::kSymbol;
   std::string symbol;
   double number = 0.0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero(); // metres
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // metres
 
   static Value Symbol(std::string s) {
     Value v;
@@ -35,7 +35,7 @@ struct Value {
     v.number = x;
     return v;
   }
-  static Value Position(const Eigen::Vector3d &p_W) {
+  static Value Position(const Eigen::Vector3d& p_W) {
     Value v;
     v.kind = Kind::kPosition;
     v.position = p_W;
@@ -43,7 +43,7 @@ struct Value {
   }
 
   /// Exact equality of kind and the member that kind uses.
-  bool operator==(const Value &other) const;
+  bool operator==(const Value& other) const;
 };
 
 /// One ground atom such as in(cyl1, shelf9) or position(cyl1, (-0.068, 0.240,
@@ -53,19 +53,19 @@ struct Fact {
   std::vector<Value> args;
 
   /// Exact equality (positions compared exactly; see SameFact for a tolerance).
-  bool operator==(const Fact &other) const = default;
+  bool operator==(const Fact& other) const = default;
 };
 
 /// Equal predicates and arguments, positions within `tolerance` metres (default
 /// 1 mm, the world's kPositionTolerance).
-bool SameFact(const Fact &a, const Fact &b, double tolerance = 0.001);
+bool SameFact(const Fact& a, const Fact& b, double tolerance = 0.001);
 
 /// The seed's notation, for display, logs and tests: `in(cyl1,shelf9)`,
 /// `position(cyl1,(-68 240 530))` (positions in whole millimetres, rounded),
 /// numbers in shortest form. The planning language (framework/language) owns
 /// the exact, round-trip text format.
-std::string FormatFact(const Fact &fact);
+std::string FormatFact(const Fact& fact);
 /// A position in the seed's notation: "(-68 240 530)" (whole millimetres).
-std::string FormatPositionMm(const Eigen::Vector3d &p_W);
+std::string FormatPositionMm(const Eigen::Vector3d& p_W);
 
-} // namespace rpd::world
+}  // namespace rpd::world

@@ -28,8 +28,8 @@ struct PickAndPlaceOptions {
 /// The outcome of a pick-and-place (an expected outcome, never an exception).
 struct PickAndPlaceResult {
   bool ok = false;
-  std::string reason; // why it failed (empty when ok)
-  RestingPlace place; // where the object came to rest (when ok)
+  std::string reason;  // why it failed (empty when ok)
+  RestingPlace place;  // where the object came to rest (when ok)
 };
 
 /// Moves movable object `object` so that its reference point ends at X_W_target
@@ -38,8 +38,7 @@ struct PickAndPlaceResult {
 /// another object is found between the jaws, or nothing is below the target.
 /// Throws rpd::DataError for an unknown or fixed object or when the manipulator
 /// already holds something.
-PickAndPlaceResult PickAndPlace(World &world, std::string_view object,
-                                const Pose &X_W_target,
-                                const PickAndPlaceOptions &options = {});
+PickAndPlaceResult PickAndPlace(World& world, std::string_view object, const Pose& X_W_target,
+                                const PickAndPlaceOptions& options = {});
 
-} // namespace rpd::world
+}  // namespace rpd::world

@@ -70,66 +70,62 @@ struct RelationOptions {
 
 /// True when movable object `o1` rests on the top face of object `o2` (see the
 /// header comment). Throws rpd::DataError for unknown names.
-bool IsOn(const World &world, std::string_view o1, std::string_view o2,
-          const RelationOptions &options = {});
+bool IsOn(const World& world, std::string_view o1, std::string_view o2,
+          const RelationOptions& options = {});
 
 /// True when movable object `object` lies inside compartment `compartment`.
 /// Throws rpd::DataError for unknown names.
-bool IsIn(const World &world, std::string_view object,
-          std::string_view compartment, const RelationOptions &options = {});
+bool IsIn(const World& world, std::string_view object, std::string_view compartment,
+          const RelationOptions& options = {});
 
 /// True when `shape` at pose X_WO lies inside the compartment's region
 /// (footprint within the region's enlarged by containment_tolerance, base
 /// within rest_tolerance of the floor or higher but below the region's top).
-bool ShapeInCompartment(const Shape &shape, const Pose &X_WO,
-                        const CompartmentRef &compartment,
-                        const RelationOptions &options = {});
+bool ShapeInCompartment(const Shape& shape, const Pose& X_WO, const CompartmentRef& compartment,
+                        const RelationOptions& options = {});
 
 /// True when the movable object lies between the jaws: its axis within
 /// jaw_lateral_tolerance of the TCP across the pads, its width along the jaw
 /// axis (shifted by its offset from the TCP) within the opening plus
 /// jaw_width_tolerance, and the TCP's height within the object's height span
-/// (+- jaw_vertical_tolerance). Throws rpd::DataError for an unknown name.
-bool IsEnclosed(const World &world, std::string_view object,
-                const RelationOptions &options = {});
+/// (+- jaw_vertical_tolerance). The held object is always enclosed (the jaws are
+/// closed on it). Throws rpd::DataError for an unknown name.
+bool IsEnclosed(const World& world, std::string_view object, const RelationOptions& options = {});
 
 /// True when `shape` at pose X_WO collides with object `other`: a movable
 /// object or support when the shapes overlap; a container when the shape
 /// overlaps its body and does not lie within one of its compartments (the body
 /// is hollow there: footprint inside, base not below the floor).
-bool CollidesWith(const Shape &shape, const Pose &X_WO, const Object &other,
-                  const RelationOptions &options = {});
+bool CollidesWith(const Shape& shape, const Pose& X_WO, const Object& other,
+                  const RelationOptions& options = {});
 
 /// space(type, p): a shape of `type` with its reference point at p_W (identity
 /// orientation) collides with no object (CollidesWith) except those named in
 /// `ignore`. Throws rpd::DataError for a type whose shape the world does not
 /// know.
-bool HasSpace(const World &world, std::string_view type,
-              const Eigen::Vector3d &p_W, const RelationOptions &options = {},
-              std::span<const std::string> ignore = {});
+bool HasSpace(const World& world, std::string_view type, const Eigen::Vector3d& p_W,
+              const RelationOptions& options = {}, std::span<const std::string> ignore = {});
 
 /// Whether the regions of space(type_a, p_a) and space(type_b, p_b) overlap
 /// (the seed's "intersection" of a freed and a required space): the two shapes
 /// at their places overlap by more than options.contact_margin. Throws
 /// rpd::DataError for unknown types.
-bool SpaceRegionsOverlap(const World &world, std::string_view type_a,
-                         const Eigen::Vector3d &p_a, std::string_view type_b,
-                         const Eigen::Vector3d &p_b,
-                         const RelationOptions &options = {});
+bool SpaceRegionsOverlap(const World& world, std::string_view type_a, const Eigen::Vector3d& p_a,
+                         std::string_view type_b, const Eigen::Vector3d& p_b,
+                         const RelationOptions& options = {});
 
 /// The places `space` atoms are reported for, in this order, duplicates within
 /// kPositionTolerance dropped: the positions of the movable objects that are
 /// not held (world order), the place point of every compartment, the world's
 /// known places, options.extra_places.
-std::vector<Eigen::Vector3d>
-CandidatePlaces(const World &world, const RelationOptions &options = {});
+std::vector<Eigen::Vector3d> CandidatePlaces(const World& world,
+                                             const RelationOptions& options = {});
 
 /// Every relation that holds, in a fixed order: per object in world order type,
 /// position, on, in (after a container: the type of each of its compartments);
 /// then enclosed and holds; then space(T, p) for T in World::MovableTypes() and
 /// p in CandidatePlaces.
-std::vector<Fact> ExtractRelations(const World &world,
-                                   const RelationOptions &options = {});
+std::vector<Fact> ExtractRelations(const World& world, const RelationOptions& options = {});
 
 /// The object a grip at the current tool pose would take: among the enclosed
 /// movable objects the one whose axis is closest to the TCP; if none is
@@ -137,15 +133,15 @@ std::vector<Fact> ExtractRelations(const World &world,
 /// of the TCP horizontally and whose height span contains the TCP height (+-
 /// jaw_vertical_tolerance). The held object is not a candidate. nullopt if
 /// none.
-std::optional<std::string>
-FindObjectAtTool(const World &world, const RelationOptions &options = {});
+std::optional<std::string> FindObjectAtTool(const World& world,
+                                            const RelationOptions& options = {});
 
 /// Where an object lands when released with its reference point at X_WO and let
 /// fall straight down.
 struct RestingPlace {
-  std::string support;         // the object or compartment it lands on
-  bool in_compartment = false; // `support` is a compartment (or slot)
-  Pose X_WO; // the object's pose at rest (same x, y and yaw, upright)
+  std::string support;          // the object or compartment it lands on
+  bool in_compartment = false;  // `support` is a compartment (or slot)
+  Pose X_WO;                    // the object's pose at rest (same x, y and yaw, upright)
 };
 
 /// The highest surface under the object's footprint at X_WO that is not above
@@ -154,15 +150,14 @@ struct RestingPlace {
 /// of its compartments, whose floor then counts, together with the objects in
 /// it). nullopt when nothing is below. Throws rpd::DataError for an unknown or
 /// non-movable object.
-std::optional<RestingPlace>
-FindRestingPlace(const World &world, std::string_view object, const Pose &X_WO,
-                 const RelationOptions &options = {});
+std::optional<RestingPlace> FindRestingPlace(const World& world, std::string_view object,
+                                             const Pose& X_WO, const RelationOptions& options = {});
 
 /// Lets a movable object that is not held fall onto its RestingPlace
 /// (World::MoveObject). Returns the place, or nullopt (object unchanged) when
 /// nothing is below. Throws rpd::DataError for an unknown, fixed or held
 /// object.
-std::optional<RestingPlace> DropObject(World &world, std::string_view object,
-                                       const RelationOptions &options = {});
+std::optional<RestingPlace> DropObject(World& world, std::string_view object,
+                                       const RelationOptions& options = {});
 
-} // namespace rpd::world
+}  // namespace rpd::world

@@ -39,24 +39,21 @@ struct Pose {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
 
   Pose() = default;
-  explicit Pose(const Eigen::Vector3d &p,
-                const Eigen::Quaterniond &q = Eigen::Quaterniond::Identity())
+  explicit Pose(const Eigen::Vector3d& p,
+                const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity())
       : position(p), rotation(q) {}
 
   /// A rotation about world z by `yaw` radians at position `p`.
-  static Pose FromYaw(const Eigen::Vector3d &p, double yaw);
+  static Pose FromYaw(const Eigen::Vector3d& p, double yaw);
   /// The tool pointing straight down (tool z = -world z), jaws closing along
   /// world y rotated by `yaw` radians about world z; at TCP position `p`.
-  static Pose ToolDown(const Eigen::Vector3d &p, double yaw = 0.0);
+  static Pose ToolDown(const Eigen::Vector3d& p, double yaw = 0.0);
 
   /// X_AB * p_B = p_A.
-  Eigen::Vector3d operator*(const Eigen::Vector3d &p_B) const {
-    return position + rotation * p_B;
-  }
+  Eigen::Vector3d operator*(const Eigen::Vector3d& p_B) const { return position + rotation * p_B; }
   /// X_AB * X_BC = X_AC.
-  Pose operator*(const Pose &X_BC) const {
-    return Pose(position + rotation * X_BC.position,
-                (rotation * X_BC.rotation).normalized());
+  Pose operator*(const Pose& X_BC) const {
+    return Pose(position + rotation * X_BC.position, (rotation * X_BC.rotation).normalized());
   }
   Pose Inverse() const {
     const Eigen::Quaterniond q_inv = rotation.conjugate();
@@ -66,27 +63,24 @@ struct Pose {
 
 /// True when the pose's z axis is parallel to world z within `tolerance` (on
 /// the cosine).
-bool IsUpright(const Pose &X_WO, double tolerance = 1e-9);
+bool IsUpright(const Pose& X_WO, double tolerance = 1e-9);
 /// The rotation angle about world z (radians, (-pi, pi]) of an upright pose;
 /// the heading of the x axis projected on the xy plane otherwise.
-double YawOf(const Pose &X_WO);
+double YawOf(const Pose& X_WO);
 
 /// A box (full edge lengths) or an upright cylinder, in its own frame with the
 /// origin at the base centre.
 struct Shape {
   enum class Kind { kBox, kCylinder };
   Kind kind = Kind::kBox;
-  Eigen::Vector3d size =
-      Eigen::Vector3d::Zero(); // box: full lengths x, y, z (metres)
-  double radius = 0.0;         // cylinder (metres)
-  double height = 0.0;         // cylinder (metres)
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full lengths x, y, z (metres)
+  double radius = 0.0;                             // cylinder (metres)
+  double height = 0.0;                             // cylinder (metres)
 
   /// Box with full edge lengths (metres). Sizes are not checked here (see
   /// Validate).
   static Shape Box(double size_x, double size_y, double size_z);
-  static Shape Box(const Eigen::Vector3d &size) {
-    return Box(size.x(), size.y(), size.z());
-  }
+  static Shape Box(const Eigen::Vector3d& size) { return Box(size.x(), size.y(), size.z()); }
   /// Cylinder with radius and height (metres).
   static Shape Cylinder(double radius, double height);
 
@@ -98,7 +92,7 @@ struct Shape {
   /// "box [0.02, 0.02, 0.02]" or "cylinder r 0.009 h 0.04" (metres).
   std::string ToString() const;
 
-  bool operator==(const Shape &other) const;
+  bool operator==(const Shape& other) const;
 };
 
 /// An axis-aligned box in the world frame.
@@ -109,41 +103,39 @@ struct Aabb {
 
 /// The world axis-aligned bounding box of `shape` at pose X_WO (exact for
 /// upright cylinders and for boxes in any pose).
-Aabb ComputeAabb(const Shape &shape, const Pose &X_WO);
+Aabb ComputeAabb(const Shape& shape, const Pose& X_WO);
 
 /// True when the point lies inside the shape at least `depth` metres from its
 /// surface (depth 0: inside or on the surface). Exact for any pose.
-bool ContainsPoint(const Shape &shape, const Pose &X_WO,
-                   const Eigen::Vector3d &p_W, double depth = 0.0);
+bool ContainsPoint(const Shape& shape, const Pose& X_WO, const Eigen::Vector3d& p_W,
+                   double depth = 0.0);
 
 /// True when the two shapes interpenetrate by more than `margin` metres (see
 /// the header comment: exact for upright shapes, conservative bounding boxes
 /// otherwise).
-bool ShapesOverlap(const Shape &a, const Pose &X_WA, const Shape &b,
-                   const Pose &X_WB, double margin = kContactTolerance);
+bool ShapesOverlap(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB,
+                   double margin = kContactTolerance);
 
 /// The shape's extent along the horizontal unit direction `axis_W` (full width,
 /// metres) at pose X_WO; for an upright shape exact, otherwise the bounding
 /// box's.
-double WidthAlong(const Shape &shape, const Pose &X_WO,
-                  const Eigen::Vector3d &axis_W);
+double WidthAlong(const Shape& shape, const Pose& X_WO, const Eigen::Vector3d& axis_W);
 
 /// True when the horizontal footprint of the upright shape at X_WO lies inside
 /// the rectangle of half sizes `half_xy` (metres) at the upright pose X_WR,
 /// enlarged by `tolerance` metres on every side. Tilted shapes are tested with
 /// their bounding box.
-bool FootprintInsideRectangle(const Shape &shape, const Pose &X_WO,
-                              const Pose &X_WR, const Eigen::Vector2d &half_xy,
-                              double tolerance);
+bool FootprintInsideRectangle(const Shape& shape, const Pose& X_WO, const Pose& X_WR,
+                              const Eigen::Vector2d& half_xy, double tolerance);
 
 /// True when the horizontal point (x, y of p_W) lies on the top face's
 /// footprint of the shape at X_WO, enlarged by `tolerance` metres.
-bool PointOverFootprint(const Shape &shape, const Pose &X_WO,
-                        const Eigen::Vector3d &p_W, double tolerance);
+bool PointOverFootprint(const Shape& shape, const Pose& X_WO, const Eigen::Vector3d& p_W,
+                        double tolerance);
 
 /// True when the horizontal footprints of the two shapes interpenetrate by more
 /// than `margin`.
-bool FootprintsOverlap(const Shape &a, const Pose &X_WA, const Shape &b,
-                       const Pose &X_WB, double margin = kContactTolerance);
+bool FootprintsOverlap(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB,
+                       double margin = kContactTolerance);
 
-} // namespace rpd::world
+}  // namespace rpd::world

@@ -30,11 +30,11 @@ inline constexpr std::string_view kManipulatorName = "manipulator";
 
 /// What an object is for.
 enum class ObjectRole {
-  kMovable,   // a part the robot manipulates (cube, cylinder, ...)
-  kSupport,   // a fixed surface things rest on (tray); solid
-  kContainer, // a fixed body with compartments (case: hollow where its
-              // compartments are; pallet: a solid slab with slot regions on
-              // top)
+  kMovable,    // a part the robot manipulates (cube, cylinder, ...)
+  kSupport,    // a fixed surface things rest on (tray); solid
+  kContainer,  // a fixed body with compartments (case: hollow where its
+               // compartments are; pallet: a solid slab with slot regions on
+               // top)
 };
 /// "movable", "support", "container".
 std::string_view RoleName(ObjectRole role);
@@ -47,13 +47,12 @@ std::optional<ObjectRole> ParseRole(std::string_view name);
 /// may stick out above it).
 struct Compartment {
   std::string name;
-  std::string type = "compartment"; // type(name, type): "shelf", "slot", ...
-  Eigen::Vector3d floor_C = Eigen::Vector3d::Zero(); // metres, container frame
-  Eigen::Vector3d size = Eigen::Vector3d::Zero(); // full x, y, height; metres
-  Eigen::Vector3d place_C =
-      Eigen::Vector3d::Zero(); // where an object's reference point goes
+  std::string type = "compartment";                   // type(name, type): "shelf", "slot", ...
+  Eigen::Vector3d floor_C = Eigen::Vector3d::Zero();  // metres, container frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();     // full x, y, height; metres
+  Eigen::Vector3d place_C = Eigen::Vector3d::Zero();  // where an object's reference point goes
 
-  bool operator==(const Compartment &) const = default;
+  bool operator==(const Compartment&) const = default;
 };
 
 /// A pallet-style grid of identical compartments (expanded into Compartments by
@@ -61,29 +60,26 @@ struct Compartment {
 struct SlotGrid {
   int rows = 1;
   int cols = 1;
-  Eigen::Vector2d pitch =
-      Eigen::Vector2d::Zero(); // metres between slot centres (x, y)
-  Eigen::Vector3d first_C =
-      Eigen::Vector3d::Zero(); // floor centre of slot 1 (row 0, col 0)
-  Eigen::Vector3d size =
-      Eigen::Vector3d::Zero(); // full x, y, height of each slot
-  std::string prefix = "slot"; // slot k is named prefix + k (1-based)
+  Eigen::Vector2d pitch = Eigen::Vector2d::Zero();    // metres between slot centres (x, y)
+  Eigen::Vector3d first_C = Eigen::Vector3d::Zero();  // floor centre of slot 1 (row 0, col 0)
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();     // full x, y, height of each slot
+  std::string prefix = "slot";                        // slot k is named prefix + k (1-based)
   std::string type = "slot";
 };
 
 /// Slots named prefix1 ... prefix(rows*cols), row-major: slot k = 1 + row *
 /// cols + col lies at first_C + (col * pitch.x, row * pitch.y, 0); each slot's
 /// place point is its floor centre.
-std::vector<Compartment> MakeSlotGrid(const SlotGrid &grid);
+std::vector<Compartment> MakeSlotGrid(const SlotGrid& grid);
 
 /// One object of the world.
 struct Object {
   std::string name;
-  std::string type; // free text: cube, cylinder, tray, case, pallet, ...
+  std::string type;  // free text: cube, cylinder, tray, case, pallet, ...
   ObjectRole role = ObjectRole::kMovable;
   Shape shape;
-  Pose X_WO; // reference point (base centre) and orientation
-  std::vector<Compartment> compartments; // containers only
+  Pose X_WO;                              // reference point (base centre) and orientation
+  std::vector<Compartment> compartments;  // containers only
 
   bool movable() const { return role == ObjectRole::kMovable; }
   /// Height of the top face above the world origin (upright objects), metres.
@@ -96,25 +92,21 @@ struct Object {
 /// yaw).
 struct ManipulatorState {
   Pose X_WT = Pose::ToolDown(Eigen::Vector3d(0.2, 0.0, 0.55));
-  double opening = 0.08;           // distance between the jaw pads, metres
-  double max_opening = 0.08;       // metres
-  std::optional<std::string> held; // the gripped object
-  Pose X_TO; // the held object's pose in the tool frame (set by Attach)
+  double opening = 0.08;            // distance between the jaw pads, metres
+  double max_opening = 0.08;        // metres
+  std::optional<std::string> held;  // the gripped object
+  Pose X_TO;                        // the held object's pose in the tool frame (set by Attach)
 
   /// The world direction along which the jaws close (unit, tool y axis).
-  Eigen::Vector3d JawAxis() const {
-    return X_WT.rotation * Eigen::Vector3d::UnitY();
-  }
+  Eigen::Vector3d JawAxis() const { return X_WT.rotation * Eigen::Vector3d::UnitY(); }
   /// The horizontal direction across the jaw pads (unit, tool x axis).
-  Eigen::Vector3d LateralAxis() const {
-    return X_WT.rotation * Eigen::Vector3d::UnitX();
-  }
+  Eigen::Vector3d LateralAxis() const { return X_WT.rotation * Eigen::Vector3d::UnitX(); }
 };
 
 /// A compartment together with the container it belongs to.
 struct CompartmentRef {
-  const Object *container = nullptr;
-  const Compartment *compartment = nullptr;
+  const Object* container = nullptr;
+  const Compartment* compartment = nullptr;
 
   /// Pose of the region's bottom-face centre in the world (the container's
   /// orientation).
@@ -131,7 +123,7 @@ inline constexpr double kPositionTolerance = 0.001;
 
 /// The world model. A value type: copy it to branch a forward trace.
 class World {
-public:
+ public:
   World() = default;
 
   /// Adds an object. Throws rpd::DataError when the name (or a compartment
@@ -146,17 +138,15 @@ public:
   /// Declares the shape of a type (used by `space` instead of the shape of an
   /// object of that type). Throws rpd::DataError when the shape's sizes are not
   /// positive or the type is empty.
-  void DeclareType(const std::string &type, const Shape &shape);
+  void DeclareType(const std::string& type, const Shape& shape);
 
-  const std::vector<Object> &objects() const { return objects_; }
-  const std::map<std::string, Shape> &declared_types() const {
-    return declared_types_;
-  }
+  const std::vector<Object>& objects() const { return objects_; }
+  const std::map<std::string, Shape>& declared_types() const { return declared_types_; }
 
   /// nullptr when there is no object of that name.
-  const Object *FindObject(std::string_view name) const;
+  const Object* FindObject(std::string_view name) const;
   /// Throws rpd::DataError "no object named 'x'" when absent.
-  const Object &GetObject(std::string_view name) const;
+  const Object& GetObject(std::string_view name) const;
 
   /// The compartment (or slot) of that name; nullopt when absent.
   std::optional<CompartmentRef> FindCompartment(std::string_view name) const;
@@ -173,13 +163,13 @@ public:
   /// `space` is reported for).
   std::vector<std::string> MovableTypes() const;
 
-  const ManipulatorState &manipulator() const { return manipulator_; }
+  const ManipulatorState& manipulator() const { return manipulator_; }
   /// Replaces the manipulator state. Throws rpd::DataError when the opening is
   /// negative or above max_opening, or `held` names no movable object.
-  void SetManipulator(const ManipulatorState &state);
+  void SetManipulator(const ManipulatorState& state);
   /// Moves the TCP (the held object moves with it, keeping its pose in the tool
   /// frame).
-  void SetToolPose(const Pose &X_WT);
+  void SetToolPose(const Pose& X_WT);
   /// Sets the jaw opening (metres). Throws rpd::DataError outside [0,
   /// max_opening].
   void SetOpening(double opening);
@@ -187,7 +177,7 @@ public:
   /// Puts a movable object at rest at pose X_WO and records X_WO's position as
   /// a known place. Throws rpd::DataError when the object is unknown, not
   /// movable, or held.
-  void MoveObject(std::string_view name, const Pose &X_WO);
+  void MoveObject(std::string_view name, const Pose& X_WO);
 
   /// Grip: the object becomes held; its pose relative to the tool is kept until
   /// Detach. Records the object's position as a known place (the place it is
@@ -204,15 +194,13 @@ public:
   /// gripped from or moved to, places added by hand), in the order first seen,
   /// without duplicates within kPositionTolerance. `space` atoms are reported
   /// for these (framework/world/relations.h).
-  const std::vector<Eigen::Vector3d> &known_places() const {
-    return known_places_;
-  }
+  const std::vector<Eigen::Vector3d>& known_places() const { return known_places_; }
   /// Adds a known place (ignored when within kPositionTolerance of one already
   /// known).
-  void AddKnownPlace(const Eigen::Vector3d &p_W);
+  void AddKnownPlace(const Eigen::Vector3d& p_W);
 
-private:
-  Object *FindMutable(std::string_view name);
+ private:
+  Object* FindMutable(std::string_view name);
   bool NameTaken(std::string_view name) const;
 
   std::vector<Object> objects_;
@@ -221,4 +209,4 @@ private:
   std::vector<Eigen::Vector3d> known_places_;
 };
 
-} // namespace rpd::world
+}  // namespace rpd::world
