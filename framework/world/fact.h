@@ -1,10 +1,9 @@
 #pragma once
 
-// Ground facts: the symbolic state that relation extraction computes from a
-// geometric world. This is the hand-over point between `world` (which decides
-// relations from geometry) and `language` (which unifies conditions against the
-// facts). `world` may not use `language` (DESIGN.md section 2), so facts are
-// plain values here and language converts them to its atoms.
+// Ground facts: the symbolic state that relation extraction computes from a geometric world. This
+// is the hand-over point between `world` (which decides relations from geometry) and `language`
+// (which unifies conditions against the facts). `world` may not use `language` (DESIGN.md section
+// 2), so facts are plain values here and language converts them to its atoms.
 
 #include <string>
 #include <string_view>
@@ -14,8 +13,8 @@
 
 namespace rpd::world {
 
-/// A ground argument of a relation: a symbol (object, type, container or
-/// `manipulator` name), a number, or a position in metres in the world frame.
+/// A ground argument of a relation: a symbol (object, type, container or `manipulator` name), a
+/// number, or a position in metres in the world frame.
 struct Value {
   enum class Kind { kSymbol, kNumber, kPosition };
   Kind kind = Kind::kSymbol;
@@ -56,14 +55,13 @@ struct Fact {
   bool operator==(const Fact& other) const = default;
 };
 
-/// Equal predicates and arguments, positions within `tolerance` metres (default
-/// 1 mm, the world's kPositionTolerance).
+/// Equal predicates and arguments, positions within `tolerance` metres (default 1 mm, the world's
+/// kPositionTolerance).
 bool SameFact(const Fact& a, const Fact& b, double tolerance = 0.001);
 
-/// The seed's notation, for display, logs and tests: `in(cyl1,shelf9)`,
-/// `position(cyl1,(-68 240 530))` (positions in whole millimetres, rounded),
-/// numbers in shortest form. The planning language (framework/language) owns
-/// the exact, round-trip text format.
+/// The seed's notation, for display, logs and tests: `in(cyl1,shelf9)`, `position(cyl1,(-68 240
+/// 530))` (positions in whole millimetres, rounded), numbers in shortest form. The planning
+/// language (framework/language) owns the exact, round-trip text format.
 std::string FormatFact(const Fact& fact);
 /// A position in the seed's notation: "(-68 240 530)" (whole millimetres).
 std::string FormatPositionMm(const Eigen::Vector3d& p_W);

@@ -29,8 +29,8 @@ enum class ManipulationRole { kIntended, kEnabling, kNeedless };
 std::string_view ManipulationRoleName(ManipulationRole role);
 
 /// One manipulation of the demonstration script: move `object` to `to_place` (a compartment or
-/// slot: its place point) or to `to_position` (the reference point, metres), optionally rotated
-/// to `to_yaw` (radians; default: keep the object's yaw).
+/// slot: its place point) or to `to_position` (the reference point, metres), optionally rotated to
+/// `to_yaw` (radians; default: keep the object's yaw).
 struct ManipulationConfig {
   std::string object;
   std::optional<std::string> to_place;
@@ -142,8 +142,8 @@ struct RegionConfig {
   }
 };
 
-/// Where a movable object starts in a test world (x, y, z, yaw: distributions; metres, radians).
-/// z absent: the object's initial z.
+/// Where a movable object starts in a test world (x, y, z, yaw: distributions; metres, radians). z
+/// absent: the object's initial z.
 struct PlacementVariation {
   std::string object;
   core::Distribution x;
@@ -162,8 +162,8 @@ struct PlacementVariation {
 
 /// Whether a compartment is occupied in a test world: with probability `occupied_probability` an
 /// object (`occupant`, an object of the initial world, or else a new object of `occupant_type`)
-/// stands at its place point; otherwise the occupant stands in `free_region` (absent: it is
-/// removed from the world).
+/// stands at its place point; otherwise the occupant stands in `free_region` (absent: it is removed
+/// from the world).
 struct CompartmentVariation {
   std::string compartment;
   double occupied_probability = 0.0;
@@ -184,8 +184,8 @@ struct CompartmentVariation {
   }
 };
 
-/// Extra objects of `type` scattered over `region` (count: a distribution, rounded to the
-/// nearest integer, at least 0); named name_prefix1, name_prefix2, ...
+/// Extra objects of `type` scattered over `region` (count: a distribution, rounded to the nearest
+/// integer, at least 0); named name_prefix1, name_prefix2, ...
 struct DistractorVariation {
   std::string type;
   core::Distribution count;
@@ -200,8 +200,8 @@ struct DistractorVariation {
   }
 };
 
-/// The number of objects like `template_object` (same type and shape) in a test world: the
-/// template and its copies (named name_prefix1, ...) stand in `region`; count rounded, >= 0.
+/// The number of objects like `template_object` (same type and shape) in a test world: the template
+/// and its copies (named name_prefix1, ...) stand in `region`; count rounded, >= 0.
 struct CountVariation {
   std::string template_object;
   core::Distribution count;

@@ -9,8 +9,7 @@
 namespace rpd::world {
 namespace {
 
-// an upright footprint in the xy plane: a rectangle (centre, unit axes, half
-// sizes) or a circle
+// an upright footprint in the xy plane: a rectangle (centre, unit axes, half sizes) or a circle
 struct Footprint {
   bool circle = false;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
@@ -49,8 +48,7 @@ Footprint FootprintOf(const Shape& shape, const Pose& X_WO) {
   return RectangleAt(X_WO, 0.5 * shape.size.head<2>());
 }
 
-// separating-axis test of two rectangles: overlap deeper than margin along
-// every axis
+// separating-axis test of two rectangles: overlap deeper than margin along every axis
 bool RectanglesOverlap(const Footprint& a, const Footprint& b, double margin) {
   const Eigen::Vector2d d = b.centre - a.centre;
   for (const Eigen::Vector2d& n : {a.u, a.v, b.u, b.v}) {

@@ -264,6 +264,11 @@ std::string World::Detach() {
   return name;
 }
 
+void World::SetKnownPlaces(const std::vector<Eigen::Vector3d>& places_W) {
+  known_places_.clear();
+  for (const Eigen::Vector3d& p : places_W) AddKnownPlace(p);
+}
+
 void World::AddKnownPlace(const Eigen::Vector3d& p_W) {
   for (const Eigen::Vector3d& q : known_places_) {
     if ((q - p_W).norm() <= kPositionTolerance) return;

@@ -124,12 +124,9 @@ World BuildWorld(const WorldConfig& config, const YAML::Node& node, std::string_
       FailAt(Child(types_node, type), file, JoinKey(JoinKey(path, "types"), type), e.what());
     }
   }
-  const YAML::Node places_node = Child(node, "places");
-  for (const Eigen::Vector3d& p : config.places) world.AddKnownPlace(p);
 
-  // names must be unique over objects and compartments; the place points of
-  // compartments are needed to resolve `at` before the containers themselves
-  // are added
+  // names must be unique over objects and compartments; the place points of compartments are needed
+  // to resolve `at` before the containers themselves are added
   const YAML::Node objects_node = Child(node, "objects");
   const std::string objects_path = JoinKey(path, "objects");
   std::map<std::string, std::string> first_use;  // name -> key path where it is defined
@@ -230,7 +227,16 @@ World BuildWorld(const WorldConfig& config, const YAML::Node& node, std::string_
       FailAt(mn, file, mp, e.what());
     }
   }
-  (void)places_node;
+  // the known places: those listed, then the places of the movable objects at rest (a held
+  // object's place is not a place it rests at)
+  if (!config.places.empty()) {
+    std::vector<Eigen::Vector3d> places = config.places;
+    const auto& held = world.manipulator().held;
+    for (const Object& o : world.objects()) {
+      if (o.movable() && !(held && *held == o.name)) places.push_back(o.X_WO.position);
+    }
+    world.SetKnownPlaces(places);
+  }
   return world;
 }
 

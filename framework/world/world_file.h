@@ -1,30 +1,26 @@
 #pragma once
 
-// World files: a strict YAML description of a World (format in
-// framework/world/README.md).
+// World files: a strict YAML description of a World (format in framework/world/README.md).
 //
-//   types:                               # optional: shapes of types for
-//   space(T, p)
+//   types:                             # optional: shapes of types, for space(T, p)
 //     cube: {box: [0.02, 0.02, 0.02]}
 //   objects:
-//     - {name: tray, type: tray, role: support, box: [0.24, 0.30, 0.01],
-//     position: [0.22, 0.16, 0.45]}
+//     - {name: tray, type: tray, role: support, box: [0.24, 0.3, 0.01], position: [0.22, 0.16,
+//     0.45]}
 //     - name: case
 //       type: case
 //       role: container
 //       box: [0.05, 0.13, 0.03]
 //       position: [-0.07, 0.21, 0.52]
 //       compartments:
-//         - {name: shelf9, floor: [0, 0.03, 0.01], size: [0.036, 0.044, 0.02],
-//         place: [0.002, 0.03, 0.01]}
+//         - {name: shelf10, floor: [0, -0.035, 0.01], size: [0.036, 0.044, 0.02]}
 //     - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], at: shelf10}
 //   manipulator: {position: [0.2, 0, 0.55], opening: 0.08}
-//   places: [[0.225, 0.205, 0.46]]       # optional known places
+//   places: [[0.225, 0.205, 0.46]]     # optional known places
 //
-// Reading is strict (core/yaml_archive.h): unknown keys, wrong types and
-// missing required keys are ConfigErrors with file:line:col and key path; so
-// are the semantic checks here (duplicate names, unknown compartment in `at`,
-// non-positive sizes, both or neither of box/cylinder, ...).
+// Reading is strict (core/yaml_archive.h): unknown keys, wrong types and missing required keys are
+// ConfigErrors with file:line:col and key path; so are the semantic checks here (duplicate names,
+// unknown compartment in `at`, non-positive sizes, both or neither of box/cylinder, ...).
 
 #include <cmath>
 #include <map>
@@ -96,8 +92,7 @@ struct ShapeConfig {
   }
 };
 
-/// A named compartment of a container (container frame: origin at its base
-/// centre).
+/// A named compartment of a container (container frame: origin at its base centre).
 struct CompartmentConfig {
   std::string name;
   std::string type = "compartment";
@@ -156,10 +151,9 @@ struct SlotGridConfig {
   SlotGrid ToSlotGrid() const;
 };
 
-/// One object. Its shape is `box` or `cylinder` (ShapeConfig's keys, inline);
-/// its place is `position` or `at` (a compartment name: its place point); its
-/// orientation `orientation`
-/// ([w, x, y, z], unit) or `yaw` (radians about z) or neither (identity).
+/// One object. Its shape is `box` or `cylinder` (ShapeConfig's keys, inline); its place is
+/// `position` or `at` (a compartment name: its place point); its orientation `orientation` ([w, x,
+/// y, z], unit) or `yaw` (radians about z) or neither (identity).
 struct ObjectConfig {
   std::string name;
   std::string type;
@@ -255,14 +249,13 @@ struct WorldConfig {
   }
 };
 
-/// Reads a world file. Throws rpd::IoError (unreadable), rpd::ParseError (YAML
-/// syntax) or rpd::ConfigError (`file:line:col: key: expected ...; got ...`).
+/// Reads a world file. Throws rpd::IoError (unreadable), rpd::ParseError (YAML syntax) or
+/// rpd::ConfigError (`file:line:col: key: expected ...; got ...`).
 World LoadWorldFile(const std::string& path);
 /// Reads world YAML text; `file_name` is used in messages.
 World LoadWorldString(std::string_view text, std::string_view file_name = "<string>");
-/// Writes `world` as YAML text (every object with its position; compartments
-/// and slot grids as explicit compartments; all known places).
-/// LoadWorldString(SaveWorldString(w)) equals w.
+/// Writes `world` as YAML text (every object with its position; compartments and slot grids as
+/// explicit compartments; all known places). LoadWorldString(SaveWorldString(w)) equals w.
 std::string SaveWorldString(const World& world);
 /// SaveWorldString to a file, atomically. Throws rpd::IoError.
 void SaveWorldFile(const World& world, const std::string& path);
@@ -271,13 +264,11 @@ void SaveWorldFile(const World& world, const std::string& path);
 WorldConfig DescribeWorld(const World& world);
 
 namespace internal {
-/// Builds a World from a config read from `node` (a map) of `file` at key path
-/// `path` (empty at the top); semantic errors are ConfigErrors located at the
-/// offending node.
+/// Builds a World from a config read from `node` (a map) of `file` at key path `path` (empty at the
+/// top); semantic errors are ConfigErrors located at the offending node.
 World BuildWorld(const WorldConfig& config, const YAML::Node& node, std::string_view file,
                  std::string_view path);
-/// Throws ConfigError "file:line:col: path: message" at `node` (or at the file
-/// when null).
+/// Throws ConfigError "file:line:col: path: message" at `node` (or at the file when null).
 [[noreturn]] void FailAt(const YAML::Node& node, std::string_view file, std::string_view path,
                          std::string_view message);
 /// node[key] if node is a map holding key, else an undefined node.
