@@ -10,7 +10,7 @@
 namespace rpd::language {
 
 Eigen::Quaterniond ToolDownOrientation() {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()));
+  return Eigen::Quaterniond(0.0, 0.0, 1.0, 0.0);  // w, x, y, z: a half turn about y
 }
 
 namespace {
