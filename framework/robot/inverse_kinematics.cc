@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include <Eigen/QR>
+
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
@@ -381,6 +383,45 @@ double NloptObjective(unsigned n, const double* x, double* grad, void* data) {
   return f;
 }
 
+// Gauss-Newton refinement after the optimizer: drives the residual to roundoff, keeps the bounds
+Eigen::VectorXd Polish(const KinematicChain& chain, const Eigen::Isometry3d& X_t, IkTask task,
+                       Eigen::VectorXd q, const std::vector<double>& lo,
+                       const std::vector<double>& hi) {
+  auto residual = [&](const Eigen::VectorXd& x, Eigen::MatrixXd* Jr) {
+    Eigen::Isometry3d X;
+    Eigen::MatrixXd J;
+    chain.CalcToolPoseAndJacobian(x, &X, &J);
+    const Eigen::Vector3d e_p = X_t.translation() - X.translation();
+    Eigen::VectorXd r;
+    if (task == IkTask::kPosition) {
+      r = e_p;
+      if (Jr) *Jr = J.bottomRows<3>();
+    } else {
+      const Eigen::Vector3d e_r = task == IkTask::kPose
+                                      ? RotationError(X_t.linear(), X.linear())
+                                      : Eigen::Vector3d(X.linear().col(2).cross(X_t.linear().col(2)));
+      r.resize(6);
+      r << e_r, e_p;
+      if (Jr) *Jr = J;
+    }
+    return r;
+  };
+  Eigen::MatrixXd Jr;
+  Eigen::VectorXd r = residual(q, &Jr);
+  for (int it = 0; it < 10 && r.norm() > 1e-15; ++it) {
+    const Eigen::VectorXd dq = Jr.completeOrthogonalDecomposition().solve(r);
+    Eigen::VectorXd next = q + dq;
+    for (int i = 0; i < next.size(); ++i) next[i] = std::clamp(next[i], lo[i], hi[i]);
+    Eigen::MatrixXd J_next;
+    const Eigen::VectorXd r_next = residual(next, &J_next);
+    if (!(r_next.norm() < r.norm())) break;
+    q = next;
+    r = r_next;
+    Jr = J_next;
+  }
+  return q;
+}
+
 }  // namespace
 
 IkResult SolveNumericIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WT,
@@ -427,7 +468,8 @@ IkResult SolveNumericIk(const KinematicChain& chain, const Eigen::Isometry3d& X_
       f = NloptObjective(n, x.data(), nullptr, &data);
     }
     ++starts;
-    Eigen::VectorXd q = Eigen::Map<Eigen::VectorXd>(x.data(), n);
+    Eigen::VectorXd q =
+        Polish(chain, X_WT, options.task, Eigen::Map<Eigen::VectorXd>(x.data(), n), lo, hi);
     const Eigen::Isometry3d X = chain.CalcToolPose(q);
     const double pe = (X.translation() - X_WT.translation()).norm();
     const double re = ConstrainedRotationError(X.linear(), X_WT.linear(), options.task);

@@ -53,8 +53,8 @@ enum class IkTask {
 
 struct IkOptions {
   IkTask task = IkTask::kPose;
-  double position_tolerance = 1e-7;    ///< m
-  double rotation_tolerance = 1e-7;    ///< rad
+  double position_tolerance = 1e-6;    ///< m
+  double rotation_tolerance = 1e-6;    ///< rad
   int max_starts = 12;                 ///< numeric: the seed plus deterministic quasi-random starts
   int max_evaluations_per_start = 400; ///< numeric
   double orientation_length = 0.1;     ///< m: weight of 1 rad of orientation error in the objective

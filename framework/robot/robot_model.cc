@@ -170,6 +170,16 @@ class Loader {
           ParseNumber(At(limit), fmt::format("joint '{}': <limit> {}", name, key), v);
         }
       }
+      if (const TiXmlElement* limit = e->FirstChildElement("limit")) {
+        // URDF requires both; urdfdom rejects a limit without them
+        for (const char* key : {"effort", "velocity"}) {
+          const char* v = limit->Attribute(key);
+          if (!v) {
+            throw ParseError(fmt::format("{}: joint '{}': <limit> lacks '{}'", At(limit), name, key));
+          }
+          ParseNumber(At(limit), fmt::format("joint '{}': <limit> {}", name, key), v);
+        }
+      }
       if (type != "fixed") {
         const TiXmlElement* child_link = links_.at(child);
         if (!child_link->FirstChildElement("inertial")) {

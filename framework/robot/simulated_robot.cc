@@ -228,13 +228,22 @@ class SimulatedRobot::Impl {
 
   void Build(const Eigen::VectorXd& q, const Eigen::VectorXd& u, double t) {
     const KinematicChain& chain = model_.chain;
+    // tear down an earlier system in dependency order: handles and the integrator first
+    integ_.reset();
+    welds_.clear();
+    handles_.clear();
+    object_bodies_.clear();
+    arm_.clear();
+    servo_ = nullptr;
+    forces_.reset();
+    matter_.reset();
+    system_.reset();
     system_ = std::make_unique<SimTK::MultibodySystem>();
     matter_ = std::make_unique<SimTK::SimbodyMatterSubsystem>(*system_);
     forces_ = std::make_unique<SimTK::GeneralForceSubsystem>(*system_);
     if (config_.gravity > 0.0) {
       SimTK::Force::UniformGravity(*forces_, *matter_, SimTK::Vec3(0, 0, -config_.gravity));
     }
-    arm_.clear();
     SimTK::MobilizedBody parent = matter_->Ground();
     for (int i = 0; i < n_; ++i) {
       const ChainJoint& j = chain.joint(i);
@@ -277,9 +286,6 @@ class SimulatedRobot::Impl {
     servo_ = servo;
     SimTK::Force::Custom(*forces_, servo);  // the force subsystem owns it
     // objects: ground -> free object body -> free handle body (welded to the tool when gripped)
-    object_bodies_.clear();
-    handles_.clear();
-    welds_.clear();
     for (const ObjectRecord& rec : objects_) {
       const SimTK::Body::Rigid body(ToMassProperties(ObjectInertial(rec.spec)));
       SimTK::MobilizedBody::Free obj(matter_->Ground(), SimTK::Transform(), body, SimTK::Transform());
@@ -325,6 +331,8 @@ class SimulatedRobot::Impl {
     else if (name == "Verlet") integ = std::make_unique<SimTK::VerletIntegrator>(*system_);
     RPD_DEMAND(integ != nullptr, "unknown integrator survived validation");
     integ->setAccuracy(config_.accuracy);
+    // weld (grasp) constraint violation kept to a micrometre whatever the accuracy
+    integ->setConstraintTolerance(std::min(config_.accuracy, 1e-6));
     if (config_.fixed_step > 0.0) integ->setFixedStepSize(config_.fixed_step);
     return integ;
   }

@@ -1,0 +1,325 @@
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "framework/core/error.h"
+#include "framework/core/yaml_archive.h"
+#include "framework/robot/inverse_kinematics.h"
+#include "framework/robot/robot_model.h"
+#include "framework/robot/simulated_robot.h"
+#include "tests/robot/test_support.h"
+
+namespace rpd::robot {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::Arm4Urdf;
+using testing::PumaUrdf;
+using testing::RandomConfiguration;
+using testing::TestSeed;
+
+const RobotModel& Puma() {
+  static const RobotModel m = LoadRobotModel(PumaUrdf());
+  return m;
+}
+const RobotModel& Arm4() {
+  static const RobotModel m = LoadRobotModel(Arm4Urdf());
+  return m;
+}
+
+// a tool-down pose at p (metres), tool x along world x
+Eigen::Isometry3d ToolDown(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X.translation() = p;
+  return X;
+}
+
+// the configuration reaching X nearest a typical elbow-up posture
+Eigen::VectorXd PumaConfiguration(const Eigen::Isometry3d& X) {
+  Eigen::VectorXd seed(6);
+  seed << 0.8, 0.5, -1.8, 0.0, 1.3, 0.0;
+  const IkResult r = SolveIk(Puma(), X, seed);
+  EXPECT_TRUE(r.ok()) << r.reason;
+  return r.q;
+}
+
+TEST(SimulatedRobotTest, SimbodyToolPoseEqualsForwardKinematics) {
+  core::RandomGenerator rng(TestSeed(31));
+  for (const RobotModel* m : {&Puma(), &Arm4()}) {
+    auto robot = SimulatedRobot::Create(*m);
+    const int n = m->chain.num_joints();
+    double worst_p = 0.0, worst_r = 0.0;
+    for (int trial = 0; trial < 1000; ++trial) {
+      const Eigen::VectorXd q = RandomConfiguration(m->chain, rng);
+      robot->SetState(q, Eigen::VectorXd::Zero(n));
+      const Eigen::Isometry3d a = robot->SimbodyToolPose(), b = m->chain.CalcToolPose(q);
+      worst_p = std::max(worst_p, (a.translation() - b.translation()).norm());
+      worst_r = std::max(worst_r, RotationError(a.linear(), b.linear()).norm());
+    }
+    std::printf("%s: worst tool position difference %.3g m, rotation %.3g rad\n", m->name.c_str(),
+                worst_p, worst_r);
+    EXPECT_LT(worst_p, 1e-9);
+    EXPECT_LT(worst_r, 1e-9);
+  }
+}
+
+TEST(SimulatedRobotTest, InertiasMatchSimbodyKineticEnergy) {
+  // ½ M_ii for a unit speed of joint i alone: checks mass, centre of mass and inertia frames
+  core::RandomGenerator rng(TestSeed(32));
+  for (const RobotModel* m : {&Puma(), &Arm4()}) {
+    auto robot = SimulatedRobot::Create(*m);
+    const int n = m->chain.num_joints();
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::VectorXd q = RandomConfiguration(m->chain, rng);
+      const Eigen::VectorXd d = m->chain.CalcMassMatrixDiagonal(q);
+      for (int i = 0; i < n; ++i) {
+        robot->SetState(q, Eigen::VectorXd::Unit(n, i));
+        EXPECT_NEAR(robot->KineticEnergy(), 0.5 * d[i], 1e-12 + 1e-10 * d[i]) << m->name << " " << i;
+      }
+    }
+  }
+}
+
+TEST(SimulatedRobotTest, FreeArmConservesEnergy) {
+  SimulationConfig config;
+  config.servo = false;
+  config.joint_stops = false;
+  config.joint_damping = false;
+  config.accuracy = 1e-10;
+  for (const RobotModel* m : {&Puma(), &Arm4()}) {
+    const int n = m->chain.num_joints();
+    Eigen::VectorXd q0 = m->chain.Clamp(Eigen::VectorXd::Constant(n, 0.3));
+    auto robot = SimulatedRobot::Create(*m, config, q0);
+    Eigen::VectorXd v0 = Eigen::VectorXd::LinSpaced(n, 1.0, -0.5);
+    if (n == 4) v0[1] = 0.05;  // the lift stays inside its travel (no stops here)
+    robot->SetState(q0, v0);
+    const double e0 = robot->TotalEnergy();
+    double ke_scale = robot->KineticEnergy(), drift = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      ASSERT_TRUE(robot->Advance(0.01).ok()) << robot->failure();
+      drift = std::max(drift, std::abs(robot->TotalEnergy() - e0));
+      ke_scale = std::max(ke_scale, robot->KineticEnergy());
+    }
+    std::printf("%s: energy drift over 2 s %.3g J, kinetic-energy scale %.3g J, ratio %.3g\n",
+                m->name.c_str(), drift, ke_scale, drift / ke_scale);
+    EXPECT_NEAR(robot->time(), 2.0, 1e-12);
+    EXPECT_LT(drift, 1e-6 * ke_scale);
+  }
+}
+
+TEST(SimulatedRobotTest, ServoHoldsAgainstGravity) {
+  const Eigen::VectorXd q0 = PumaConfiguration(ToolDown({0.22, 0.22, 0.45}));
+  auto robot = SimulatedRobot::Create(Puma(), {}, q0);
+  ASSERT_TRUE(robot->Advance(1.0).ok());
+  EXPECT_LT((robot->q() - q0).norm(), 1e-6);
+}
+
+TEST(SimulatedRobotTest, ResolvedRateFollowsAConstantVelocity) {
+  const Eigen::Isometry3d X0 = ToolDown({0.17, 0.22, 0.45});
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(X0));
+  Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
+  V[3] = 0.1;  // 0.1 m/s along world x
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const TeleopReport rep = robot->StepTeleop(V, 0.01);
+    ASSERT_EQ(rep.status, MotionStatus::kOk) << rep.reason;
+    EXPECT_FALSE(rep.limited);
+    worst = std::max(worst, rep.position_error);
+  }
+  const Eigen::Vector3d moved = robot->ToolPose().translation() - X0.translation();
+  std::printf("resolved rate at 0.1 m/s: worst tracking error %.3g m, moved (%.4f, %.4f, %.4f) m\n",
+              worst, moved.x(), moved.y(), moved.z());
+  EXPECT_LT(worst, 2e-3);
+  EXPECT_NEAR(moved.x(), 0.1, 3e-3);
+  EXPECT_NEAR(moved.y(), 0.0, 1e-3);
+  EXPECT_NEAR(moved.z(), 0.0, 1e-3);
+  EXPECT_NEAR(robot->time(), 1.0, 1e-9);
+  // the tool keeps pointing down
+  EXPECT_LT(RotationError(robot->ToolPose().linear(), X0.linear()).norm(), 2e-3);
+}
+
+TEST(SimulatedRobotTest, StraightLineMoveEndsAtItsTarget) {
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown({0.22, 0.092, 0.428})));
+  const Eigen::Isometry3d target = ToolDown({0.22, 0.223, 0.452});
+  const MotionResult r = robot->MoveLinear(target);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  std::printf("MOVES: %.3g s, final error %.3g m\n", r.duration, r.position_error);
+  EXPECT_LT((robot->ToolPose().translation() - target.translation()).norm(), 0.5e-3);
+  EXPECT_LT(r.rotation_error, 1e-2);
+}
+
+TEST(SimulatedRobotTest, StraightLineStaysOnTheLine) {
+  const Eigen::Isometry3d start = ToolDown({0.22, 0.10, 0.45});
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(start));
+  MotionLimits limits;
+  limits.linear_speed = 0.1;
+  // move in 2 cm pieces and check the tool stays on the line between them
+  for (int k = 1; k <= 5; ++k) {
+    const MotionResult r = robot->MoveLinear(ToolDown({0.22, 0.10 + 0.02 * k, 0.45}), limits);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    const Eigen::Vector3d p = robot->ToolPose().translation();
+    EXPECT_NEAR(p.x(), 0.22, 0.5e-3);
+    EXPECT_NEAR(p.z(), 0.45, 0.5e-3);
+  }
+}
+
+TEST(SimulatedRobotTest, JointMoveReachesItsTarget) {
+  auto robot = SimulatedRobot::Create(Puma());
+  Eigen::VectorXd target(6);
+  target << 0.5, 0.4, -1.5, 0.3, 1.0, -0.2;
+  const MotionResult r = robot->MoveJoints(target);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_LT((robot->q() - target).norm(), 1e-3);
+  EXPECT_LT(r.position_error, 1e-4);
+  // a target outside the limits is refused before moving
+  target[4] = 4.0;
+  const MotionResult bad = robot->MoveJoints(target);
+  EXPECT_EQ(bad.status, MotionStatus::kUnreachable);
+  EXPECT_THAT(bad.reason, HasSubstr("joint 'joint5': target 4 outside"));
+}
+
+TEST(SimulatedRobotTest, UnreachableLineIsRefusedBeforeMoving) {
+  const Eigen::Isometry3d start = ToolDown({0.22, 0.22, 0.45});
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(start));
+  const Eigen::VectorXd q_before = robot->q();
+  const double t_before = robot->time();
+  const MotionResult r = robot->MoveLinear(ToolDown({0.9, 0.22, 0.45}));
+  EXPECT_EQ(r.status, MotionStatus::kUnreachable);
+  EXPECT_THAT(r.reason, HasSubstr("the straight line is not feasible at"));
+  EXPECT_EQ(robot->time(), t_before);
+  EXPECT_LT((robot->q() - q_before).norm(), 1e-12);
+}
+
+TEST(SimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) {
+  const Eigen::Vector3d p_obj(0.22, 0.223, 0.429);
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown(p_obj + Eigen::Vector3d(0, 0, 0.05))));
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = p_obj;
+  robot->AddObject("cyl1", ObjectShape::kCylinder, Eigen::Vector3d(0.04, 0.04, 0.06), 0.1, X_WO);
+  robot->AddObject("cube1", ObjectShape::kBox, Eigen::Vector3d(0.03, 0.03, 0.03), 0.05,
+                   Eigen::Translation3d(0.30, 0.06, 0.45) * Eigen::Isometry3d::Identity());
+  EXPECT_EQ(robot->GripperCounts(), 4939);
+  // approach, grip
+  ASSERT_TRUE(robot->MoveLinear(ToolDown(p_obj)).ok());
+  ASSERT_TRUE(robot->CloseGripper().ok());
+  ASSERT_TRUE(robot->GrippedObject().has_value());
+  EXPECT_EQ(*robot->GrippedObject(), "cyl1");
+  EXPECT_NEAR(robot->GripperWidth(), 0.04, 1e-6);
+  EXPECT_EQ(robot->GripperCounts(), 2692);
+  const Eigen::Isometry3d X_TO = robot->ToolPose().inverse() * robot->ObjectPose("cyl1");
+  // depart, transfer: the object follows the tool
+  const Eigen::Vector3d p_place(0.125, 0.245, 0.46);
+  ASSERT_TRUE(robot->MoveLinear(ToolDown(p_obj + Eigen::Vector3d(0, 0, 0.05))).ok());
+  const Eigen::Isometry3d X_TO_1 = robot->ToolPose().inverse() * robot->ObjectPose("cyl1");
+  EXPECT_LT((X_TO_1.translation() - X_TO.translation()).norm(), 1e-5);
+  ASSERT_TRUE(robot->MoveLinear(ToolDown(p_place + Eigen::Vector3d(0, 0, 0.05))).ok());
+  ASSERT_TRUE(robot->MoveLinear(ToolDown(p_place)).ok());
+  const Eigen::Isometry3d X_TO_2 = robot->ToolPose().inverse() * robot->ObjectPose("cyl1");
+  EXPECT_LT((X_TO_2.translation() - X_TO.translation()).norm(), 1e-5);
+  EXPECT_LT(RotationError(X_TO_2.linear(), X_TO.linear()).norm(), 1e-5);
+  // ungrip, depart: the object stays where it was released
+  ASSERT_TRUE(robot->OpenGripper().ok());
+  EXPECT_FALSE(robot->GrippedObject().has_value());
+  EXPECT_EQ(robot->GripperCounts(), 4939);
+  const Eigen::Isometry3d released = robot->ObjectPose("cyl1");
+  EXPECT_LT((released.translation() - p_place).norm(), 1e-3);
+  ASSERT_TRUE(robot->MoveLinear(ToolDown(p_place + Eigen::Vector3d(0, 0, 0.05))).ok());
+  ASSERT_TRUE(robot->Advance(0.3).ok());
+  EXPECT_LT((robot->ObjectPose("cyl1").translation() - released.translation()).norm(), 1e-9);
+  // the other object never moved
+  EXPECT_LT((robot->ObjectPose("cube1").translation() - Eigen::Vector3d(0.30, 0.06, 0.45)).norm(), 1e-9);
+}
+
+TEST(SimulatedRobotTest, ClosingOnNothingClosesFully) {
+  auto robot = SimulatedRobot::Create(Puma());
+  ASSERT_TRUE(robot->CloseGripper().ok());
+  EXPECT_FALSE(robot->GrippedObject().has_value());
+  EXPECT_NEAR(robot->GripperWidth(), 0.0, 1e-12);
+  EXPECT_EQ(robot->GripperCounts(), 445);
+}
+
+TEST(SimulatedRobotTest, SecondArmMovesAndTeleoperates) {
+  auto robot = SimulatedRobot::Create(Arm4(), {}, Arm4().chain.Clamp(Eigen::Vector4d(0.2, 0.05, 0.3, -0.4)));
+  Eigen::Vector4d target(-0.4, 0.1, 0.6, 0.5);
+  const MotionResult j = robot->MoveJoints(target);
+  ASSERT_TRUE(j.ok()) << j.reason;
+  EXPECT_LT((robot->q() - target).norm(), 2e-3);
+  // a goal position reached by a nearby configuration, so the line between stays in the workspace
+  Eigen::Isometry3d goal = Arm4().chain.CalcToolPose(target + Eigen::Vector4d(0.15, -0.03, 0.2, -0.2));
+  const MotionResult l = robot->MoveLinear(goal);
+  ASSERT_TRUE(l.ok()) << l.reason;
+  EXPECT_LT((robot->ToolPose().translation() - goal.translation()).norm(), 0.5e-3);
+  Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
+  V[5] = 0.05;
+  const Eigen::Vector3d p0 = robot->ToolPose().translation();
+  double worst = 0.0;
+  for (int k = 0; k < 40; ++k) worst = std::max(worst, robot->StepTeleop(V, 0.01).position_error);
+  EXPECT_LT(worst, 2e-3);
+  EXPECT_NEAR(robot->ToolPose().translation().z() - p0.z(), 0.02, 2e-3);
+}
+
+TEST(SimulatedRobotTest, EveryIntegratorRuns) {
+  for (const std::string& name : IntegratorNames()) {
+    SimulationConfig config;
+    config.integrator = name;
+    if (name == "SemiExplicitEuler" || name == "RungeKutta3") config.fixed_step = 0.002;
+    const Eigen::Isometry3d X0 = ToolDown({0.17, 0.22, 0.45});
+    auto robot = SimulatedRobot::Create(Puma(), config, PumaConfiguration(X0));
+    Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
+    V[4] = 0.1;
+    double worst = 0.0;
+    for (int k = 0; k < 30; ++k) {
+      const TeleopReport rep = robot->StepTeleop(V, 0.01);
+      ASSERT_EQ(rep.status, MotionStatus::kOk) << name << ": " << rep.reason;
+      worst = std::max(worst, rep.position_error);
+    }
+    std::printf("%s: worst tracking error %.3g m over 0.3 s\n", name.c_str(), worst);
+    EXPECT_LT(worst, 3e-3) << name;
+  }
+}
+
+TEST(SimulatedRobotTest, NanIsReportedNotPropagated) {
+  auto robot = SimulatedRobot::Create(Puma());
+  robot->SetState(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Constant(6, std::nan("")));
+  const MotionResult r = robot->Advance(0.01);
+  EXPECT_EQ(r.status, MotionStatus::kSimulationFailed);
+  EXPECT_TRUE(robot->failed());
+  EXPECT_THAT(r.reason, HasSubstr("NaN"));
+  EXPECT_EQ(robot->MoveJoints(Eigen::VectorXd::Zero(6)).status, MotionStatus::kSimulationFailed);
+}
+
+TEST(SimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
+  SimulationConfig c;
+  c.integrator = "RungeKutta3";
+  c.fixed_step = 0.001;
+  c.setpoint_rate_hz = 1000;
+  const std::string yaml = core::SaveYamlString(c);
+  const SimulationConfig d = core::LoadYamlString<SimulationConfig>(yaml, "sim.yaml");
+  EXPECT_EQ(core::SaveYamlString(d), yaml);
+  EXPECT_EQ(d.integrator, "RungeKutta3");
+  EXPECT_THROW(core::LoadYamlString<SimulationConfig>("integrator: Euler\n", "sim.yaml"), ConfigError);
+  SimulationConfig bad;
+  bad.integrator = "Euler";
+  try {
+    SimulatedRobot::Create(Puma(), bad);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("integrator: expected one of [RungeKuttaMerson"));
+  }
+}
+
+TEST(SimulatedRobotTest, AddObjectValidates) {
+  auto robot = SimulatedRobot::Create(Puma());
+  robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1, Eigen::Isometry3d::Identity());
+  EXPECT_THROW(robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1,
+                                Eigen::Isometry3d::Identity()),
+               DataError);
+  EXPECT_THROW(robot->ObjectPose("nope"), DataError);
+}
+
+}  // namespace
+}  // namespace rpd::robot
