@@ -1,0 +1,101 @@
+#pragma once
+
+// The questions the induction asks and the answers an Oracle gives (DESIGN.md section 9):
+//  - segmentation review: here is the BO sequence found by a segmenter, correct it;
+//  - intention: here are the postcondition atoms of one object group, which did you intend (and
+//    which constants of them may become variables);
+//  - object selection criterion: here is the tightest criterion of the object gripped in a group,
+//    which literals may go, which constants become variables;
+//  - loop: these consecutive groups look like repetitions; a loop? while or repeat, until when?
+// Every question offers numbered items (0-based in memory, shown 1-based to people); an answer
+// refers to offered items by index. Answers are checked against their question by the Session
+// (framework/dialog/session.h): an index that was not offered is an rpd::DataError.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/language/condition.h"
+#include "framework/language/term.h"
+
+namespace rpd::dialog {
+
+/// The kinds of question, named "segmentation", "intention", "criterion", "loop" in files.
+enum class QuestionKind { kSegmentation, kIntention, kCriterion, kLoop };
+std::string_view QuestionKindName(QuestionKind kind);
+
+/// One BO of a segmentation as the review shows it: its kind ("transfer", ...) and its span of
+/// trace samples (inclusive; -1 when unknown).
+struct ReviewItem {
+  std::string kind;
+  int first = -1;
+  int last = -1;
+  bool operator==(const ReviewItem&) const = default;
+};
+
+/// "Here is the BO sequence; correct it."
+struct SegmentationQuestion {
+  std::vector<ReviewItem> items;
+  /// One line per item in the seed's Figure 8 form (for display), same size as `items`.
+  std::vector<std::string> lines;
+};
+/// Accept, or give the corrected sequence (which replaces the proposal entirely).
+struct SegmentationAnswer {
+  bool accept = true;
+  std::vector<ReviewItem> corrected;  // when !accept
+};
+
+/// "Here are the postcondition atoms of group `group` (OG1, ...); which did you intend?"
+struct IntentionQuestion {
+  int group = 0;              // 0-based group index
+  std::string group_name;     // "OG1"
+  std::string object;         // the object manipulated by the group
+  std::vector<language::Literal> atoms;  // the offered atoms (positive literals)
+  /// Constants occurring in the atoms that could become variables (object names, positions).
+  std::vector<language::Term> constants;
+  /// A variable name proposed for each constant (same size as `constants`, without '?').
+  std::vector<std::string> suggested_names;
+};
+/// A constant that becomes a variable.
+struct VariableChoice {
+  int constant = 0;      // index into the question's `constants`
+  std::string variable;  // variable name without '?'
+  bool operator==(const VariableChoice&) const = default;
+};
+struct IntentionAnswer {
+  std::vector<int> selected;  // indices into atoms, increasing, unique
+  std::vector<VariableChoice> variables;
+};
+
+/// "Here is the tightest object selection criterion of the object gripped in group `group`."
+struct CriterionQuestion {
+  int group = 0;
+  std::string group_name;
+  std::string object;
+  /// The criterion's literals: sensor literals grip_counts(O,n) and grip_frame(O,(x,y,z)) first,
+  /// then every relation of the object at the grip (type, on/in, position).
+  std::vector<language::Literal> literals;
+  std::vector<language::Term> constants;  // constants that could become variables
+  std::vector<std::string> suggested_names;  // one per constant, without '?'
+};
+struct CriterionAnswer {
+  std::vector<int> keep;  // indices into literals, increasing, unique
+  std::vector<VariableChoice> variables;
+};
+
+/// "Groups first..last look like repetitions of one group; a loop?"
+struct LoopQuestion {
+  std::vector<int> groups;               // consecutive 0-based group indices
+  std::vector<std::string> group_names;  // "OG1", ...
+  std::string body;       // the generalized body, in the text format (for display)
+  std::string proposal;   // the proposed end condition (text format), may be empty
+  std::string object_type;
+};
+struct LoopAnswer {
+  bool accept = false;
+  std::string kind = "repeat";  // "while" or "repeat"
+  /// while: the go-on condition; repeat: the end condition (text format, may hold variables).
+  std::string condition;
+};
+
+}  // namespace rpd::dialog

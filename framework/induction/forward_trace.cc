@@ -1,0 +1,350 @@
+#include "framework/induction/forward_trace.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "framework/core/error.h"
+#include "framework/language/text_format.h"
+
+namespace rpd::induction {
+namespace {
+
+using language::Atom;
+using language::BoKind;
+using language::Conjunction;
+using language::Literal;
+using language::Term;
+
+Literal Pos(std::string predicate, std::vector<Term> args) {
+  return Literal::Positive(Atom{std::move(predicate), std::move(args)});
+}
+Term Sym(const std::string& s) { return Term::Symbol(s); }
+const std::string kManip(world::kManipulatorName);
+
+bool Contains(const Conjunction& c, const Literal& l) {
+  return std::any_of(c.begin(), c.end(), [&](const Literal& x) { return LiteralsMatch(x, l); });
+}
+
+void AddUnique(Conjunction* c, const Literal& l) {
+  if (!Contains(*c, l)) c->push_back(l);
+}
+
+bool IsSpace(const Literal& l) {
+  return l.atom.predicate == "space" && l.atom.args.size() == 2 &&
+         l.atom.args[1].kind() == Term::Kind::kPosition;
+}
+
+bool SpacesOverlap(const Literal& a, const Literal& b, const SpaceOverlap& overlap) {
+  if (!IsSpace(a) || !IsSpace(b)) return false;
+  if (LiteralsMatch(a, b)) return true;
+  if (!overlap) return false;
+  return overlap(a.atom.args[0].name(), a.atom.args[1].position(), b.atom.args[0].name(),
+                 b.atom.args[1].position());
+}
+
+Literal Space(const std::string& type, const Eigen::Vector3d& p) {
+  return Pos("space", {Sym(type), Term::Position(p)});
+}
+
+}  // namespace
+
+std::string GroupName(int index) { return fmt::format("OG{}", index + 1); }
+
+Conjunction Effects::Post() const {
+  Conjunction out = add;
+  for (const auto& d : del) out.push_back(Literal::Negative(d.atom));
+  return out;
+}
+
+Effects Fuse(const Effects& first, const Effects& second, const SpaceOverlap& overlap) {
+  Effects out;
+  out.pre = first.pre;
+  for (const auto& p : second.pre) {
+    if (!Contains(first.add, p)) AddUnique(&out.pre, p);
+  }
+  // adds of the first that the second does not undo
+  for (const auto& a : first.add) {
+    const bool undone = std::any_of(second.del.begin(), second.del.end(), [&](const Literal& d) {
+      return LiteralsMatch(a, d) || SpacesOverlap(a, d, overlap);
+    });
+    if (!undone) AddUnique(&out.add, a);
+  }
+  for (const auto& a : second.add) AddUnique(&out.add, a);
+  for (const auto& d : first.del) {
+    if (!Contains(second.add, d)) AddUnique(&out.del, d);
+  }
+  for (const auto& d : second.del) {
+    // deleting what the first added: the atom was not there before the first either, unless
+    // it was (we cannot tell from effects alone), so keep the delete unless first added it
+    if (!Contains(first.add, d)) AddUnique(&out.del, d);
+  }
+  // an atom both added and deleted: the add wins (the later operation decides)
+  out.del.erase(std::remove_if(out.del.begin(), out.del.end(),
+                               [&](const Literal& d) { return Contains(out.add, d); }),
+                out.del.end());
+  return out;
+}
+
+GroupingResult FormObjectGroups(const BoSequence& bos) {
+  GroupingResult r;
+  bool holding = false;
+  bool open = false;
+  bool after_ungrip = false;
+  ObjectGroup g;
+  auto fail = [&](size_t i, const std::string& what) {
+    r.ok = false;
+    r.reason = fmt::format("BO {} ({}): {}", i + 1, FormatDemoBo(bos[i]), what);
+    r.groups.clear();
+    return r;
+  };
+  for (size_t i = 0; i < bos.size(); ++i) {
+    const int k = static_cast<int>(i);
+    switch (bos[i].kind) {
+      case BoKind::kTransfer:
+      case BoKind::kApproach:
+        if (after_ungrip) {
+          // the depart after the ungrip is missing: close the group at the ungrip
+          g.last_bo = k - 1;
+          r.groups.push_back(g);
+          open = false;
+          after_ungrip = false;
+        }
+        if (!open) {
+          g = ObjectGroup{};
+          g.first_bo = k;
+          g.grip_bo = -1;
+          open = true;
+        }
+        break;
+      case BoKind::kGrip:
+        if (holding) return fail(i, "grip while the gripper already holds an object");
+        if (!open || i == 0 || bos[i - 1].kind != BoKind::kApproach) {
+          return fail(i, "grip without an approach before it");
+        }
+        holding = true;
+        g.grip_bo = k;
+        break;
+      case BoKind::kUngrip:
+        if (!holding) return fail(i, "ungrip with a free gripper");
+        holding = false;
+        g.ungrip_bo = k;
+        after_ungrip = true;
+        break;
+      case BoKind::kDepart:
+        if (holding) break;  // leaving the old place or an interaction
+        if (!after_ungrip) return fail(i, "depart with a free gripper that follows no ungrip");
+        g.last_bo = k;
+        r.groups.push_back(g);
+        open = false;
+        after_ungrip = false;
+        break;
+    }
+  }
+  if (holding) {
+    r.ok = false;
+    r.reason = "the demonstration ends while the gripper holds an object";
+    r.groups.clear();
+    return r;
+  }
+  if (after_ungrip) {
+    g.last_bo = static_cast<int>(bos.size()) - 1;
+    r.groups.push_back(g);
+  }
+  r.ok = true;
+  return r;
+}
+
+Conjunction ObjectRelations(const world::World& world, const std::string& object,
+                            const world::RelationOptions& options) {
+  Conjunction out;
+  const world::Object& o = world.GetObject(object);
+  for (const auto& other : world.objects()) {
+    if (other.name == object) continue;
+    if (world::IsOn(world, object, other.name, options)) {
+      out.push_back(Pos("on", {Sym(object), Sym(other.name)}));
+    }
+  }
+  for (const auto& c : world.Compartments()) {
+    if (world::IsIn(world, object, c.compartment->name, options)) {
+      out.push_back(Pos("in", {Sym(object), Sym(c.compartment->name)}));
+    }
+  }
+  out.push_back(Pos("type", {Sym(object), Sym(o.type)}));
+  out.push_back(Pos("position", {Sym(object), Term::Position(o.X_WO.position)}));
+  return out;
+}
+
+SpaceOverlap WorldSpaceOverlap(const world::World& world, const world::RelationOptions& options) {
+  return [&world, options](std::string_view ta, const Eigen::Vector3d& pa, std::string_view tb,
+                           const Eigen::Vector3d& pb) {
+    if (!world.TypeShape(ta) || !world.TypeShape(tb)) return false;
+    return world::SpaceRegionsOverlap(world, ta, pa, tb, pb, options);
+  };
+}
+
+namespace {
+
+std::string SupportOf(const Conjunction& relations) {
+  for (const auto& l : relations) {
+    if (l.atom.predicate == "in") return l.atom.args[1].name();
+  }
+  for (const auto& l : relations) {
+    if (l.atom.predicate == "on") return l.atom.args[1].name();
+  }
+  return "";
+}
+
+// post order of the seed's Figure 10: position, on/in, type
+Conjunction PostOrder(const Conjunction& relations) {
+  Conjunction out;
+  for (const auto& l : relations) {
+    if (l.atom.predicate == "position") out.push_back(l);
+  }
+  for (const auto& l : relations) {
+    if (l.atom.predicate == "on" || l.atom.predicate == "in") out.push_back(l);
+  }
+  for (const auto& l : relations) {
+    if (l.atom.predicate == "type") out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace
+
+ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
+                          const std::vector<ObjectGroup>& groups, const ForwardOptions& options) {
+  ForwardTrace ft;
+  ft.final_world = initial;
+  world::World& w = ft.final_world;
+  const auto& ro = options.relations;
+  const SpaceOverlap overlap = WorldSpaceOverlap(initial, ro);
+  ft.bos.resize(bos.size());
+  auto fail = [&](size_t i, const std::string& what) {
+    ft.ok = false;
+    ft.reason = fmt::format("BO {} ({}): {}", i + 1, FormatDemoBo(bos[i]), what);
+    return ft;
+  };
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    const ObjectGroup& span = groups[gi];
+    GroupTrace gt;
+    gt.name = GroupName(static_cast<int>(gi));
+    gt.span = span;
+    std::string object;
+    bool at_rest = true;
+    try {
+      for (int i = span.first_bo; i <= span.last_bo; ++i) {
+        const DemoBo& bo = bos[i];
+        Effects& e = ft.bos[i];
+        const bool held = w.manipulator().held.has_value();
+        switch (bo.kind) {
+          case BoKind::kTransfer:
+            w.SetToolPose(world::Pose::ToolDown(bo.p_end_W, bo.yaw));
+            break;
+          case BoKind::kApproach: {
+            w.SetToolPose(world::Pose::ToolDown(bo.p_end_W, bo.yaw));
+            if (!held) {
+              if (i + 1 <= span.last_bo && bos[i + 1].kind == BoKind::kGrip) {
+                const auto found = world::FindObjectAtTool(w, ro);
+                if (!found) return fail(i, "no object between the jaws at the end of the approach");
+                object = *found;
+                e.pre = ObjectRelations(w, object, ro);
+                e.add.push_back(Pos("enclosed", {Sym(object), Sym(kManip)}));
+              }
+            } else if (i + 1 <= span.last_bo && bos[i + 1].kind == BoKind::kUngrip) {
+              const world::Object& o = w.GetObject(*w.manipulator().held);
+              e.pre.push_back(Space(o.type, o.X_WO.position));
+            }
+            break;
+          }
+          case BoKind::kGrip: {
+            if (held) return fail(i, "grip while holding");
+            if (object.empty()) return fail(i, "grip without an object between the jaws");
+            const world::Object& o = w.GetObject(object);
+            gt.object = object;
+            gt.type = o.type;
+            gt.X_WO_start = o.X_WO;
+            gt.p_grip_W = bo.p_end_W;
+            double width = bo.grip_width;
+            if (!std::isfinite(width) && std::isfinite(bo.grip_counts)) {
+              width = options.encoder.Width(bo.grip_counts);
+            }
+            gt.grip_counts =
+                std::isfinite(bo.grip_counts) ? bo.grip_counts : options.encoder.Counts(width);
+            const Conjunction relations = ObjectRelations(w, object, ro);
+            gt.support_start = SupportOf(relations);
+            gt.criterion.push_back(
+                Pos("grip_counts", {Sym(object), Term::Number(std::round(gt.grip_counts))}));
+            gt.criterion.push_back(
+                Pos("grip_frame", {Sym(object), Term::FrameTerm(language::Frame{bo.p_end_W, {}})}));
+            for (const auto& l : relations) gt.criterion.push_back(l);
+            e.pre.push_back(Pos("enclosed", {Sym(object), Sym(kManip)}));
+            e.add.push_back(Pos("holds", {Sym(kManip), Sym(object)}));
+            w.Attach(object);
+            if (std::isfinite(width)) {
+              w.SetOpening(std::clamp(width, 0.0, w.manipulator().max_opening));
+            }
+            at_rest = true;
+            break;
+          }
+          case BoKind::kDepart: {
+            if (held && at_rest) {
+              const world::Object& o = w.GetObject(*w.manipulator().held);
+              const Eigen::Vector3d old = o.X_WO.position;
+              Conjunction old_relations = ObjectRelations(w, o.name, ro);
+              const std::string type = o.type;
+              const std::string name = o.name;
+              w.SetToolPose(world::Pose::ToolDown(bo.p_end_W, bo.yaw));
+              e.pre.push_back(Pos("holds", {Sym(kManip), Sym(name)}));
+              for (const auto& l : old_relations) {
+                if (l.atom.predicate != "type") e.del.push_back(l);
+              }
+              const std::vector<std::string> ignore = {name};
+              if (world::HasSpace(w, type, old, ro, ignore)) e.add.push_back(Space(type, old));
+              at_rest = false;
+            } else {
+              w.SetToolPose(world::Pose::ToolDown(bo.p_end_W, bo.yaw));
+              if (!held && !object.empty()) {
+                e.del.push_back(Pos("enclosed", {Sym(object), Sym(kManip)}));
+              }
+            }
+            break;
+          }
+          case BoKind::kUngrip: {
+            if (!held) return fail(i, "ungrip with a free gripper");
+            const std::string name = *w.manipulator().held;
+            const world::Object& o = w.GetObject(name);
+            e.pre.push_back(Pos("holds", {Sym(kManip), Sym(name)}));
+            e.del.push_back(Pos("holds", {Sym(kManip), Sym(name)}));
+            e.del.push_back(Space(o.type, o.X_WO.position));
+            w.Detach();
+            world::DropObject(w, name, ro);
+            w.SetOpening(w.manipulator().max_opening);
+            const Conjunction relations = ObjectRelations(w, name, ro);
+            gt.X_WO_end = w.GetObject(name).X_WO;
+            gt.support_end = SupportOf(relations);
+            e.add = PostOrder(relations);
+            break;
+          }
+        }
+      }
+    } catch (const Error& error) {
+      ft.ok = false;
+      ft.reason = fmt::format("{}: {}", gt.name, error.what());
+      return ft;
+    }
+    Effects fused;
+    for (int i = span.first_bo; i <= span.last_bo; ++i) fused = Fuse(fused, ft.bos[i], overlap);
+    // the seed's Figure 10 order: the new relations first, the freed space last
+    std::stable_partition(fused.add.begin(), fused.add.end(),
+                          [](const Literal& l) { return l.atom.predicate != "space"; });
+    gt.effects = std::move(fused);
+    ft.demonstration = Fuse(ft.demonstration, gt.effects, overlap);
+    ft.groups.push_back(std::move(gt));
+  }
+  ft.ok = true;
+  return ft;
+}
+
+}  // namespace rpd::induction

@@ -1,0 +1,531 @@
+#include "framework/induction/induce.h"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "framework/core/error.h"
+#include "framework/language/text_format.h"
+
+namespace rpd::induction {
+namespace {
+
+using language::Condition;
+using language::Conjunction;
+using language::Literal;
+using language::Operator;
+using language::Term;
+
+bool IsSensorLiteral(const Literal& l) {
+  return l.atom.predicate == "grip_counts" || l.atom.predicate == "grip_frame";
+}
+
+// constants of some literals, first-appearance order, without `manipulator`
+std::vector<Term> Constants(const Conjunction& literals) {
+  std::vector<Term> out;
+  for (const auto& l : literals) {
+    for (const auto& t : l.atom.args) {
+      if (t.is_variable()) continue;
+      if (t.is_symbol() && t.name() == world::kManipulatorName) continue;
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const Term& x) {
+        return x.kind() == t.kind() && language::TermsMatch(x, t);
+      });
+      if (!seen) out.push_back(t);
+    }
+  }
+  return out;
+}
+
+// consistent variable names for constants across all questions
+class Namer {
+ public:
+  std::string Suggest(const Term& t) {
+    const std::string key = language::FormatTerm(t);
+    auto it = names_.find(key);
+    if (it != names_.end()) return it->second;
+    std::string name;
+    switch (t.kind()) {
+      case Term::Kind::kSymbol:
+        name = t.name();
+        break;
+      case Term::Kind::kPosition:
+        name = fmt::format("p{}", ++positions_);
+        break;
+      case Term::Kind::kFrame:
+        name = fmt::format("f{}", ++frames_);
+        break;
+      default:
+        name = fmt::format("n{}", ++numbers_);
+        break;
+    }
+    names_[key] = name;
+    return name;
+  }
+
+ private:
+  std::map<std::string, std::string> names_;
+  int positions_ = 0, frames_ = 0, numbers_ = 0;
+};
+
+// constant -> variable replacements, applied to everything at the end
+struct Replacements {
+  std::vector<std::pair<Term, Term>> pairs;
+  std::map<std::string, std::string> texts;
+
+  void Add(const Term& from, const std::string& name) {
+    const std::string key = language::FormatTerm(from);
+    if (texts.count(key)) {
+      if (texts[key] != name) {
+        throw DataError(fmt::format("the constant {} was made variable ?{} and ?{}: contradictory "
+                                    "answers",
+                                    key, texts[key], name));
+      }
+      return;
+    }
+    texts[key] = name;
+    pairs.emplace_back(from, Term::Variable(name));
+  }
+  Condition Apply(Condition c) const {
+    for (const auto& [from, to] : pairs) c = language::ReplaceTerm(c, from, to);
+    return c;
+  }
+  Conjunction Apply(Conjunction c) const {
+    for (const auto& [from, to] : pairs) c = language::ReplaceTerm(c, from, to);
+    return c;
+  }
+  Term Apply(const Term& t) const {
+    for (const auto& [from, to] : pairs) {
+      if (t.kind() == from.kind() && language::TermsMatch(t, from)) return to;
+    }
+    return t;
+  }
+};
+
+Conjunction Without(const Conjunction& c, const std::vector<Literal>& drop) {
+  Conjunction out;
+  for (const auto& l : c) {
+    const bool dropped =
+        std::any_of(drop.begin(), drop.end(), [&](const Literal& d) { return LiteralsMatch(l, d); });
+    if (!dropped) out.push_back(l);
+  }
+  return out;
+}
+
+Condition WithoutLiterals(Condition c, const std::vector<Literal>& drop) {
+  for (const auto& d : drop) c = language::RemoveLiteral(c, d);
+  return c;
+}
+
+// anti-unification of group conditions (the loop body)
+class AntiUnifier {
+ public:
+  std::optional<Term> Generalize(const Term& a, const Term& b) {
+    if (a.kind() == b.kind() && language::TermsMatch(a, b)) return a;
+    if (a.kind() != b.kind() && !a.is_variable()) return std::nullopt;
+    const auto key = std::make_pair(language::FormatTerm(a), language::FormatTerm(b));
+    auto it = vars_.find(key);
+    if (it != vars_.end()) return Term::Variable(it->second);
+    const std::string name = fmt::format("v{}", ++count_);
+    vars_[key] = name;
+    return Term::Variable(name);
+  }
+  std::optional<Conjunction> Generalize(const Conjunction& a, const Conjunction& b) {
+    if (a.size() != b.size()) return std::nullopt;
+    Conjunction out;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (a[i].negated != b[i].negated || a[i].atom.predicate != b[i].atom.predicate ||
+          a[i].atom.args.size() != b[i].atom.args.size()) {
+        return std::nullopt;
+      }
+      Literal l = a[i];
+      for (size_t j = 0; j < l.atom.args.size(); ++j) {
+        auto t = Generalize(a[i].atom.args[j], b[i].atom.args[j]);
+        if (!t) return std::nullopt;
+        l.atom.args[j] = *t;
+      }
+      out.push_back(std::move(l));
+    }
+    return out;
+  }
+  void NewRound() { vars_.clear(); }
+  void set_count(int c) { count_ = c; }
+  int count() const { return count_; }
+
+ private:
+  std::map<std::pair<std::string, std::string>, std::string> vars_;
+  int count_ = 0;
+};
+
+Operator MakeBo(const DemoBo& bo, const Term& object, const Condition& selection,
+                bool keep_counts, bool keep_frame) {
+  using language::BasicOperation;
+  using language::BoKind;
+  language::Frame end{bo.p_end_W, {}};
+  if (std::abs(bo.yaw) > 1e-9) {
+    end.q_WT = world::Pose::ToolDown(bo.p_end_W, bo.yaw).rotation;
+  }
+  if (bo.kind == BoKind::kGrip || bo.kind == BoKind::kUngrip) {
+    BasicOperation b = BasicOperation::GripObject(bo.kind, object,
+                                                  bo.kind == BoKind::kGrip ? selection
+                                                                           : Condition::True());
+    if (keep_frame) b.frame = Term::FrameTerm(end);
+    if (keep_counts && std::isfinite(bo.grip_counts)) b.width_counts = std::round(bo.grip_counts);
+    return Operator::Basic(std::move(b));
+  }
+  language::Frame start{bo.p_start_W, {}};
+  return Operator::Basic(BasicOperation::Motion(bo.kind, start, end));
+}
+
+}  // namespace
+
+std::string_view GroupRoleName(GroupRole role) {
+  switch (role) {
+    case GroupRole::kIntended:
+      return "intended";
+    case GroupRole::kConditioned:
+      return "conditioned";
+    case GroupRole::kSuperfluous:
+      return "superfluous";
+  }
+  return "?";
+}
+
+BackwardResult BackwardTrace(const std::vector<Effects>& effects, const Conjunction& intention,
+                             const language::MatchOptions& match) {
+  BackwardResult r;
+  const size_t n = effects.size();
+  r.roles.assign(n, GroupRole::kSuperfluous);
+  r.conditions.assign(n, Condition::True());
+  Condition ui = Condition::FromConjunction(intention);
+  Condition upre = Condition::True();
+  for (size_t k = n; k-- > 0;) {
+    const Conjunction post = effects[k].Post();
+    const Condition pre = Condition::FromConjunction(effects[k].pre);
+    if (!intention.empty() && language::Meets(post, ui, match)) {
+      r.roles[k] = GroupRole::kIntended;
+      ui = language::Subtract(ui, post, match);
+      upre = language::Conjoin(pre, language::Subtract(upre, post, match));
+    } else if (language::Meets(post, upre, match)) {
+      r.roles[k] = GroupRole::kConditioned;
+      const Conjunction met = language::MetLiterals(post, upre, match);
+      r.conditions[k] = language::Negate(Condition::FromConjunction(met));
+      upre = language::Disjoin(upre,
+                               language::Conjoin(pre, language::Subtract(upre, post, match)));
+    }
+  }
+  r.precondition = upre;
+  r.unsatisfied_intention = ui;
+  return r;
+}
+
+InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
+                       dialog::Session& session, const InductionOptions& options,
+                       const trace::Trace* segmented_trace) {
+  InductionResult result;
+  InducedPlan& plan = result.plan;
+  plan.bos = input_bos;
+
+  // 0. segmentation review
+  if (options.review_segmentation) {
+    dialog::SegmentationQuestion q;
+    for (const auto& bo : plan.bos) {
+      q.items.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
+      q.lines.push_back(FormatDemoBo(bo));
+    }
+    const dialog::SegmentationAnswer a = session.Ask(q);
+    if (!a.accept) {
+      std::vector<language::BoKind> kinds;
+      std::vector<std::pair<int, int>> spans;
+      for (const auto& item : a.corrected) {
+        kinds.push_back(*language::BoKindFromName(item.kind));
+        spans.emplace_back(item.first, item.last);
+      }
+      if (segmented_trace) {
+        plan.bos = SequenceFromSpans(*segmented_trace, kinds, spans);
+      } else {
+        if (kinds.size() != plan.bos.size()) {
+          throw DataError(fmt::format("segmentation review: without the trace a correction may "
+                                      "only change kinds; expected {} BOs; got {}",
+                                      plan.bos.size(), kinds.size()));
+        }
+        for (size_t i = 0; i < kinds.size(); ++i) plan.bos[i].kind = kinds[i];
+      }
+    }
+  }
+
+  // 1. object groups, 2. forward trace
+  const GroupingResult grouping = FormObjectGroups(plan.bos);
+  if (!grouping.ok) {
+    result.reason = "not segmentable into object groups: " + grouping.reason;
+    return result;
+  }
+  ForwardOptions fo = options.forward;
+  fo.relations = options.relations;
+  plan.forward = TraceForward(initial, plan.bos, grouping.groups, fo);
+  if (!plan.forward.ok) {
+    result.reason = "forward trace failed: " + plan.forward.reason;
+    return result;
+  }
+  const auto& groups = plan.forward.groups;
+  const int n = static_cast<int>(groups.size());
+  Namer namer;
+  Replacements replace;
+
+  // 3. intention
+  Conjunction intention;
+  for (int k = 0; k < n; ++k) {
+    dialog::IntentionQuestion q;
+    q.group = k;
+    q.group_name = groups[k].name;
+    q.object = groups[k].object;
+    q.atoms = groups[k].effects.add;
+    q.constants = Constants(q.atoms);
+    for (const auto& c : q.constants) q.suggested_names.push_back(namer.Suggest(c));
+    const dialog::IntentionAnswer a = session.Ask(q);
+    for (int i : a.selected) intention.push_back(q.atoms[i]);
+    for (const auto& v : a.variables) replace.Add(q.constants[v.constant], v.variable);
+  }
+
+  // 4. backward trace (determine-branches)
+  std::vector<Effects> effects;
+  for (const auto& g : groups) effects.push_back(g.effects);
+  language::MatchOptions match;
+  match.space_overlap = WorldSpaceOverlap(initial, options.relations);
+  const BackwardResult back = BackwardTrace(effects, intention, match);
+  plan.roles = back.roles;
+  Condition precondition = back.precondition;
+
+  // 5. object selection criteria
+  std::vector<std::vector<Literal>> drops(n);
+  std::vector<Condition> selections(n, Condition::True());
+  std::vector<bool> keep_counts(n, true), keep_frame(n, true);
+  for (int k = 0; k < n; ++k) {
+    if (back.roles[k] == GroupRole::kSuperfluous) continue;
+    Conjunction kept = groups[k].criterion;
+    if (options.ask_criteria) {
+      dialog::CriterionQuestion q;
+      q.group = k;
+      q.group_name = groups[k].name;
+      q.object = groups[k].object;
+      q.literals = groups[k].criterion;
+      q.constants = Constants(q.literals);
+      for (const auto& c : q.constants) q.suggested_names.push_back(namer.Suggest(c));
+      const dialog::CriterionAnswer a = session.Ask(q);
+      kept.clear();
+      std::set<int> keep(a.keep.begin(), a.keep.end());
+      for (size_t i = 0; i < q.literals.size(); ++i) {
+        if (keep.count(static_cast<int>(i))) {
+          kept.push_back(q.literals[i]);
+        } else if (!IsSensorLiteral(q.literals[i])) {
+          drops[k].push_back(q.literals[i]);
+        }
+      }
+      for (const auto& v : a.variables) replace.Add(q.constants[v.constant], v.variable);
+    }
+    Conjunction relational;
+    keep_counts[k] = keep_frame[k] = false;
+    for (const auto& l : kept) {
+      if (l.atom.predicate == "grip_counts") {
+        keep_counts[k] = true;
+      } else if (l.atom.predicate == "grip_frame") {
+        keep_frame[k] = true;
+      } else {
+        relational.push_back(l);
+      }
+    }
+    selections[k] = Condition::FromConjunction(relational);
+    precondition = WithoutLiterals(precondition, drops[k]);
+  }
+
+  // the generalized pieces
+  plan.intention = replace.Apply(intention);
+  plan.variables = replace.texts;
+  plan.branch_conditions.resize(n);
+  plan.object_terms.resize(n);
+  std::vector<Operator> group_plans(n);
+  for (int k = 0; k < n; ++k) {
+    plan.branch_conditions[k] = replace.Apply(back.conditions[k]);
+    plan.object_terms[k] = replace.Apply(Term::Symbol(groups[k].object));
+    if (back.roles[k] == GroupRole::kSuperfluous) continue;
+    const Condition selection = replace.Apply(selections[k]);
+    std::vector<Operator> body;
+    for (int i = groups[k].span.first_bo; i <= groups[k].span.last_bo; ++i) {
+      Operator op = MakeBo(plan.bos[i], plan.object_terms[k], selection, keep_counts[k],
+                           keep_frame[k]);
+      const Effects& e = plan.forward.bos[i];
+      op.pre = replace.Apply(Condition::FromConjunction(Without(e.pre, drops[k])));
+      op.post = replace.Apply(Condition::FromConjunction(e.Post()));
+      body.push_back(std::move(op));
+    }
+    Operator g = Operator::Plan(groups[k].name, std::move(body));
+    g.pre = replace.Apply(Condition::FromConjunction(Without(groups[k].effects.pre, drops[k])));
+    g.post = replace.Apply(Condition::FromConjunction(groups[k].effects.Post()));
+    group_plans[k] = std::move(g);
+  }
+  precondition = replace.Apply(precondition);
+
+  // the plan body: calls, branches
+  struct Step {
+    Operator op;
+    std::vector<int> groups;
+  };
+  std::vector<Step> steps;
+  for (int k = 0; k < n; ++k) {
+    if (back.roles[k] == GroupRole::kIntended) {
+      steps.push_back({Operator::Call(groups[k].name), {k}});
+    } else if (back.roles[k] == GroupRole::kConditioned) {
+      steps.push_back(
+          {Operator::If(plan.branch_conditions[k], {Operator::Call(groups[k].name)}), {k}});
+    }
+  }
+
+  // 6. loops over runs of consecutive intended calls with the same structure
+  std::vector<bool> looped(n, false);
+  if (options.detect_loops) {
+    std::vector<Step> out;
+    AntiUnifier au;
+    size_t s = 0;
+    while (s < steps.size()) {
+      auto structure = [&](int k) {
+        std::string sig = groups[k].type + ":";
+        for (int i = groups[k].span.first_bo; i <= groups[k].span.last_bo; ++i) {
+          sig += std::string(language::BoName(plan.bos[i].kind)) + ",";
+        }
+        return sig;
+      };
+      // the longest run starting at s that anti-unifies
+      size_t e = s;
+      std::optional<Conjunction> pre_g, post_g;
+      std::optional<Term> object_g;
+      const int start_count = au.count();
+      if (steps[s].op.kind == Operator::Kind::kCall) {
+        const int k0 = steps[s].groups[0];
+        Conjunction pre = group_plans[k0].pre.disjuncts().empty()
+                              ? Conjunction{}
+                              : group_plans[k0].pre.disjuncts()[0];
+        Conjunction post = group_plans[k0].post.disjuncts().empty()
+                               ? Conjunction{}
+                               : group_plans[k0].post.disjuncts()[0];
+        Term object = plan.object_terms[k0];
+        // keep extending while the next call generalizes
+        while (e + 1 < steps.size() && steps[e + 1].op.kind == Operator::Kind::kCall) {
+          const int k = steps[e + 1].groups[0];
+          if (structure(k) != structure(k0)) break;
+          const auto& gp = group_plans[k];
+          if (gp.pre.size() != 1 || gp.post.size() != 1) break;
+          au.NewRound();
+          auto p = au.Generalize(pre, gp.pre.disjuncts()[0]);
+          auto q = p ? au.Generalize(post, gp.post.disjuncts()[0]) : std::nullopt;
+          auto o = q ? au.Generalize(object, plan.object_terms[k]) : std::nullopt;
+          if (!o) break;
+          pre = *p;
+          post = *q;
+          object = *o;
+          ++e;
+          pre_g = pre;
+          post_g = post;
+          object_g = object;
+        }
+      }
+      const int run = static_cast<int>(e - s + 1);
+      if (run >= options.min_loop_groups && pre_g) {
+        const int k0 = steps[s].groups[0];
+        dialog::LoopQuestion q;
+        for (size_t i = s; i <= e; ++i) {
+          q.groups.push_back(steps[i].groups[0]);
+          q.group_names.push_back(groups[steps[i].groups[0]].name);
+        }
+        q.object_type = groups[k0].type;
+        Conjunction go_on;
+        for (const auto& l : *pre_g) {
+          const bool about_object = std::any_of(
+              l.atom.args.begin(), l.atom.args.end(), [&](const Term& t) {
+                return t.kind() == object_g->kind() && language::TermsMatch(t, *object_g);
+              });
+          if (about_object && !l.negated && l.atom.predicate != "position") go_on.push_back(l);
+        }
+        q.proposal = language::FormatConjunction(go_on);
+        q.body = fmt::format("{}: pre: {} post: {}", groups[k0].name,
+                             language::FormatConjunction(*pre_g),
+                             language::FormatConjunction(*post_g));
+        const dialog::LoopAnswer a = session.Ask(q);
+        if (a.accept) {
+          InducedLoop loop;
+          loop.groups = q.groups;
+          loop.kind = a.kind;
+          loop.condition = language::ParseCondition(a.condition, "loop answer");
+          loop.body_plan = groups[k0].name;
+          // the generalized body replaces the first group's plan
+          Operator& body_plan = group_plans[k0];
+          body_plan.pre = Condition::FromConjunction(*pre_g);
+          body_plan.post = Condition::FromConjunction(*post_g);
+          for (auto& op : body_plan.body) {
+            if (op.kind == Operator::Kind::kBasic && op.basic.object) op.basic.object = *object_g;
+            if (op.kind == Operator::Kind::kBasic && !op.basic.selection.is_true()) {
+              op.basic.selection =
+                  language::ReplaceTerm(op.basic.selection, plan.object_terms[k0], *object_g);
+            }
+            op.pre = language::ReplaceTerm(op.pre, plan.object_terms[k0], *object_g);
+            op.post = language::ReplaceTerm(op.post, plan.object_terms[k0], *object_g);
+          }
+          // the precondition: the looped groups' own requirements are now the loop's
+          for (int k : q.groups) {
+            for (const auto& d : group_plans[k].pre.disjuncts()) {
+              precondition = WithoutLiterals(precondition, d);
+            }
+            if (k != k0) looped[k] = true;
+          }
+          if (loop.kind == "repeat") {
+            precondition = language::Conjoin(Condition::FromConjunction(*pre_g), precondition);
+          }
+          Operator op = loop.kind == "repeat"
+                            ? Operator::Repeat({Operator::Call(loop.body_plan)}, loop.condition)
+                            : Operator::While(loop.condition, {Operator::Call(loop.body_plan)});
+          out.push_back({std::move(op), q.groups});
+          plan.loops.push_back(std::move(loop));
+          s = e + 1;
+          continue;
+        }
+      }
+      au.set_count(start_count);
+      out.push_back(steps[s]);
+      ++s;
+    }
+    steps = std::move(out);
+  }
+
+  // assemble
+  std::vector<Operator> body;
+  for (auto& s : steps) body.push_back(std::move(s.op));
+  Operator main = Operator::Plan(options.plan_name, std::move(body));
+  main.pre = precondition;
+  main.post = Condition::FromConjunction(plan.intention);
+  plan.precondition = precondition;
+  plan.plans.plans.push_back(std::move(main));
+  for (int k = 0; k < n; ++k) {
+    if (back.roles[k] == GroupRole::kSuperfluous || looped[k]) continue;
+    plan.plans.plans.push_back(std::move(group_plans[k]));
+  }
+  result.ok = true;
+  return result;
+}
+
+std::string FormatPlanOutline(const InducedPlan& plan) {
+  std::string out;
+  for (const auto& step : plan.main().body) {
+    if (!out.empty()) out += " ; ";
+    out += language::FormatStep(step);
+  }
+  return out.empty() ? "(empty plan)" : out;
+}
+
+std::string FormatPrecondition(const InducedPlan& plan) {
+  return language::FormatConditionMultiline(plan.precondition, "");
+}
+
+std::string FormatDemonstrationPostcondition(const InducedPlan& plan) {
+  return language::FormatConjunction(plan.forward.demonstration.add);
+}
+
+}  // namespace rpd::induction

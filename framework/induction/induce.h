@@ -1,0 +1,126 @@
+#pragma once
+
+// The induction (seed section 3.2; DESIGN.md section 10): from a demonstration's BO sequence and
+// its initial world to a generalized plan, asking an oracle through a dialog::Session:
+//   0. segmentation review (only for segmented input, when `review_segmentation` is set);
+//   1. object groups; 2. forward trace (framework/induction/forward_trace.h);
+//   3. intention: each group's postcondition atoms are offered, the oracle picks the intended
+//      ones (and may turn constants into variables);
+//   4. backward trace, exactly the seed's determine-branches (BackwardTrace below);
+//   5. object selection criteria: per kept group, the tightest criterion is offered; dropped
+//      relational literals are removed from the plan's precondition (every disjunct), constants
+//      the oracle names become variables everywhere in the plan;
+//   6. loops: runs of consecutive unconditioned groups with the same BO structure whose
+//      pre/postconditions anti-unify (same predicates in the same order) are offered as a loop;
+//      the oracle accepts (while / repeat and the end condition) or rejects.
+// The result is a language::PlanFile: plans[0] is the plan (pre = the final UPreC, post = the
+// intention, body: calls of the group plans OG1..., `if C then OGk` for conditioned groups,
+// `repeat OGk until C` / `while C do OGk` for loops); then one plan per kept group (named OGk, one
+// parameter per object variable is not used: group plans name their objects as the main plan
+// does), whose body is its BOs, each annotated with its pre/postcondition.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/dialog/session.h"
+#include "framework/induction/bo_sequence.h"
+#include "framework/induction/forward_trace.h"
+#include "framework/language/operator.h"
+#include "framework/trace/trace.h"
+#include "framework/world/world.h"
+
+namespace rpd::induction {
+
+/// What the backward trace decided for a group.
+enum class GroupRole { kIntended, kConditioned, kSuperfluous };
+std::string_view GroupRoleName(GroupRole role);
+
+/// The seed's determine-branches over the groups' fused effects.
+struct BackwardResult {
+  std::vector<GroupRole> roles;                   // one per group
+  std::vector<language::Condition> conditions;    // branch condition per group (true if none)
+  language::Condition precondition;               // the final UPreC
+  language::Condition unsatisfied_intention;      // the final UI (empty conjunction: all met)
+};
+/// I = `intention`, UI := I, UPreC := true; for each group from the last to the first (pre and
+/// post of group k: effects[k].pre and effects[k].Post()):
+///   Meets(post, UI)    -> intended:    UI := UI - post; UPreC := pre ^ (UPreC - post)
+///   Meets(post, UPreC) -> conditioned: BC := not (MetLiterals(post, UPreC));
+///                                      UPreC := UPreC v (pre ^ (UPreC - post))
+///   otherwise          -> superfluous (dropped).
+/// `-`, Meets and MetLiterals use `match` (its space_overlap: the world's region overlap).
+/// Conjunctions are formed with the group's precondition first, so the literals of earlier groups
+/// come first, as in the seed's Figure 13. Throws rpd::DataError when the DNF exceeds
+/// language::kMaxDisjuncts.
+BackwardResult BackwardTrace(const std::vector<Effects>& effects,
+                             const language::Conjunction& intention,
+                             const language::MatchOptions& match);
+
+struct InductionOptions {
+  world::RelationOptions relations;
+  ForwardOptions forward;  // its `relations` is overwritten by `relations`
+  /// Ask the segmentation review first (set for input from a segmenter).
+  bool review_segmentation = false;
+  /// Ask for object selection criteria (step 5).
+  bool ask_criteria = true;
+  /// Look for loops (step 6).
+  bool detect_loops = true;
+  /// Shortest run of groups offered as a loop.
+  int min_loop_groups = 2;
+  /// Name of the induced plan.
+  std::string plan_name = "demonstration";
+};
+
+/// A loop the oracle confirmed.
+struct InducedLoop {
+  std::vector<int> groups;  // 0-based, consecutive
+  std::string kind;         // "while" or "repeat"
+  language::Condition condition;
+  std::string body_plan;  // name of the generalized group plan (the first group's name)
+};
+
+/// Everything the induction produced.
+struct InducedPlan {
+  language::PlanFile plans;  // plans[0]: the plan; then the group plans
+  language::Conjunction intention;      // I, after generalization
+  language::Condition precondition;     // PreC(plan), after generalization
+  std::vector<GroupRole> roles;         // per group
+  std::vector<language::Condition> branch_conditions;  // per group (after generalization)
+  std::vector<InducedLoop> loops;
+  /// Per group: the term standing for its object in the plan (the object or a variable).
+  std::vector<language::Term> object_terms;
+  /// Constant -> variable replacements made by the dialog (text of the constant -> name).
+  std::map<std::string, std::string> variables;
+  BoSequence bos;        // the (reviewed) BO sequence
+  ForwardTrace forward;  // groups, effects and the demonstration's postcondition
+
+  const language::Operator& main() const { return plans.plans.front(); }
+};
+
+/// An expected outcome: ok, or why no plan was induced (not segmentable, no object at a grip).
+struct InductionResult {
+  bool ok = false;
+  std::string reason;
+  InducedPlan plan;
+};
+
+/// Runs the whole induction. `segmented_trace`, when given, is the trace the BOs were segmented
+/// from: a corrected segmentation is re-instantiated from its samples (SequenceFromSpans);
+/// without it a correction may only change kinds (same number of BOs). Throws what the session
+/// throws (oracle input errors, invalid answers: rpd::DataError / ParseError / IoError) and
+/// rpd::ParseError when a loop answer's condition is not in the text format.
+InductionResult Induce(const world::World& initial, const BoSequence& bos,
+                       dialog::Session& session, const InductionOptions& options = {},
+                       const trace::Trace* segmented_trace = nullptr);
+
+/// The seed's Figure 12 form of the plan body: "OG1 ; if not space(cylinder,(-70 180 530)) then
+/// OG2 ; OG4".
+std::string FormatPlanOutline(const InducedPlan& plan);
+/// The seed's Figure 13 form of the precondition: one disjunct per line, "v " between them.
+std::string FormatPrecondition(const InducedPlan& plan);
+/// The seed's Figure 10: the demonstration's postcondition (the fused lasting adds), one line.
+std::string FormatDemonstrationPostcondition(const InducedPlan& plan);
+
+}  // namespace rpd::induction

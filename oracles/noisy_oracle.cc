@@ -1,0 +1,78 @@
+#include "oracles/noisy_oracle.h"
+
+#include <algorithm>
+#include <set>
+
+namespace rpd::oracles {
+namespace {
+
+std::vector<int> FlipSet(const std::vector<int>& chosen, size_t n, double p,
+                         core::RandomGenerator& rng) {
+  std::set<int> in(chosen.begin(), chosen.end());
+  std::vector<int> out;
+  for (size_t i = 0; i < n; ++i) {
+    bool member = in.count(static_cast<int>(i)) > 0;
+    if (core::Bernoulli(rng, p)) member = !member;
+    if (member) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+std::vector<dialog::VariableChoice> FlipVariables(const std::vector<dialog::VariableChoice>& vars,
+                                                  const std::vector<std::string>& names, double p,
+                                                  core::RandomGenerator& rng) {
+  std::vector<dialog::VariableChoice> out;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const auto it = std::find_if(vars.begin(), vars.end(), [&](const dialog::VariableChoice& v) {
+      return v.constant == static_cast<int>(i);
+    });
+    bool member = it != vars.end();
+    if (core::Bernoulli(rng, p)) member = !member;
+    if (member) out.push_back(it != vars.end() ? *it : dialog::VariableChoice{static_cast<int>(i), names[i]});
+  }
+  return out;
+}
+
+}  // namespace
+
+NoisyOracle::NoisyOracle(const world::Scenario& scenario,
+                         std::vector<dialog::ReviewItem> ground_truth,
+                         const NoisyOracleOptions& options)
+    : perfect_(scenario, std::move(ground_truth),
+               PerfectOracleOptions{options.position_tolerance}),
+      options_(options),
+      rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy")) {}
+
+dialog::SegmentationAnswer NoisyOracle::Answer(const dialog::SegmentationQuestion& q) {
+  return perfect_.Answer(q);
+}
+
+dialog::IntentionAnswer NoisyOracle::Answer(const dialog::IntentionQuestion& q) {
+  dialog::IntentionAnswer a = perfect_.Answer(q);
+  a.selected = FlipSet(a.selected, q.atoms.size(), options_.error_rate, rng_);
+  a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+  return a;
+}
+
+dialog::CriterionAnswer NoisyOracle::Answer(const dialog::CriterionQuestion& q) {
+  dialog::CriterionAnswer a = perfect_.Answer(q);
+  a.keep = FlipSet(a.keep, q.literals.size(), options_.error_rate, rng_);
+  a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+  return a;
+}
+
+dialog::LoopAnswer NoisyOracle::Answer(const dialog::LoopQuestion& q) {
+  dialog::LoopAnswer a = perfect_.Answer(q);
+  if (core::Bernoulli(rng_, options_.error_rate)) {
+    if (a.accept) {
+      a.accept = false;
+    } else if (!q.proposal.empty()) {
+      a.accept = true;
+      a.kind = "while";
+      a.condition = q.proposal;
+    }
+  }
+  return a;
+}
+
+}  // namespace rpd::oracles

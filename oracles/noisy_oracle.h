@@ -1,0 +1,52 @@
+#pragma once
+
+// The noisy oracle: the perfect oracle's answer with each answered item flipped with
+// probability `error_rate`: each offered intention atom (selected <-> not), each criterion literal
+// (kept <-> dropped), each offered constant (variable <-> constant, with the suggested name), and
+// the loop's acceptance (a flipped rejection accepts `while <proposal>`; without a proposal it
+// stays rejected). The segmentation review is answered perfectly. The random stream is
+// core::DeriveStream(seed, key, "oracle.noisy"): the same seed and key give the same answers.
+
+#include <cstdint>
+#include <string>
+
+#include "framework/core/random.h"
+#include "framework/core/yaml_archive.h"
+#include "oracles/perfect_oracle.h"
+
+namespace rpd::oracles {
+
+struct NoisyOracleOptions {
+  double error_rate = 0.1;
+  std::uint64_t seed = 0;
+  std::string key = "induction";
+  double position_tolerance = 0.01;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("error_rate", &error_rate, core::Range{0.0, 1.0},
+             core::Doc{"probability that an answered item is flipped"});
+    a->Visit("seed", &seed, core::Doc{"seed of the oracle's random stream"});
+    a->Visit("key", &key, core::Doc{"trial key of the random stream"});
+    a->Visit("position_tolerance", &position_tolerance, core::Range{0.0, 1.0},
+             core::Doc{"metres, as for perfect"});
+  }
+};
+
+class NoisyOracle : public dialog::Oracle {
+ public:
+  NoisyOracle(const world::Scenario& scenario, std::vector<dialog::ReviewItem> ground_truth,
+              const NoisyOracleOptions& options);
+
+  std::string name() const override { return "noisy"; }
+  dialog::SegmentationAnswer Answer(const dialog::SegmentationQuestion& q) override;
+  dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override;
+  dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override;
+  dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
+
+ private:
+  PerfectOracle perfect_;
+  NoisyOracleOptions options_;
+  core::RandomGenerator rng_;
+};
+
+}  // namespace rpd::oracles

@@ -1,0 +1,65 @@
+#pragma once
+
+// The perfect oracle: answers from a scenario's true intention (goal atoms, criteria, loops,
+// goal_variables; framework/world/scenario.h) and, for the segmentation review, from the
+// ground-truth BO sequence.
+//  - intention: selects the offered atoms that agree with a goal atom (positions within
+//    `position_tolerance`); makes variables of the offered constants listed in goal_variables;
+//  - criterion: keeps the literals listed in the object's `keep` (no entry for the object: keeps
+//    every relational literal and drops the sensor literals grip_counts / grip_frame); makes
+//    variables of its `variables`;
+//  - loop: accepts when a scenario loop lists exactly the offered groups' manipulations (group k
+//    is manipulation k+1), with its kind and condition; rejects otherwise;
+//  - segmentation: accepts when the proposal equals the ground truth (same kinds and spans),
+//    otherwise answers the ground truth (an empty ground truth: accepts).
+// Variable names are the question's suggestions.
+
+#include <string>
+#include <vector>
+
+#include "framework/core/yaml_archive.h"
+#include "framework/dialog/oracle.h"
+#include "framework/world/scenario.h"
+
+namespace rpd::oracles {
+
+struct PerfectOracleOptions {
+  /// Positions of the scenario's text agree with offered ones within this distance (metres): a
+  /// segmented demonstration does not put objects exactly where the script says.
+  double position_tolerance = 0.01;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("position_tolerance", &position_tolerance, core::Range{0.0, 1.0},
+             core::Doc{"metres within which the scenario's positions agree with offered ones"});
+  }
+};
+
+class PerfectOracle : public dialog::Oracle {
+ public:
+  /// Parses the scenario's intention; throws rpd::ParseError naming the scenario and the entry
+  /// for text that is not in the planning language. `scenario` is copied.
+  PerfectOracle(const world::Scenario& scenario, std::vector<dialog::ReviewItem> ground_truth,
+                const PerfectOracleOptions& options = {});
+
+  std::string name() const override { return "perfect"; }
+  dialog::SegmentationAnswer Answer(const dialog::SegmentationQuestion& q) override;
+  dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override;
+  dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override;
+  dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
+
+ private:
+  struct Criterion {
+    std::string object;
+    std::vector<language::Literal> keep;
+    std::vector<language::Term> variables;
+  };
+  std::string scenario_name_;
+  std::vector<language::Literal> goal_;
+  std::vector<language::Term> goal_variables_;
+  std::vector<Criterion> criteria_;
+  std::vector<world::LoopConfig> loops_;
+  std::vector<dialog::ReviewItem> ground_truth_;
+  PerfectOracleOptions options_;
+};
+
+}  // namespace rpd::oracles

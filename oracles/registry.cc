@@ -1,0 +1,51 @@
+#include "oracles/registry.h"
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "framework/core/error.h"
+#include "oracles/accept_all_oracle.h"
+#include "oracles/console_oracle.h"
+
+namespace rpd::oracles {
+
+const std::vector<OracleInfo>& OracleRegistry() {
+  static const std::vector<OracleInfo> registry = {
+      {"perfect", "answers from the scenario's true intention and the ground-truth segmentation",
+       core::DescribeConfig<PerfectOracleOptions>()},
+      {"noisy", "the perfect answers with each item flipped with probability error_rate (seeded)",
+       core::DescribeConfig<NoisyOracleOptions>()},
+      {"accept_all", "takes every proposal: induction without dialog", {}},
+      {"scripted", "answers read from a YAML answers file (regression tests)",
+       core::DescribeConfig<ScriptedOracleOptions>()},
+      {"console", "a person answers at the terminal (numbered items; end of input is an error)",
+       {}},
+  };
+  return registry;
+}
+
+std::unique_ptr<dialog::Oracle> MakeOracle(const OracleConfig& config,
+                                           const OracleContext& context) {
+  const std::string& k = config.kind;
+  if ((k == "perfect" || k == "noisy") && !context.scenario) {
+    throw ConfigError(fmt::format("oracle {}: expected a scenario (its true intention); got none", k));
+  }
+  if (k == "perfect") {
+    return std::make_unique<PerfectOracle>(*context.scenario, context.ground_truth, config.perfect);
+  }
+  if (k == "noisy") {
+    return std::make_unique<NoisyOracle>(*context.scenario, context.ground_truth, config.noisy);
+  }
+  if (k == "accept_all") return std::make_unique<AcceptAllOracle>();
+  if (k == "scripted") return std::make_unique<ScriptedOracle>(config.scripted);
+  if (k == "console") {
+    return std::make_unique<ConsoleOracle>(context.in ? *context.in : std::cin,
+                                           context.out ? *context.out : std::cerr);
+  }
+  std::string choices;
+  for (const auto& info : OracleRegistry()) choices += (choices.empty() ? "" : ", ") + info.name;
+  throw ConfigError(fmt::format("oracle: expected one of [{}]; got '{}'", choices, k));
+}
+
+}  // namespace rpd::oracles

@@ -1,0 +1,243 @@
+#include "oracles/scripted_oracle.h"
+
+#include <set>
+
+#include <fmt/format.h>
+
+#include "framework/core/atomic_file.h"
+#include "framework/core/error.h"
+#include "framework/dialog/session.h"
+#include "framework/language/text_format.h"
+#include "oracles/matching.h"
+
+namespace rpd::oracles {
+namespace {
+
+std::string Offered(const std::vector<language::Literal>& items) {
+  std::string out;
+  for (const auto& l : items) out += (out.empty() ? "" : ", ") + language::FormatLiteral(l);
+  return out.empty() ? "nothing" : out;
+}
+std::string Offered(const std::vector<language::Term>& items) {
+  std::string out;
+  for (const auto& t : items) out += (out.empty() ? "" : ", ") + language::FormatTerm(t);
+  return out.empty() ? "nothing" : out;
+}
+
+class Locator {
+ public:
+  Locator(const std::string& file, const YAML::Node& root) : file_(file), root_(root) {}
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
+                         const std::string& message) const {
+    const std::string where = node ? core::internal::Where(file_, node.Mark()) : file_;
+    throw ConfigError(fmt::format("{}: {}: {}", where, path, message));
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  YAML::Node root_;
+};
+
+// parses a literal written in the answers file; errors point at the item
+language::Literal LiteralAt(const Locator& loc, const YAML::Node& node, const std::string& path,
+                            const std::string& text) {
+  try {
+    return ParseLiteral(text, "literal");
+  } catch (const ParseError& e) {
+    loc.Fail(node, path, fmt::format("expected one literal of the planning language; got '{}' ({})",
+                                     text, e.what()));
+  }
+}
+language::Term TermAt(const Locator& loc, const YAML::Node& node, const std::string& path,
+                      const std::string& text) {
+  try {
+    return ParseTerm(text, "constant");
+  } catch (const ParseError& e) {
+    loc.Fail(node, path,
+             fmt::format("expected one term of the planning language; got '{}' ({})", text,
+                         e.what()));
+  }
+}
+
+// selected (or kept) indices from `chosen` and `excluded` lists; checks every item
+std::vector<int> Choose(const Locator& loc, const YAML::Node& entry, const std::string& path,
+                        const char* chosen_key, const std::vector<std::string>& chosen,
+                        const char* excluded_key, const std::vector<std::string>& excluded,
+                        const std::vector<language::Literal>& offered, const std::string& subject,
+                        double tol) {
+  std::set<int> in, out;
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    const YAML::Node node = entry[chosen_key][i];
+    const std::string p = fmt::format("{}.{}[{}]", path, chosen_key, i);
+    const int k = FindLiteral(offered, LiteralAt(loc, node, p, chosen[i]), tol);
+    if (k < 0) {
+      loc.Fail(node, p, fmt::format("'{}' was not offered for {}; offered: {}", chosen[i], subject,
+                                    Offered(offered)));
+    }
+    if (!in.insert(k).second) {
+      loc.Fail(node, p, fmt::format("contradictory answers: '{}' is listed twice", chosen[i]));
+    }
+  }
+  for (size_t i = 0; i < excluded.size(); ++i) {
+    const YAML::Node node = entry[excluded_key][i];
+    const std::string p = fmt::format("{}.{}[{}]", path, excluded_key, i);
+    const int k = FindLiteral(offered, LiteralAt(loc, node, p, excluded[i]), tol);
+    if (k < 0) {
+      loc.Fail(node, p, fmt::format("'{}' was not offered for {}; offered: {}", excluded[i],
+                                    subject, Offered(offered)));
+    }
+    if (in.count(k)) {
+      loc.Fail(node, p,
+               fmt::format("contradictory answers: '{}' is in both {} and {}", excluded[i],
+                           chosen_key, excluded_key));
+    }
+    if (!out.insert(k).second) {
+      loc.Fail(node, p, fmt::format("contradictory answers: '{}' is listed twice", excluded[i]));
+    }
+  }
+  return {in.begin(), in.end()};
+}
+
+std::vector<dialog::VariableChoice> Variables(const Locator& loc, const YAML::Node& entry,
+                                              const std::string& path,
+                                              const std::vector<ScriptedVariable>& vars,
+                                              const std::vector<language::Term>& offered,
+                                              const std::string& subject, double tol) {
+  std::vector<dialog::VariableChoice> out;
+  for (size_t i = 0; i < vars.size(); ++i) {
+    const YAML::Node node = entry["variables"][i];
+    const std::string p = fmt::format("{}.variables[{}]", path, i);
+    const int k = FindTerm(offered, TermAt(loc, node, p, vars[i].constant), tol);
+    if (k < 0) {
+      loc.Fail(node, p, fmt::format("constant '{}' was not offered for {}; offered: {}",
+                                    vars[i].constant, subject, Offered(offered)));
+    }
+    for (const auto& v : out) {
+      if (v.constant == k) {
+        loc.Fail(node, p,
+                 fmt::format("contradictory answers: constant '{}' is made a variable twice",
+                             vars[i].constant));
+      }
+    }
+    if (!dialog::IsValidVariableName(vars[i].name)) {
+      loc.Fail(node["name"], p + ".name",
+               fmt::format("expected a variable name (a letter, then letters, digits, _ or -); "
+                           "got '{}'",
+                           vars[i].name));
+    }
+    out.push_back({k, vars[i].name});
+  }
+  return out;
+}
+
+// the one entry of `list` (under `key`) whose group is `group`; nullptr if none
+template <typename T>
+const T* FindEntry(const Locator& loc, const YAML::Node& root, const char* key,
+                   const std::vector<T>& list, const std::string& group, size_t* index) {
+  const T* found = nullptr;
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (list[i].group != group) continue;
+    if (found) {
+      loc.Fail(root[key][i], fmt::format("{}[{}]", key, i),
+               fmt::format("contradictory answers: {} is answered twice (also by {}[{}])", group,
+                           key, *index));
+    }
+    found = &list[i];
+    *index = i;
+  }
+  return found;
+}
+
+}  // namespace
+
+ScriptedOracle::ScriptedOracle(const ScriptedOracleOptions& options)
+    : ScriptedOracle(core::ReadFile(options.answers), options.answers,
+                     options.position_tolerance) {}
+
+ScriptedOracle::ScriptedOracle(std::string_view text, std::string file_name,
+                               double position_tolerance)
+    : file_(std::move(file_name)), tolerance_(position_tolerance) {
+  root_ = core::internal::ParseYaml(text, file_);
+  core::LoadYamlNode(root_, file_, "", &answers_);
+}
+
+dialog::SegmentationAnswer ScriptedOracle::Answer(const dialog::SegmentationQuestion&) {
+  dialog::SegmentationAnswer a;
+  if (!answers_.segmentation) return a;
+  a.accept = answers_.segmentation->accept;
+  for (const auto& item : answers_.segmentation->corrected) {
+    a.corrected.push_back({item.kind, item.first, item.last});
+  }
+  return a;
+}
+
+dialog::IntentionAnswer ScriptedOracle::Answer(const dialog::IntentionQuestion& q) {
+  const Locator loc(file_, root_);
+  size_t index = 0;
+  const ScriptedIntention* e =
+      FindEntry(loc, root_, "intention", answers_.intention, q.group_name, &index);
+  const std::string subject = fmt::format("{} ({})", q.group_name, q.object);
+  if (!e) {
+    throw ConfigError(
+        fmt::format("{}: no answer for the intention question about {}", file_, subject));
+  }
+  const YAML::Node entry = root_["intention"][index];
+  const std::string path = fmt::format("intention[{}]", index);
+  dialog::IntentionAnswer a;
+  a.selected = Choose(loc, entry, path, "select", e->select, "reject", e->reject, q.atoms,
+                      subject, tolerance_);
+  a.variables = Variables(loc, entry, path, e->variables, q.constants, subject, tolerance_);
+  return a;
+}
+
+dialog::CriterionAnswer ScriptedOracle::Answer(const dialog::CriterionQuestion& q) {
+  const Locator loc(file_, root_);
+  size_t index = 0;
+  const ScriptedCriterion* e =
+      FindEntry(loc, root_, "criteria", answers_.criteria, q.group_name, &index);
+  const std::string subject = fmt::format("{} ({})", q.group_name, q.object);
+  if (!e) {
+    throw ConfigError(
+        fmt::format("{}: no answer for the criterion question about {}", file_, subject));
+  }
+  const YAML::Node entry = root_["criteria"][index];
+  const std::string path = fmt::format("criteria[{}]", index);
+  dialog::CriterionAnswer a;
+  a.keep = Choose(loc, entry, path, "keep", e->keep, "drop", e->drop, q.literals, subject,
+                  tolerance_);
+  a.variables = Variables(loc, entry, path, e->variables, q.constants, subject, tolerance_);
+  return a;
+}
+
+dialog::LoopAnswer ScriptedOracle::Answer(const dialog::LoopQuestion& q) {
+  const std::string subject = q.group_names.empty()
+                                  ? std::string("?")
+                                  : q.group_names.front() + "-" + q.group_names.back();
+  for (size_t i = 0; i < answers_.loops.size(); ++i) {
+    const auto& l = answers_.loops[i];
+    if (l.groups != q.group_names) continue;
+    dialog::LoopAnswer a;
+    a.accept = l.accept;
+    a.kind = l.kind;
+    a.condition = l.condition;
+    if (a.accept && a.condition.empty()) {
+      Locator(file_, root_).Fail(root_["loops"][i], fmt::format("loops[{}].condition", i),
+                                 "expected the loop's end condition (accept: true); got none");
+    }
+    if (a.accept) {
+      try {
+        language::ParseCondition(a.condition, "condition");
+      } catch (const ParseError& err) {
+        Locator(file_, root_).Fail(root_["loops"][i]["condition"],
+                                   fmt::format("loops[{}].condition", i),
+                                   fmt::format("expected a condition; got '{}' ({})", a.condition,
+                                               err.what()));
+      }
+    }
+    return a;
+  }
+  throw ConfigError(fmt::format("{}: no answer for the loop question about {}", file_, subject));
+}
+
+}  // namespace rpd::oracles
