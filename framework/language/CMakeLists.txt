@@ -7,4 +7,5 @@ rpd_add_library(language
     text_format.cc
     json_format.cc
     translator.cc
+    plan_check.cc
   PUBLIC_DEPS rpd::core rpd::world Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)

@@ -159,22 +159,29 @@ void CollectCalls(const std::vector<Operator>& body, std::vector<const Operator*
   }
 }
 
-void CheckBasics(const std::string& plan, const std::vector<Operator>& body,
-                 std::vector<std::string>* issues) {
+using Issues = std::vector<ValidationIssue>;
+
+void Add(Issues* issues, const Operator& at, std::string message) {
+  issues->push_back(ValidationIssue{at.line, at.column, std::move(message)});
+}
+
+void CheckBasics(const std::string& plan, const std::vector<Operator>& body, Issues* issues) {
   for (const auto& op : body) {
     if (op.kind == Operator::Kind::kBasic) {
       const BasicOperation& bo = op.basic;
       if (bo.is_motion()) {
         for (const Term* t : {&bo.source, &bo.destination}) {
           if (t->kind() != Term::Kind::kFrame && !t->is_variable()) {
-            issues->push_back(fmt::format("plan '{}': {}: expected a frame or a variable as "
-                                          "source and destination",
-                                          plan, BoName(bo.kind)));
+            Add(issues, op,
+                fmt::format("plan '{}': {}: expected a frame or a variable as source and "
+                            "destination",
+                            plan, BoName(bo.kind)));
           }
         }
       } else if (!bo.object && !bo.frame && !bo.width_counts) {
-        issues->push_back(fmt::format("plan '{}': {}: expected an object, a frame or a width",
-                                      plan, BoName(bo.kind)));
+        Add(issues, op,
+            fmt::format("plan '{}': {}: expected an object, a frame or a width", plan,
+                        BoName(bo.kind)));
       }
     }
     CheckBasics(plan, op.body, issues);
@@ -184,21 +191,22 @@ void CheckBasics(const std::string& plan, const std::vector<Operator>& body,
 
 }  // namespace
 
-std::vector<std::string> Validate(const PlanFile& file, const std::vector<std::string>& known) {
-  std::vector<std::string> issues;
+std::vector<ValidationIssue> Validate(const PlanFile& file,
+                                      const std::vector<std::string>& known) {
+  Issues issues;
   std::map<std::string, const Operator*> plans;
   for (const auto& p : file.plans) {
     if (p.kind != Operator::Kind::kPlan) {
-      issues.push_back("expected only plan definitions at the top level");
+      Add(&issues, p, "expected only plan definitions at the top level");
       continue;
     }
     if (!plans.emplace(p.name, &p).second) {
-      issues.push_back(fmt::format("plan '{}' is defined twice", p.name));
+      Add(&issues, p, fmt::format("plan '{}' is defined twice", p.name));
     }
     std::set<std::string> params;
     for (const auto& v : p.params) {
       if (!params.insert(v).second) {
-        issues.push_back(fmt::format("plan '{}': parameter ?{} is listed twice", p.name, v));
+        Add(&issues, p, fmt::format("plan '{}': parameter ?{} is listed twice", p.name, v));
       }
     }
   }
@@ -213,16 +221,16 @@ std::vector<std::string> Validate(const PlanFile& file, const std::vector<std::s
       auto it = plans.find(c->name);
       if (it == plans.end()) {
         if (!external.count(c->name)) {
-          issues.push_back(fmt::format("plan '{}': calls '{}', which is not defined", p.name,
-                                       c->name));
+          Add(&issues, *c,
+              fmt::format("plan '{}': calls '{}', which is not defined", p.name, c->name));
         }
         continue;
       }
       edges[p.name].push_back(c->name);
       if (it->second->params.size() != c->args.size()) {
-        issues.push_back(fmt::format("plan '{}': call of '{}': expected {} arguments; got {}",
-                                     p.name, c->name, it->second->params.size(),
-                                     c->args.size()));
+        Add(&issues, *c,
+            fmt::format("plan '{}': call of '{}': expected {} arguments; got {}", p.name,
+                        c->name, it->second->params.size(), c->args.size()));
       }
     }
   }
@@ -249,7 +257,7 @@ std::vector<std::string> Validate(const PlanFile& file, const std::vector<std::s
     if (visit(p.name, &path)) {
       std::string chain;
       for (size_t i = 0; i < path.size(); ++i) chain += (i ? " -> " : "") + path[i];
-      issues.push_back(fmt::format("plans call themselves: {}", chain));
+      Add(&issues, p, fmt::format("plans call themselves: {}", chain));
       break;
     }
   }

@@ -62,6 +62,8 @@ struct Operator {
   std::string name;               // kPlan: its name; kCall: the called plan
   std::vector<std::string> params;  // kPlan: parameter variable names (without '?')
   std::vector<Term> args;           // kCall: arguments, one per parameter of the called plan
+  int line = 0;    // where the parser found it (1-based; 0: not parsed from text)
+  int column = 0;
 
   static Operator Basic(BasicOperation bo);
   static Operator If(Condition condition, std::vector<Operator> then_body,
@@ -72,7 +74,7 @@ struct Operator {
   static Operator Call(std::string name, std::vector<Term> args = {});
 };
 
-/// Structural equality (conditions as sets, terms with tolerance).
+/// Structural equality (conditions as sets, terms with tolerance; source places ignored).
 bool operator==(const BasicOperation& a, const BasicOperation& b);
 bool operator==(const Operator& a, const Operator& b);
 
@@ -87,11 +89,18 @@ struct PlanFile {
 /// An instantiated BO program: a flat list of BOs with concrete frames (input of translators).
 using Program = std::vector<BasicOperation>;
 
+/// A problem found by Validate, at the operator's place in the text it was parsed from (0: unknown).
+struct ValidationIssue {
+  int line = 0;
+  int column = 0;
+  std::string message;
+};
+
 /// Checks a plan file: plan names unique and not reserved; every call names a plan of the file
 /// (or of `known_plans`) with as many arguments as it has parameters; no plan calls itself
 /// directly or indirectly; grip/ungrip have an object, a frame or a width; motions have frames or
 /// variables as source and destination. Returns the problems found (empty: valid).
-std::vector<std::string> Validate(const PlanFile& file,
+std::vector<ValidationIssue> Validate(const PlanFile& file,
                                   const std::vector<std::string>& known_plans = {});
 
 /// Flattens a plan that holds only BOs and calls (no branches, no loops) into a program, inlining

@@ -659,7 +659,10 @@ class Parser {
       if (!any) FailAt(Peek(), "'pre:' or 'post:'");
       ExpectPunct(']');
     }
+    const Token& start = Peek();
     Operator op = ParseStatement();
+    op.line = start.line;
+    op.column = start.column;
     op.pre = std::move(pre);
     op.post = std::move(post);
     return op;
@@ -767,6 +770,7 @@ class Parser {
   }
 
   Operator ParsePlan() {
+    const Token& start = Peek();
     ExpectName("plan");
     const Token& name = Peek();
     if (name.type != Token::Type::kName || Keywords().count(name.text) ||
@@ -775,6 +779,8 @@ class Parser {
     }
     Next();
     Operator plan = Operator::Plan(name.text, {});
+    plan.line = start.line;
+    plan.column = start.column;
     if (PeekPunct('(')) {
       Next();
       if (!PeekPunct(')')) {

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "framework/core/atomic_file.h"
@@ -151,11 +152,14 @@ TEST(TextFormatTest, ValidateFindsProblems) {
   const PlanFile file = ParsePlanFile(
       "plan a { body: b ; c(x) }\nplan b { body: a }\nplan c(?x,?y) { body: grip(?x) }\n"
       "plan a { body: }");
-  const auto issues = Validate(file, {});
+  std::vector<std::string> issues;
+  for (const auto& i : Validate(file, {})) {
+    issues.push_back(fmt::format("{}:{}: {}", i.line, i.column, i.message));
+  }
   EXPECT_EQ(issues, (std::vector<std::string>{
-                        "plan 'a' is defined twice",
-                        "plan 'a': call of 'c': expected 2 arguments; got 1",
-                        "plans call themselves: a -> b -> a"}))
+                        "4:1: plan 'a' is defined twice",
+                        "1:20: plan 'a': call of 'c': expected 2 arguments; got 1",
+                        "1:1: plans call themselves: a -> b -> a"}))
       << ::testing::PrintToString(issues);
 }
 
