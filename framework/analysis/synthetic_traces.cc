@@ -31,7 +31,8 @@ double MinimumJerk(double u) {
 
 class Timeline {
  public:
-  Timeline(Eigen::Vector3d start, double counts) : p_(start), c_(counts) {}
+  Timeline(Eigen::Vector3d start, double counts, double rate_hz)
+      : p_(start), c_(counts), rate_hz_(rate_hz) {}
 
   void Move(const Eigen::Vector3d& target, double speed, BoKind label, int group) {
     const double duration = std::max(0.5, (target - p_).norm() / speed);
@@ -40,8 +41,12 @@ class Timeline {
   void Pause(double duration, BoKind label, int group) {
     if (duration > 0) Add(duration, label, group, p_, c_);
   }
+  // the gripper phase ends on a sample time, so the sample after it shows no further change
   void Gripper(double counts, double duration, BoKind label, int group) {
-    Add(duration, label, group, p_, counts);
+    const double end = std::ceil((t_ + duration) * rate_hz_ - 1e-9) / rate_hz_;
+    Add(end - t_, label, group, p_, counts);
+    phases_.back().t1 = end;
+    t_ = end;
   }
   void set_bowl_grip(double v) { bowl_grip_ = v; }
   const Eigen::Vector3d& position() const { return p_; }
@@ -68,6 +73,7 @@ class Timeline {
   double t_ = 0;
   Eigen::Vector3d p_;
   double c_;
+  double rate_hz_;
   double bowl_grip_ = 0;
   std::vector<Phase> phases_;
 };
@@ -130,7 +136,7 @@ trace::Trace GenerateSyntheticTrace(const SyntheticTraceOptions& o, std::uint64_
 
   const Eigen::Vector3d start(core::Uniform(rng, -0.1, 0.2), core::Uniform(rng, 0.1, 0.3),
                               core::Uniform(rng, 0.50, 0.56));
-  Timeline tl(start, o.open_counts);
+  Timeline tl(start, o.open_counts, o.rate_hz);
   tl.Pause(core::Uniform(rng, 0.2, 1.0), BoKind::kTransfer, 0);
 
   auto transfer = [&](const Eigen::Vector3d& target, int group) {
@@ -189,7 +195,9 @@ trace::Trace GenerateSyntheticTrace(const SyntheticTraceOptions& o, std::uint64_
   for (int k = 0;; ++k) {
     const double t = k / o.rate_hz;
     if (t > end + 1e-9) break;
-    while (ph + 1 < phases.size() && t >= phases[ph].t1) ++ph;
+    // a sample at a phase's end time still belongs to it (its end state), so signal changes
+    // and labels agree: the first sample with a changed gripper reading is in the gripper phase
+    while (ph + 1 < phases.size() && t > phases[ph].t1) ++ph;
     const Phase& p = phases[ph];
     const double u = p.t1 > p.t0 ? std::clamp((t - p.t0) / (p.t1 - p.t0), 0.0, 1.0) : 1.0;
     const Eigen::Vector3d clean = position_at(t, ph);

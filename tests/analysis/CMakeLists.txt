@@ -1,0 +1,6 @@
+rpd_add_test(analysis_filter_test SOURCES filter_test.cc DEPS rpd::analysis)
+rpd_add_test(analysis_tdnn_test SOURCES tdnn_test.cc DEPS rpd::analysis)
+rpd_add_test(analysis_bo_sequence_test SOURCES bo_sequence_test.cc DEPS rpd::analysis)
+rpd_add_test(analysis_metrics_test SOURCES metrics_test.cc DEPS rpd::analysis)
+rpd_add_test(analysis_synthetic_traces_test SOURCES synthetic_traces_test.cc DEPS rpd::analysis)
+rpd_add_test(analysis_segmenter_test SOURCES segmenter_test.cc DEPS rpd::analysis nlohmann_json::nlohmann_json)
