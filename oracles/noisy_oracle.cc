@@ -50,14 +50,18 @@ dialog::SegmentationAnswer NoisyOracle::Answer(const dialog::SegmentationQuestio
 dialog::IntentionAnswer NoisyOracle::Answer(const dialog::IntentionQuestion& q) {
   dialog::IntentionAnswer a = perfect_.Answer(q);
   a.selected = FlipSet(a.selected, q.atoms.size(), options_.error_rate, rng_);
-  a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+  if (options_.flip_variables) {
+    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+  }
   return a;
 }
 
 dialog::CriterionAnswer NoisyOracle::Answer(const dialog::CriterionQuestion& q) {
   dialog::CriterionAnswer a = perfect_.Answer(q);
   a.keep = FlipSet(a.keep, q.literals.size(), options_.error_rate, rng_);
-  a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+  if (options_.flip_variables) {
+    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+  }
   return a;
 }
 

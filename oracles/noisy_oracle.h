@@ -21,6 +21,7 @@ struct NoisyOracleOptions {
   std::uint64_t seed = 0;
   std::string key = "induction";
   double position_tolerance = 0.01;
+  bool flip_variables = true;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("error_rate", &error_rate, core::Range{0.0, 1.0},
@@ -29,6 +30,8 @@ struct NoisyOracleOptions {
     a->Visit("key", &key, core::Doc{"trial key of the random stream"});
     a->Visit("position_tolerance", &position_tolerance, core::Range{0.0, 1.0},
              core::Doc{"metres, as for perfect"});
+    a->Visit("flip_variables", &flip_variables,
+             core::Doc{"also flip the constants made variables (false: only atoms and literals)"});
   }
 };
 

@@ -322,6 +322,15 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
             world::DropObject(w, name, ro);
             w.SetOpening(w.manipulator().max_opening);
             const Conjunction relations = ObjectRelations(w, name, ro);
+            // the place depends on what it rests on when that is a movable object (stacking)
+            for (const auto& l : relations) {
+              if (l.atom.predicate != "on") continue;
+              const world::Object* support = w.FindObject(l.atom.args[1].name());
+              if (support && support->movable()) {
+                e.pre.push_back(
+                    Pos("position", {Sym(support->name), Term::Position(support->X_WO.position)}));
+              }
+            }
             gt.X_WO_end = w.GetObject(name).X_WO;
             gt.support_end = SupportOf(relations);
             e.add = PostOrder(relations);

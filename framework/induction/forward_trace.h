@@ -15,7 +15,9 @@
 //   depart, first after grip pre: holds(manipulator,O)   del: on/in/position at the old place
 //                            add: space(T, old place) when a T fits there (the held object ignored)
 //   approach before ungrip   pre: space(T, place)      (the place the object will be released at)
-//   ungrip                   pre: holds(manipulator,O)   del: holds, space(T, place)
+//   ungrip                   pre: holds(manipulator,O), and position(S, p_S) when O comes to rest
+//                            on a movable object S (stacking: the place exists because S is there)
+//                            del: holds, space(T, place)
 //                            add: every relation of O at its new place (position, on/in, type)
 //   depart, gripper free     del: enclosed(O,manipulator)
 //   transfer                 (none)

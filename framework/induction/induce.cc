@@ -279,7 +279,15 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
     q.group = k;
     q.group_name = groups[k].name;
     q.object = groups[k].object;
-    q.atoms = groups[k].effects.add;
+    // the demonstration's lasting changes made by this group (seed: "the postconditions of the
+    // demonstration that are related to the same Object Group")
+    for (const auto& l : groups[k].effects.add) {
+      const auto& demo = plan.forward.demonstration.add;
+      if (std::any_of(demo.begin(), demo.end(),
+                      [&](const Literal& d) { return LiteralsMatch(d, l); })) {
+        q.atoms.push_back(l);
+      }
+    }
     q.constants = Constants(q.atoms);
     for (const auto& c : q.constants) q.suggested_names.push_back(namer.Suggest(c));
     const dialog::IntentionAnswer a = session.Ask(q);
@@ -456,6 +464,13 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
           loop.kind = a.kind;
           loop.condition = language::ParseCondition(a.condition, "loop answer");
           loop.body_plan = groups[k0].name;
+          // the precondition: the looped groups' own requirements are now the loop's
+          for (int k : q.groups) {
+            for (const auto& d : group_plans[k].pre.disjuncts()) {
+              precondition = WithoutLiterals(precondition, d);
+            }
+            if (k != k0) looped[k] = true;
+          }
           // the generalized body replaces the first group's plan
           Operator& body_plan = group_plans[k0];
           body_plan.pre = Condition::FromConjunction(*pre_g);
@@ -468,13 +483,6 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
             }
             op.pre = language::ReplaceTerm(op.pre, plan.object_terms[k0], *object_g);
             op.post = language::ReplaceTerm(op.post, plan.object_terms[k0], *object_g);
-          }
-          // the precondition: the looped groups' own requirements are now the loop's
-          for (int k : q.groups) {
-            for (const auto& d : group_plans[k].pre.disjuncts()) {
-              precondition = WithoutLiterals(precondition, d);
-            }
-            if (k != k0) looped[k] = true;
           }
           if (loop.kind == "repeat") {
             precondition = language::Conjoin(Condition::FromConjunction(*pre_g), precondition);

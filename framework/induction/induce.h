@@ -4,7 +4,8 @@
 // its initial world to a generalized plan, asking an oracle through a dialog::Session:
 //   0. segmentation review (only for segmented input, when `review_segmentation` is set);
 //   1. object groups; 2. forward trace (framework/induction/forward_trace.h);
-//   3. intention: each group's postcondition atoms are offered, the oracle picks the intended
+//   3. intention: each group's postcondition atoms that last to the end of the demonstration
+//      (those in the demonstration's postcondition) are offered; the oracle picks the intended
 //      ones (and may turn constants into variables);
 //   4. backward trace, exactly the seed's determine-branches (BackwardTrace below);
 //   5. object selection criteria: per kept group, the tightest criterion is offered; dropped
