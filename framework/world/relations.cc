@@ -241,8 +241,14 @@ std::optional<std::string> FindObjectAtTool(const World& world, const RelationOp
 std::optional<RestingPlace> FindRestingPlace(const World& world, std::string_view object,
                                              const Pose& X_WO, const RelationOptions& options) {
   const Object& falling = GetMovable(world, object);
+  return FindSupportBelow(world, falling.shape, X_WO, options, falling.name);
+}
+
+std::optional<RestingPlace> FindSupportBelow(const World& world, const Shape& shape,
+                                             const Pose& X_WO, const RelationOptions& options,
+                                             std::string_view ignore) {
   const auto& held = world.manipulator().held;
-  const double base = BottomZ(falling.shape, X_WO);
+  const double base = BottomZ(shape, X_WO);
   const double limit = base + options.rest_tolerance;
   std::optional<RestingPlace> best;
   double best_z = -std::numeric_limits<double>::infinity();
@@ -253,19 +259,19 @@ std::optional<RestingPlace> FindRestingPlace(const World& world, std::string_vie
     }
   };
   for (const Object& o : world.objects()) {
-    if (o.name == falling.name || (held && *held == o.name)) continue;
+    if (o.name == ignore || (held && *held == o.name)) continue;
     bool inside = false;
     for (const Compartment& c : o.compartments) {
       const CompartmentRef ref{&o, &c};
       const Pose X_WF = ref.FloorPose();
-      if (FootprintInsideRectangle(falling.shape, X_WO, X_WF, 0.5 * c.size.head<2>(),
+      if (FootprintInsideRectangle(shape, X_WO, X_WF, 0.5 * c.size.head<2>(),
                                    options.containment_tolerance)) {
         inside = true;
         consider(X_WF.position.z(), c.name, true);
       }
     }
     if (inside) continue;
-    if (FootprintsOverlap(falling.shape, X_WO, o.shape, o.X_WO, options.contact_margin)) {
+    if (FootprintsOverlap(shape, X_WO, o.shape, o.X_WO, options.contact_margin)) {
       consider(TopZ(o.shape, o.X_WO), o.name, false);
     }
   }

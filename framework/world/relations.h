@@ -129,6 +129,12 @@ struct RestingPlace {
 std::optional<RestingPlace> FindRestingPlace(const World& world, std::string_view object,
                                              const Pose& X_WO, const RelationOptions& options = {});
 
+/// The same for any `shape` released at X_WO (the object named `ignore`, if any, is not a
+/// surface): used to place objects that are not yet in the world.
+std::optional<RestingPlace> FindSupportBelow(const World& world, const Shape& shape,
+                                             const Pose& X_WO, const RelationOptions& options = {},
+                                             std::string_view ignore = {});
+
 /// Lets a movable object that is not held fall onto its RestingPlace (World::MoveObject). Returns
 /// the place, or nullopt (object unchanged) when nothing is below. Throws rpd::DataError for an
 /// unknown, fixed or held object.

@@ -75,6 +75,17 @@ TEST(ScenarioTest, EveryScenarioLoadsAndItsScriptReachesItsTargets) {
   }
 }
 
+TEST(ScenarioTest, EveryScenarioRoundTripsThroughYaml) {
+  for (const std::string& file : ScenarioFiles()) {
+    SCOPED_TRACE(file);
+    const Scenario scenario = LoadScenario(file);
+    const std::string text = core::SaveYamlString(scenario.config);
+    const Scenario again = LoadScenarioString(text, "again.yaml");
+    EXPECT_EQ(core::SaveYamlString(again.config), text);
+    EXPECT_EQ(SaveWorldString(again.world), SaveWorldString(scenario.world));
+  }
+}
+
 // the seed's PUMA 260 works with the tool pointing down within these bounds
 TEST(ScenarioTest, PositionsArePlausibleForThePuma) {
   for (const std::string& file : ScenarioFiles()) {
