@@ -54,5 +54,126 @@ TEST(PaperCaseTest, PerfectOracleGivesFigures12And13) {
   std::cout << language::FormatPlanFile(r.plan.plans);
 }
 
+TEST(PaperCaseTest, ScriptedFigure11AnswersGiveTheSamePlan) {
+  const world::Scenario s = PaperCase();
+  oracles::ScriptedOracle oracle(oracles::ScriptedOracleOptions{
+      std::string(RPD_SOURCE_DIR) + "/tests/data/induction/paper_case_answers.yaml"});
+  dialog::Transcript transcript;
+  const InductionResult r = RunInduction(oracle, &transcript);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(FormatPlanOutline(r.plan), "OG1 ; if not space(cylinder,(-70 180 530)) then OG2 ; OG4");
+  EXPECT_EQ(r.plan.precondition, language::ParseCondition(kFigure13));
+  // Figure 11
+  EXPECT_EQ(Condition::FromConjunction(r.plan.intention),
+            language::ParseCondition("position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ "
+                                     "type(cyl1,cylinder) ^ position(cyl2,(-70 180 530)) ^ "
+                                     "in(cyl2,shelf10) ^ type(cyl2,cylinder)"));
+  // 4 intention questions + 3 criteria (OG3 is dropped before the criteria are asked)
+  EXPECT_EQ(transcript.cost.questions, 7);
+  EXPECT_EQ(transcript.oracle, "scripted");
+  // the cylinders' start positions are variables in the group plans' postconditions
+  EXPECT_EQ(r.plan.variables.at("(220 225 460)"), "p1");
+}
+
+TEST(PaperCaseTest, PerfectAndScriptedTranscriptsAgreeOnCost) {
+  const world::Scenario s = PaperCase();
+  oracles::PerfectOracle perfect(s, {});
+  dialog::Transcript a;
+  RunInduction(perfect, &a);
+  oracles::ScriptedOracle scripted(oracles::ScriptedOracleOptions{
+      std::string(RPD_SOURCE_DIR) + "/tests/data/induction/paper_case_answers.yaml"});
+  dialog::Transcript b;
+  RunInduction(scripted, &b);
+  EXPECT_EQ(a.cost.questions, b.cost.questions);
+  EXPECT_EQ(a.cost.items_answered, b.cost.items_answered);
+  EXPECT_EQ(a.cost.corrections, b.cost.corrections);
+  // the transcript round-trips through YAML
+  const dialog::Transcript back =
+      core::LoadYamlString<dialog::Transcript>(dialog::FormatTranscript(a), "transcript.yaml");
+  EXPECT_EQ(back.cost, a.cost);
+  ASSERT_EQ(back.entries.size(), a.entries.size());
+  EXPECT_EQ(back.entries[0].offered, a.entries[0].offered);
+}
+
+// accept_all intends every lasting change: every group with one is kept, nothing branches, and the
+// precondition is the single conjunction of the demonstration's requirements (no generalization:
+// start positions stay constants, the grip keeps its width and frame).
+TEST(PaperCaseTest, AcceptAllKeepsEveryGroupWithoutBranches) {
+  oracles::AcceptAllOracle oracle;
+  dialog::Transcript transcript;
+  const InductionResult r = RunInduction(oracle, &transcript);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(FormatPlanOutline(r.plan), "OG1 ; OG2 ; OG3 ; OG4");
+  EXPECT_EQ(r.plan.precondition.size(), 1u);
+  EXPECT_EQ(r.plan.precondition,
+            language::ParseCondition(
+                "on(cyl1,tray) ^ type(cyl1,cylinder) ^ position(cyl1,(220 225 460)) ^ "
+                "space(cylinder,(-68 240 530)) ^ in(cub1,shelf10) ^ type(cub1,cube) ^ "
+                "position(cub1,(-72 170 530)) ^ space(cube,(225 205 460)) ^ on(cub2,tray) ^ "
+                "type(cub2,cube) ^ position(cub2,(180 140 460)) ^ space(cube,(125 245 460)) ^ "
+                "on(cyl2,tray) ^ type(cyl2,cylinder) ^ position(cyl2,(307 65 460))"))
+      << FormatPrecondition(r.plan);
+  EXPECT_EQ(transcript.cost.corrections, 0);
+  EXPECT_EQ(transcript.cost.questions, 8);
+  const language::Operator* og1 = r.plan.plans.Find("OG1");
+  ASSERT_NE(og1, nullptr);
+  EXPECT_EQ(language::FormatStep(og1->body[2]).find("grip(cyl1 | on(cyl1,tray)"),
+            language::FormatStep(og1->body[2]).find("grip("));
+  EXPECT_NE(language::FormatStep(og1->body[2]).find("(2692)"), std::string::npos);
+}
+
+TEST(PaperCaseTest, PlanFileRoundTripsThroughTheTextFormat) {
+  const world::Scenario s = PaperCase();
+  oracles::PerfectOracle oracle(s, {});
+  const InductionResult r = RunInduction(oracle);
+  const std::string text = language::FormatPlanFile(r.plan.plans);
+  const language::PlanFile back = language::ParsePlanFile(text, "plan.txt");
+  EXPECT_EQ(language::FormatPlanFile(back), text);
+  EXPECT_TRUE(language::Validate(back).empty());
+}
+
+TEST(PaperCaseTest, GroupsAndForwardTraceFollowTheScript) {
+  const world::Scenario s = PaperCase();
+  const BoSequence bos = GroundTruthFromScenario(s);
+  ASSERT_EQ(bos.size(), 32u);
+  const GroupingResult g = FormObjectGroups(bos);
+  ASSERT_TRUE(g.ok) << g.reason;
+  ASSERT_EQ(g.groups.size(), 4u);
+  EXPECT_EQ(g.groups[1].first_bo, 8);
+  EXPECT_EQ(g.groups[1].grip_bo, 10);
+  EXPECT_EQ(g.groups[1].last_bo, 15);
+  const ForwardTrace ft = TraceForward(s.world, bos, g.groups);
+  ASSERT_TRUE(ft.ok) << ft.reason;
+  EXPECT_EQ(ft.groups[0].object, "cyl1");
+  EXPECT_EQ(ft.groups[1].object, "cub1");
+  EXPECT_EQ(ft.groups[2].object, "cub2");
+  EXPECT_EQ(ft.groups[3].object, "cyl2");
+  EXPECT_EQ(ft.groups[3].support_end, "shelf10");
+  // OG1's postcondition as the seed prints it (Figure 10, first four atoms)
+  EXPECT_EQ(language::FormatConjunction(ft.groups[0].effects.add),
+            "position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) ^ "
+            "space(cylinder,(220 225 460))");
+  // the grip's tightest criterion: width, tool frame, then every relation of the object then
+  EXPECT_EQ(language::FormatConjunction(ft.groups[0].criterion),
+            "grip_counts(cyl1,2692) ^ grip_frame(cyl1,(220,225,480)) ^ on(cyl1,tray) ^ "
+            "type(cyl1,cylinder) ^ position(cyl1,(220 225 460))");
+}
+
+TEST(PaperCaseTest, BadSequencesAreExpectedOutcomes) {
+  const world::Scenario s = PaperCase();
+  BoSequence bos = GroundTruthFromScenario(s);
+  bos.erase(bos.begin() + 1);  // the approach before the first grip
+  const GroupingResult g = FormObjectGroups(bos);
+  EXPECT_FALSE(g.ok);
+  EXPECT_NE(g.reason.find("BO 2 (grip((220,225,480),(2692))): grip without an approach"),
+            std::string::npos)
+      << g.reason;
+  oracles::AcceptAllOracle oracle;
+  dialog::Session session(oracle);
+  const InductionResult r = Induce(s.world, bos, session);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("not segmentable"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rpd::induction
