@@ -134,6 +134,24 @@ namespace {
 
 std::string TypeName(const json& j) { return j.type_name(); }
 
+// what the text format can print and read back: NAME = [A-Za-z_][A-Za-z0-9_-]*
+bool IsName(const std::string& s) {
+  if (s.empty()) return false;
+  auto start = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (!start(s[0])) return false;
+  for (char c : s) {
+    if (!start(c) && !(c >= '0' && c <= '9') && c != '-') return false;
+  }
+  return true;
+}
+
+bool IsReserved(const std::string& s) {
+  static const std::set<std::string> k = {"plan", "if",    "then",  "else", "while",
+                                          "do",   "repeat", "until", "not",  "v",
+                                          "true", "false", "equal", "nil"};
+  return k.count(s) > 0;
+}
+
 class Reader {
  public:
   explicit Reader(std::string_view file) : file_(file) {}
@@ -195,29 +213,59 @@ class Reader {
     const std::string key = j.begin().key();
     const json& value = j.begin().value();
     const std::string sub = path + "/" + key;
-    if (key == "symbol") return Term::Symbol(String(value, sub));
-    if (key == "variable") return Term::Variable(String(value, sub));
+    if (key == "symbol") return Term::Symbol(Name(value, sub, false));
+    if (key == "variable") return Term::Variable(Name(value, sub, false));
     if (key == "number") return Term::Number(Number(value, sub));
-    if (key == "position") {
-      auto v = Numbers(value, sub, 3);
-      return Term::Position(Eigen::Vector3d(v[0], v[1], v[2]));
-    }
+    if (key == "position") return Term::Position(Coordinates(value, sub));
     Object(value, sub, {"p_WT", "q_WT"});
-    auto p = Numbers(Member(value, sub, "p_WT"), sub + "/p_WT", 3);
     Frame f;
-    f.p_WT = Eigen::Vector3d(p[0], p[1], p[2]);
+    f.p_WT = Coordinates(Member(value, sub, "p_WT"), sub + "/p_WT");
     if (value.contains("q_WT")) {
       auto q = Numbers(value["q_WT"], sub + "/q_WT", 4);
       f.q_WT = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      if (std::abs(f.q_WT->norm() - 1.0) > 1e-3) {
+        Fail(sub + "/q_WT", "a unit quaternion [w, x, y, z]", "another one");
+      }
     }
     return Term::FrameTerm(f);
+  }
+
+  // a name the text format can print: NAME syntax, and (for predicates and plans) not reserved
+  std::string Name(const json& j, const std::string& path, bool not_reserved) const {
+    const std::string s = String(j, path);
+    if (!IsName(s) || (not_reserved && IsReserved(s))) {
+      Fail(path, not_reserved ? "a name ([A-Za-z_][A-Za-z0-9_-]*, not a reserved word)"
+                              : "a name ([A-Za-z_][A-Za-z0-9_-]*)",
+           fmt::format("'{}'", s));
+    }
+    return s;
+  }
+
+  // metres, within the text format's ±1e9 mm
+  Eigen::Vector3d Coordinates(const json& j, const std::string& path) const {
+    auto v = Numbers(j, path, 3);
+    for (double x : v) {
+      if (std::abs(x) > 1e6) Fail(path, "coordinates within ±1e6 m", fmt::format("{}", x));
+    }
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+
+  // a frame (or, with variable_ok, a variable); with object a symbol or a variable
+  Term ReadKind(const json& j, const std::string& path, bool variable_ok, bool object) const {
+    Term t = ReadTerm(j, path);
+    const bool ok = object ? (t.is_symbol() || t.is_variable())
+                           : (t.kind() == Term::Kind::kFrame || (variable_ok && t.is_variable()));
+    if (!ok) {
+      Fail(path, object ? "a symbol or a variable" : (variable_ok ? "a frame or a variable" : "a frame"),
+           "another kind of term");
+    }
+    return t;
   }
 
   Literal ReadLiteral(const json& j, const std::string& path) const {
     Object(j, path, {"predicate", "args", "negated"});
     Literal lit;
-    lit.atom.predicate = String(Member(j, path, "predicate"), path + "/predicate");
-    if (lit.atom.predicate.empty()) Fail(path + "/predicate", "a predicate name", "''");
+    lit.atom.predicate = Name(Member(j, path, "predicate"), path + "/predicate", true);
     const json& args = Array(Member(j, path, "args"), path + "/args");
     for (size_t i = 0; i < args.size(); ++i) {
       lit.atom.args.push_back(ReadTerm(args[i], fmt::format("{}/args/{}", path, i)));
@@ -258,24 +306,42 @@ class Reader {
       for (const char* k : {"object", "selection", "frame", "width_counts"}) {
         if (j.contains(k)) Fail(path, "no key '" + std::string(k) + "' in a motion", "one");
       }
-      bo.source = ReadTerm(Member(j, path, "source"), path + "/source");
-      bo.destination = ReadTerm(Member(j, path, "destination"), path + "/destination");
+      bo.source = ReadKind(Member(j, path, "source"), path + "/source", true, false);
+      bo.destination = ReadKind(Member(j, path, "destination"), path + "/destination", true, false);
       return bo;
     }
     for (const char* k : {"source", "destination"}) {
       if (j.contains(k)) Fail(path, "no key '" + std::string(k) + "' in grip/ungrip", "one");
     }
-    if (j.contains("object")) bo.object = ReadTerm(j["object"], path + "/object");
-    if (j.contains("selection")) bo.selection = ReadCondition(j["selection"], path + "/selection");
-    if (j.contains("frame")) bo.frame = ReadTerm(j["frame"], path + "/frame");
+    if (j.contains("object")) bo.object = ReadKind(j["object"], path + "/object", false, true);
+    if (j.contains("selection")) {
+      if (!bo.object) Fail(path, "an 'object' with the 'selection'", "none");
+      bo.selection = ReadCondition(j["selection"], path + "/selection");
+    }
+    if (j.contains("frame")) bo.frame = ReadKind(j["frame"], path + "/frame", false, false);
     if (j.contains("width_counts")) bo.width_counts = Number(j["width_counts"], path + "/width_counts");
+    if (!bo.object && !bo.frame && !bo.width_counts) {
+      Fail(path, "at least one of 'object', 'frame', 'width_counts'", "none");
+    }
     return bo;
+  }
+
+  std::string PlanName(const json& j, const std::string& path) const {
+    const std::string s = Name(j, path, true);
+    if (BoKindFromName(s)) Fail(path, "a plan name (not a basic operation)", fmt::format("'{}'", s));
+    return s;
   }
 
   std::vector<Operator> ReadSequence(const json& j, const std::string& path) const {
     Array(j, path);
     std::vector<Operator> out;
-    for (size_t i = 0; i < j.size(); ++i) out.push_back(ReadOperator(j[i], fmt::format("{}/{}", path, i)));
+    for (size_t i = 0; i < j.size(); ++i) {
+      out.push_back(ReadOperator(j[i], fmt::format("{}/{}", path, i)));
+      if (out.back().kind == Operator::Kind::kPlan) {
+        Fail(fmt::format("{}/{}/kind", path, i), "a step (basic, if, while, repeat, call)",
+             "'plan' (plans are defined at the top level and used by a call)");
+      }
+    }
     return out;
   }
 
@@ -302,12 +368,12 @@ class Reader {
                             ReadCondition(Member(j, path, "until"), path + "/until"));
     } else if (kind == "plan") {
       Object(j, path, {"kind", "pre", "post", "name", "params", "body"});
-      op = Operator::Plan(String(Member(j, path, "name"), path + "/name"),
+      op = Operator::Plan(PlanName(Member(j, path, "name"), path + "/name"),
                           ReadSequence(Member(j, path, "body"), path + "/body"));
       if (j.contains("params")) {
         const json& ps = Array(j["params"], path + "/params");
         for (size_t i = 0; i < ps.size(); ++i) {
-          op.params.push_back(String(ps[i], fmt::format("{}/params/{}", path, i)));
+          op.params.push_back(Name(ps[i], fmt::format("{}/params/{}", path, i), false));
         }
       }
     } else if (kind == "call") {
@@ -319,7 +385,7 @@ class Reader {
           args.push_back(ReadTerm(as[i], fmt::format("{}/args/{}", path, i)));
         }
       }
-      op = Operator::Call(String(Member(j, path, "name"), path + "/name"), std::move(args));
+      op = Operator::Call(PlanName(Member(j, path, "name"), path + "/name"), std::move(args));
     } else {
       Fail(path + "/kind", "one of basic, if, while, repeat, plan, call", fmt::format("'{}'", kind));
     }
@@ -344,6 +410,7 @@ class Reader {
     } else if (kind == "plans") {
       doc.kind = Document::Kind::kPlanFile;
       const json& plans = Array(Member(j, "", "plans"), "/plans");
+      if (plans.empty()) Fail("/plans", "at least one plan", "none");
       for (size_t i = 0; i < plans.size(); ++i) {
         Operator op = ReadOperator(plans[i], fmt::format("/plans/{}", i));
         if (op.kind != Operator::Kind::kPlan) {

@@ -70,9 +70,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   CheckDocument(text);
   CheckStep(text);
-  // the JSON reader on raw bytes: only ParseError may escape
+  // the JSON reader on raw bytes: only ParseError may escape, and what it reads prints as text
+  // that parses back to the same text
   try {
-    rpd::language::ParseJson(text, "fuzz.json");
+    const auto doc = rpd::language::ParseJson(text, "fuzz.json");
+    const std::string printed = rpd::language::FormatDocument(doc);
+    try {
+      const std::string again =
+          rpd::language::FormatDocument(rpd::language::ParseDocument(printed, "printed"));
+      if (again != printed) Finding("JSON document prints differently after a text round trip",
+                                    printed, again);
+    } catch (const rpd::ParseError& e) {
+      Finding("JSON document prints as text that does not parse", printed, e.what());
+    }
   } catch (const rpd::ParseError&) {
   }
   return 0;

@@ -266,6 +266,16 @@ TEST(JsonFormatTest, ErrorsNameThePath) {
             "'negatd'");
   EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"p","args":[{"position":[1,2]}]}]]})"),
             "p.json: /condition/0/0/args/0/position: expected 3 numbers; got 2");
+  // only what the text format can print is accepted
+  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"not","args":[]}]]})"),
+            "p.json: /condition/0/0/predicate: expected a name ([A-Za-z_][A-Za-z0-9_-]*, not a "
+            "reserved word); got 'not'");
+  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"plan","name":"y","body":[]}]}]})"),
+            "p.json: /plans/0/body/0/kind: expected a step (basic, if, while, repeat, call); got "
+            "'plan' (plans are defined at the top level and used by a call)");
+  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"basic","bo":{"bo":"grip"}}]}]})"),
+            "p.json: /plans/0/body/0/bo: expected at least one of 'object', 'frame', "
+            "'width_counts'; got none");
   EXPECT_EQ(message("{"), "p.json: invalid JSON at byte 2: [json.exception.parse_error.101] parse "
                           "error at line 1, column 2: syntax error while parsing object key - "
                           "unexpected end of input; expected string literal");
