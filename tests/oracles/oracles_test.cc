@@ -1,0 +1,193 @@
+// The oracles: scripted (strict answers files), noisy (seeded), registry; against real questions
+// from paper_case's induction.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "framework/core/error.h"
+#include "framework/dialog/session.h"
+#include "framework/induction/induce.h"
+#include "oracles/accept_all_oracle.h"
+#include "oracles/noisy_oracle.h"
+#include "oracles/perfect_oracle.h"
+#include "oracles/registry.h"
+#include "oracles/scripted_oracle.h"
+
+namespace rpd::oracles {
+namespace {
+
+using ::testing::HasSubstr;
+
+world::Scenario PaperCase() {
+  return world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/paper_case.yaml");
+}
+
+void Induce(dialog::Oracle& oracle) {
+  const world::Scenario s = PaperCase();
+  dialog::Session session(oracle);
+  induction::Induce(s.world, induction::GroundTruthFromScenario(s), session);
+}
+
+std::string ErrorOf(const std::string& answers) {
+  try {
+    ScriptedOracle oracle(answers, "answers.yaml");
+    Induce(oracle);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kOg1 =
+    "intention:\n"
+    "  - group: OG1\n"
+    "    select: [\"in(cyl1,shelf9)\"]\n";
+
+TEST(ScriptedOracleTest, UnknownKeyIsAConfigErrorWithPosition) {
+  EXPECT_THAT(ErrorOf("intention:\n  - group: OG1\n    select: []\n    selct: []\n"),
+              HasSubstr("answers.yaml:4:5: intention[0].selct: unknown key"));
+}
+
+TEST(ScriptedOracleTest, YamlSyntaxErrorNamesThePosition) {
+  EXPECT_THAT(ErrorOf("intention: [\n"), HasSubstr("answers.yaml:"));
+}
+
+TEST(ScriptedOracleTest, AtomNotOfferedNamesFileLineColumnAndWhatWasOffered) {
+  const std::string e = ErrorOf(
+      "intention:\n"
+      "  - group: OG1\n"
+      "    select: [\"in(cyl1,shelf9)\", \"in(cyl1,shelf10)\"]\n");
+  EXPECT_THAT(e, HasSubstr("answers.yaml:3:33: intention[0].select[1]: 'in(cyl1,shelf10)' was not "
+                           "offered for OG1 (cyl1); offered: position(cyl1,(-68 240 530))"));
+}
+
+TEST(ScriptedOracleTest, ContradictoryAnswersAreErrors) {
+  EXPECT_THAT(ErrorOf("intention:\n"
+                      "  - group: OG1\n"
+                      "    select: [\"in(cyl1,shelf9)\"]\n"
+                      "    reject: [\"in(cyl1,shelf9)\"]\n"),
+              HasSubstr("answers.yaml:4:14: intention[0].reject[0]: contradictory answers: "
+                        "'in(cyl1,shelf9)' is in both select and reject"));
+  EXPECT_THAT(ErrorOf(std::string(kOg1) + "  - group: OG1\n    select: []\n"),
+              HasSubstr("answers.yaml:4:5: intention[1]: contradictory answers: OG1 is answered "
+                        "twice"));
+  EXPECT_THAT(ErrorOf("intention:\n"
+                      "  - group: OG1\n"
+                      "    select: [\"in(cyl1,shelf9)\", \"in(cyl1, shelf9)\"]\n"),
+              HasSubstr("intention[0].select[1]: contradictory answers: 'in(cyl1, shelf9)' is "
+                        "listed twice"));
+}
+
+TEST(ScriptedOracleTest, MissingAnswerIsAnError) {
+  EXPECT_THAT(ErrorOf(kOg1),
+              HasSubstr("answers.yaml: no answer for the intention question about OG2 (cub1)"));
+}
+
+TEST(ScriptedOracleTest, TextThatIsNotALiteralIsAnError) {
+  EXPECT_THAT(ErrorOf("intention:\n  - group: OG1\n    select: [\"in(cyl1,\"]\n"),
+              HasSubstr("answers.yaml:3:14: intention[0].select[0]: expected one literal of the "
+                        "planning language; got 'in(cyl1,'"));
+}
+
+TEST(ScriptedOracleTest, BadVariablesAreErrors) {
+  const std::string head =
+      "intention:\n"
+      "  - group: OG1\n"
+      "    select: []\n"
+      "    variables: [{constant: ";
+  EXPECT_THAT(ErrorOf(head + "\"(1 2 3)\", name: p}]\n"),
+              HasSubstr("answers.yaml:4:17: intention[0].variables[0]: constant '(1 2 3)' was not "
+                        "offered for OG1 (cyl1)"));
+  EXPECT_THAT(ErrorOf(head + "\"cyl1\", name: \"9x\"}]\n"),
+              HasSubstr("intention[0].variables[0].name: expected a variable name"));
+  EXPECT_THAT(ErrorOf(head + "\"cyl1\", name: a}, {constant: cyl1, name: b}]\n"),
+              HasSubstr("contradictory answers: constant 'cyl1' is made a variable twice"));
+}
+
+TEST(ScriptedOracleTest, MissingFileIsAnIoError) {
+  try {
+    ScriptedOracle oracle(ScriptedOracleOptions{"/nonexistent/answers.yaml"});
+    FAIL();
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/answers.yaml"));
+  }
+}
+
+TEST(NoisyOracleTest, SameSeedSameAnswersAndZeroRateIsPerfect) {
+  const world::Scenario s = PaperCase();
+  auto run = [&](dialog::Oracle& oracle) {
+    dialog::Session session(oracle);
+    const auto r = induction::Induce(s.world, induction::GroundTruthFromScenario(s), session);
+    return dialog::FormatTranscript(session.transcript());
+  };
+  NoisyOracleOptions o;
+  o.seed = 42;
+  o.error_rate = 0.3;
+  NoisyOracle a(s, {}, o), b(s, {}, o);
+  EXPECT_EQ(run(a), run(b));
+  o.seed = 43;
+  NoisyOracle c(s, {}, o);
+  EXPECT_NE(run(a), run(c));
+  o.error_rate = 0.0;
+  NoisyOracle zero(s, {}, o);
+  PerfectOracle perfect(s, {});
+  std::string zt = run(zero), pt = run(perfect);
+  zt.replace(zt.find("noisy"), 5, "perfect");
+  EXPECT_EQ(zt, pt);
+}
+
+TEST(PerfectOracleTest, ReviewCorrectsTowardTheGroundTruth) {
+  const std::vector<dialog::ReviewItem> truth = {{"transfer", 0, 3}, {"approach", 4, 6}};
+  PerfectOracle oracle(PaperCase(), truth);
+  dialog::SegmentationQuestion q;
+  q.items = truth;
+  EXPECT_TRUE(oracle.Answer(q).accept);
+  q.items[1].first = 5;
+  const auto a = oracle.Answer(q);
+  EXPECT_FALSE(a.accept);
+  EXPECT_EQ(a.corrected, truth);
+}
+
+TEST(RegistryTest, ListsEveryOracleWithOptionsAndBuildsThem) {
+  const auto& reg = OracleRegistry();
+  ASSERT_EQ(reg.size(), 5u);
+  EXPECT_EQ(reg[1].name, "noisy");
+  EXPECT_EQ(reg[1].options[0].path, "error_rate");
+  EXPECT_EQ(reg[1].options[0].constraint, "in [0, 1]");
+  const world::Scenario s = PaperCase();
+  OracleContext ctx;
+  ctx.scenario = &s;
+  for (const char* name : {"perfect", "noisy", "accept_all", "console"}) {
+    OracleConfig c;
+    c.kind = name;
+    EXPECT_EQ(MakeOracle(c, ctx)->name(), name);
+  }
+  OracleConfig bad;
+  bad.kind = "oracle9";
+  EXPECT_THAT([&] { MakeOracle(bad, ctx); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr(
+                  "expected one of [perfect, noisy, accept_all, scripted, console]; got 'oracle9'")));
+  EXPECT_THAT([&] { core::LoadYamlString<OracleConfig>("kind: scripted\n", "o.yaml"); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("expected scripted.answers")));
+  OracleConfig perfect;
+  EXPECT_THAT([&] { MakeOracle(perfect, OracleContext{}); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("expected a scenario")));
+}
+
+TEST(SessionTest, RejectsAnswersNamingItemsNotOffered) {
+  struct Bad : AcceptAllOracle {
+    dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override {
+      dialog::IntentionAnswer a;
+      a.selected = {static_cast<int>(q.atoms.size())};
+      return a;
+    }
+    using AcceptAllOracle::Answer;
+  } bad;
+  EXPECT_THAT([&] { Induce(bad); },
+              ::testing::ThrowsMessage<DataError>(
+                  HasSubstr("accept_all oracle: intention OG1: item 5 was not offered (expected "
+                            "1..4)")));
+}
+
+}  // namespace
+}  // namespace rpd::oracles
