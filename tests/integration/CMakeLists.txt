@@ -1,9 +1,11 @@
 # cross-cutting tests that are not about one framework folder
 
 # SUNDIALS (static, symbols hidden) and Simbody (shared) in one process
-rpd_add_test(integration_sundials_simbody_test SOURCES sundials_simbody_coexistence_test.cc
-             DEPS rpd::demo_ode SimTKsimbody SimTKmath SimTKcommon)
-rpd_simbody_sources(sundials_simbody_coexistence_test.cc)
+if(TARGET rpd_demo_ode)
+  rpd_add_test(integration_sundials_simbody_test SOURCES sundials_simbody_coexistence_test.cc
+               DEPS rpd::demo_ode SimTKsimbody SimTKmath SimTKcommon)
+  rpd_simbody_sources(sundials_simbody_coexistence_test.cc)
+endif()
 
 # cmake --install + find_package(rpd) from another project
 add_test(NAME integration_install_consumer

@@ -1,0 +1,139 @@
+#include "framework/experiment/experiment_config.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "framework/core/atomic_file.h"
+
+namespace rpd::experiment {
+
+namespace {
+
+std::string YamlText(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  return e.c_str();
+}
+
+// sets node[path] (dotted) = value, creating maps on the way
+void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  // yaml-cpp's Node::operator= assigns through the reference: rebind with reset()
+  YAML::Node node;
+  node.reset(root);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!node[parts[i]] || node[parts[i]].IsNull())
+      node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node child = node[parts[i]];
+    node.reset(child);
+  }
+  node[parts.back()] = value;
+}
+
+}  // namespace
+
+std::vector<std::string> SweepablePaths() {
+  std::vector<std::string> paths;
+  for (const auto& field : core::DescribeConfig<ExperimentConfig>()) {
+    if (field.type != "map") paths.push_back(field.path);
+  }
+  return paths;
+}
+
+Experiment ParseExperiment(const std::string& text, const std::string& file_name) {
+  Experiment experiment;
+  experiment.path = file_name;
+  experiment.text = text;
+  YAML::Node root = core::internal::ParseYaml(text, file_name);
+  if (!root.IsMap()) {
+    core::internal::ThrowAt(
+        file_name, root.Mark(), "",
+        fmt::format("expected a map of settings; got {}", core::internal::DescribeNode(root)));
+  }
+
+  // take the sweep out: the rest is the base config
+  YAML::Node sweep_node;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.Scalar() == "sweep") sweep_node.reset(it->second);
+  }
+  if (sweep_node) root.remove("sweep");
+  const YAML::Node& base_node = root;
+  core::LoadYamlNode(base_node, file_name, "", &experiment.base);
+
+  const std::vector<std::string> sweepable = SweepablePaths();
+  std::vector<YAML::Node> sweep_values;  // per path, the sequence node
+  if (sweep_node && !sweep_node.IsNull()) {
+    if (!sweep_node.IsMap()) {
+      core::internal::ThrowAt(file_name, sweep_node.Mark(), "sweep",
+                              fmt::format("expected a map of config path to list of values; got {}",
+                                          core::internal::DescribeNode(sweep_node)));
+    }
+    for (auto it = sweep_node.begin(); it != sweep_node.end(); ++it) {
+      const std::string path = it->first.Scalar();
+      const std::string where = "sweep." + path;
+      if (std::find(sweepable.begin(), sweepable.end(), path) == sweepable.end()) {
+        core::internal::ThrowAt(file_name, it->first.Mark(), where,
+                                "unknown config path; see `rpd list config` for the valid paths");
+      }
+      if (path == "name" || path == "seed" || path == "trials") {
+        core::internal::ThrowAt(file_name, it->first.Mark(), where,
+                                "expected a config path other than name, seed or trials");
+      }
+      for (const auto& [done, values] : experiment.sweep) {
+        if (done == path)
+          core::internal::ThrowAt(file_name, it->first.Mark(), where, "duplicate key");
+      }
+      if (!it->second.IsSequence() || it->second.size() == 0) {
+        core::internal::ThrowAt(file_name, it->second.Mark(), where,
+                                fmt::format("expected a non-empty list of values; got {}",
+                                            core::internal::DescribeNode(it->second)));
+      }
+      std::vector<std::string> values;
+      for (std::size_t i = 0; i < it->second.size(); ++i) values.push_back(YamlText(it->second[i]));
+      experiment.sweep.emplace_back(path, values);
+      sweep_values.push_back(it->second);
+    }
+  }
+
+  // expand the grid, the last path varying fastest
+  std::size_t total = 1;
+  for (const auto& [path, values] : experiment.sweep) total *= values.size();
+  for (std::size_t cell_index = 0; cell_index < total; ++cell_index) {
+    Cell cell;
+    cell.index = static_cast<int>(cell_index);
+    YAML::Node node = YAML::Clone(base_node);
+    std::vector<std::size_t> index(experiment.sweep.size());
+    std::size_t rest = cell_index;
+    for (std::size_t p = experiment.sweep.size(); p-- > 0;) {
+      index[p] = rest % experiment.sweep[p].second.size();
+      rest /= experiment.sweep[p].second.size();
+    }
+    std::vector<std::string> key_parts;
+    for (std::size_t p = 0; p < experiment.sweep.size(); ++p) {
+      const auto& [path, values] = experiment.sweep[p];
+      SetPath(node, path, sweep_values[p][index[p]]);
+      cell.parameters.emplace_back(path, values[index[p]]);
+      key_parts.push_back(path + "=" + values[index[p]]);
+    }
+    cell.key = key_parts.empty() ? "base" : fmt::format("{}", fmt::join(key_parts, " "));
+    // values keep their marks, so a bad value is reported where it was written
+    core::LoadYamlNode(node, file_name, "", &cell.config);
+    cell.resolved_yaml = core::SaveYamlString(cell.config);
+    experiment.cells.push_back(std::move(cell));
+  }
+  return experiment;
+}
+
+Experiment LoadExperiment(const std::string& path) {
+  return ParseExperiment(core::ReadFile(path), path);
+}
+
+}  // namespace rpd::experiment

@@ -1,0 +1,178 @@
+#pragma once
+
+// Experiment configs (experiments/NAME.yaml): what one experiment runs, field by field documented
+// in experiments/README.md. A config is a base plus a sweep: lists of values for config paths,
+// expanded as a grid into cells; each cell runs `trials` trials with seeds derived from
+// (seed, cell key, trial index).
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/core/yaml_archive.h"
+
+namespace rpd::experiment {
+
+struct DemonstrationSettings {
+  int training = 10;  // demonstrations to train a segmenter on
+  int test = 1;       // demonstrations to induce from, per trial
+  std::string profile = "novice";
+  double rate_hz = 10.0;  // trace sampling rate
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("training", &training, core::Range{0, 1000},
+             core::Doc{"training demonstrations for the segmenter (shared by trials)"});
+    a->Visit("test", &test, core::Range{1, 100}, core::Doc{"demonstrations induced per trial"});
+    a->Visit("profile", &profile, core::Doc{"demonstrator profile (expert, novice, ...)"});
+    a->Visit("rate_hz", &rate_hz, core::Range{1.0, 1000.0}, core::Doc{"trace sampling rate, Hz"});
+  }
+};
+
+struct SegmenterSettings {
+  std::string kind = "ground_truth";
+  double epochs_scale = 1.0;
+  std::map<std::string, double> options;  // the segmenter's own typed options, checked by it
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit(
+        "kind", &kind,
+        core::OneOf{{"tdnn", "tdnn_viterbi", "tdnn_multiclass", "foa", "rules", "ground_truth"}},
+        core::Doc{"segmenter variant"});
+    a->Visit("epochs_scale", &epochs_scale, core::Range{1e-4, 10.0},
+             core::Doc{"scales the seed's Table 1 training epochs"});
+    a->Visit("options", &options, core::Doc{"segmenter options by name (rpd list segmenters)"});
+  }
+};
+
+struct OracleSettings {
+  std::string kind = "perfect";
+  double error_rate = 0.0;
+  std::string answers;  // scripted oracle: answers file
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("kind", &kind, core::OneOf{{"perfect", "noisy", "accept_all", "scripted"}},
+             core::Doc{"simulated user answering the dialogs"});
+    a->Visit("error_rate", &error_rate, core::Range{0.0, 1.0},
+             core::Doc{"noisy oracle: probability of flipping each answered item"});
+    a->Visit("answers", &answers, core::Doc{"scripted oracle: answers file"});
+    if (a->reading() && kind == "scripted" && answers.empty()) {
+      a->Fail("answers", "expected an answers file for the scripted oracle; got none");
+    }
+  }
+};
+
+struct DialogSettings {
+  bool segmentation_review = true;
+  bool loops = true;
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("segmentation_review", &segmentation_review,
+             core::Doc{"ask the segmentation review first when the input came from a segmenter"});
+    a->Visit("loops", &loops, core::Doc{"propose loops over repeated groups"});
+  }
+};
+
+struct EvaluationSettings {
+  int worlds = 10;  // varied test worlds per trial
+  std::string select = "greedy";
+  std::string instantiate = "random";
+  bool simulate = true;  // execute on the Simbody PUMA (false: symbolic execution only)
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("worlds", &worlds, core::Range{0, 100000}, core::Doc{"test worlds per trial"});
+    a->Visit("select", &select, core::OneOf{{"greedy", "cost"}}, core::Doc{"plan selection"});
+    a->Visit("instantiate", &instantiate, core::OneOf{{"random", "cheapest"}},
+             core::Doc{"variable binding choice"});
+    a->Visit("simulate", &simulate, core::Doc{"execute plans on the simulated PUMA"});
+  }
+};
+
+struct ReportSettings {
+  std::vector<std::string> group_by;  // config paths; default: the sweep's paths
+  std::vector<std::string> metrics;   // default: every metric recorded
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("group_by", &group_by, core::Doc{"config paths that name a table row"});
+    a->Visit("metrics", &metrics, core::Doc{"metric columns (default: all)"});
+  }
+};
+
+/// One experiment's settings (a cell's, once the sweep is applied).
+struct ExperimentConfig {
+  std::string name;
+  std::string description;
+  std::string scenario = "paper_case";
+  std::string robot = "robots/puma260/puma260.urdf";
+  std::uint64_t seed = 1;
+  int trials = 1;
+  DemonstrationSettings demonstrations;
+  SegmenterSettings segmenter;
+  OracleSettings oracle;
+  DialogSettings dialog;
+  EvaluationSettings evaluation;
+  std::vector<std::string> baselines = {"full"};
+  ReportSettings report;
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("name", &name, core::Required{}, core::Doc{"results go to results/NAME/"});
+    a->Visit("description", &description);
+    a->Visit("scenario", &scenario,
+             core::Doc{"scenario name (datasets/scenarios/NAME.yaml) or path"});
+    a->Visit("robot", &robot, core::Doc{"robot URDF"});
+    a->Visit("seed", &seed, core::Doc{"experiment seed: every trial's streams derive from it"});
+    a->Visit("trials", &trials, core::Range{1, 100000}, core::Doc{"trials per cell"});
+    a->Visit("demonstrations", &demonstrations);
+    a->Visit("segmenter", &segmenter);
+    a->Visit("oracle", &oracle);
+    a->Visit("dialog", &dialog);
+    a->Visit("evaluation", &evaluation);
+    a->Visit("baselines", &baselines, core::OneOf{{"full", "direct_repetition", "no_dialog"}},
+             core::Doc{"systems compared in every trial"});
+    a->Visit("report", &report);
+  }
+};
+
+/// One point of the sweep grid.
+struct Cell {
+  int index = 0;
+  /// (config path, value as YAML text), in sweep order; empty for an experiment without a sweep.
+  std::vector<std::pair<std::string, std::string>> parameters;
+  /// "oracle.error_rate=0.1 segmenter.kind=tdnn", or "base" without a sweep. Seeds derive from it,
+  /// so adding values to a sweep leaves the other cells' seeds alone.
+  std::string key;
+  ExperimentConfig config;
+  /// The cell's fully resolved config (SaveYamlString(config)); a change is detected by comparing
+  /// it.
+  std::string resolved_yaml;
+};
+
+/// A loaded experiment: its file, base config, sweep and cells.
+struct Experiment {
+  std::string path;
+  std::string text;  // the file as read
+  ExperimentConfig base;
+  std::vector<std::pair<std::string, std::vector<std::string>>> sweep;  // path -> YAML values
+  std::vector<Cell> cells;
+};
+
+/// Reads and validates an experiment file; throws ConfigError / ParseError / IoError with
+/// file:line:col. Sweep paths must name config fields (`sweep.PATH: unknown config path`); every
+/// cell's config is parsed strictly, so a bad sweep value is reported at its position.
+Experiment LoadExperiment(const std::string& path);
+
+/// The same from text (named `file_name` in messages).
+Experiment ParseExperiment(const std::string& text, const std::string& file_name);
+
+/// The config paths an experiment may sweep (every leaf field of ExperimentConfig).
+std::vector<std::string> SweepablePaths();
+
+}  // namespace rpd::experiment

@@ -1,0 +1,99 @@
+#include "framework/experiment/experiment_config.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace rpd::experiment {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseExperiment(text, "exp.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ExperimentConfigTest, DefaultsWithoutSweepGiveOneBaseCell) {
+  const Experiment e = ParseExperiment("name: tiny\n", "exp.yaml");
+  ASSERT_EQ(e.cells.size(), 1u);
+  EXPECT_EQ(e.cells[0].key, "base");
+  EXPECT_EQ(e.cells[0].config.scenario, "paper_case");
+  EXPECT_EQ(e.cells[0].config.segmenter.kind, "ground_truth");
+  EXPECT_EQ(e.cells[0].config.baselines, std::vector<std::string>{"full"});
+}
+
+TEST(ExperimentConfigTest, SweepExpandsAsAGridLastPathFastest) {
+  const Experiment e = ParseExperiment(R"(name: grid
+trials: 2
+oracle: {kind: noisy}
+sweep:
+  oracle.error_rate: [0, 0.1, 0.2]
+  segmenter.kind: [rules, ground_truth]
+)",
+                                       "exp.yaml");
+  ASSERT_EQ(e.cells.size(), 6u);
+  EXPECT_EQ(e.cells[0].key, "oracle.error_rate=0 segmenter.kind=rules");
+  EXPECT_EQ(e.cells[1].key, "oracle.error_rate=0 segmenter.kind=ground_truth");
+  EXPECT_EQ(e.cells[5].key, "oracle.error_rate=0.2 segmenter.kind=ground_truth");
+  EXPECT_DOUBLE_EQ(e.cells[4].config.oracle.error_rate, 0.2);
+  EXPECT_EQ(e.cells[4].config.segmenter.kind, "rules");
+  EXPECT_EQ(e.cells[4].config.oracle.kind, "noisy");  // the base is kept
+  EXPECT_EQ(e.cells[4].config.trials, 2);
+  EXPECT_EQ(e.cells[3].parameters[0],
+            (std::pair<std::string, std::string>{"oracle.error_rate", "0.1"}));
+  EXPECT_NE(e.cells[0].resolved_yaml, e.cells[1].resolved_yaml);
+}
+
+TEST(ExperimentConfigTest, ResolvedConfigRoundTrips) {
+  const Experiment e = ParseExperiment("name: rt\nsweep: {evaluation.worlds: [3]}\n", "exp.yaml");
+  const auto back = core::LoadYamlString<ExperimentConfig>(e.cells[0].resolved_yaml);
+  EXPECT_EQ(core::SaveYamlString(back), e.cells[0].resolved_yaml);
+  EXPECT_EQ(back.evaluation.worlds, 3);
+}
+
+TEST(ExperimentConfigTest, BadConfigsArePositional) {
+  EXPECT_EQ(ErrorOf("name: x\nsegmenter: {kind: tdn}\n"),
+            "exp.yaml:2:19: segmenter.kind: expected one of [tdnn, tdnn_viterbi, tdnn_multiclass, "
+            "foa, rules, ground_truth]; got 'tdn'");
+  EXPECT_EQ(ErrorOf("name: x\ntrails: 3\n"),
+            "exp.yaml:2:1: trails: unknown key; expected one of [name, description, scenario, "
+            "robot, seed, trials, demonstrations, segmenter, oracle, dialog, evaluation, "
+            "baselines, report]");
+  EXPECT_EQ(ErrorOf("name: x\ntrials: three\n"),
+            "exp.yaml:2:9: trials: expected an integer; got 'three'");
+  EXPECT_EQ(ErrorOf("trials: 3\n"), "exp.yaml:1:1: name: required key is missing");
+  EXPECT_EQ(ErrorOf("name: x\noracle: {kind: scripted}\n"),
+            "exp.yaml:2:9: oracle.answers: expected an answers file for the scripted oracle; got "
+            "none");
+}
+
+TEST(ExperimentConfigTest, BadSweepsArePositional) {
+  EXPECT_EQ(ErrorOf("name: x\nsweep:\n  oracle.eror_rate: [0.1]\n"),
+            "exp.yaml:3:3: sweep.oracle.eror_rate: unknown config path; see `rpd list config` "
+            "for the valid paths");
+  EXPECT_EQ(ErrorOf("name: x\nsweep:\n  oracle.error_rate: 0.1\n"),
+            "exp.yaml:3:22: sweep.oracle.error_rate: expected a non-empty list of values; got "
+            "'0.1'");
+  EXPECT_EQ(ErrorOf("name: x\nsweep:\n  oracle.error_rate: [0.1, 1.5]\n"),
+            "exp.yaml:3:28: oracle.error_rate: expected a value in [0, 1]; got 1.5");
+  EXPECT_EQ(ErrorOf("name: x\nsweep:\n  seed: [1, 2]\n"),
+            "exp.yaml:3:3: sweep.seed: expected a config path other than name, seed or trials");
+  EXPECT_EQ(ErrorOf("name: x\nsweep: [1]\n"),
+            "exp.yaml:2:8: sweep: expected a map of config path to list of values; got a sequence");
+}
+
+TEST(ExperimentConfigTest, SweepablePathsAreLeafFields) {
+  const auto paths = SweepablePaths();
+  EXPECT_THAT(paths, ::testing::Contains("oracle.error_rate"));
+  EXPECT_THAT(paths, ::testing::Contains("demonstrations.training"));
+  EXPECT_THAT(paths, ::testing::Not(::testing::Contains("oracle")));
+}
+
+TEST(ExperimentConfigTest, MissingFileIsAnIoError) {
+  EXPECT_THROW(LoadExperiment("/nonexistent/exp.yaml"), IoError);
+}
+
+}  // namespace
+}  // namespace rpd::experiment
