@@ -4,7 +4,8 @@ find_library(RPD_TINYXML_LIBRARY NAMES tinyxml REQUIRED)
 # the sources that include Simbody: compiled without NDEBUG (Debian's Simbody is built without it)
 set(_rpd_robot_simbody_sources library_versions.cc simulated_robot.cc)
 rpd_add_library(robot
-  SOURCES kinematic_chain.cc robot_model.cc inverse_kinematics.cc ${_rpd_robot_simbody_sources}
+  SOURCES kinematic_chain.cc robot_model.cc robot_info.cc inverse_kinematics.cc
+          ${_rpd_robot_simbody_sources}
   PUBLIC_DEPS rpd::core Eigen3::Eigen
   PRIVATE_DEPS urdfdom::urdfdom_model ${RPD_TINYXML_LIBRARY} SimTKsimbody SimTKmath SimTKcommon
                NLopt::nlopt fmt::fmt)

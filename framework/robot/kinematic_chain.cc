@@ -239,12 +239,34 @@ Eigen::VectorXd KinematicChain::CalcMassMatrixDiagonal(const Eigen::VectorXd& q)
 }
 
 double KinematicChain::EstimateReach() const {
+  // the "shoulder": the origin of joint 2's frame (joint 1's for a one-joint chain) at q = 0
+  const int n = num_joints();
+  const int shoulder = n >= 2 ? 1 : 0;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i <= shoulder; ++i) X = X * joints_[i].X_PJ;
+  const Eigen::Vector3d p_shoulder = X.translation();
+  // largest shoulder-to-tool distance over a Halton sample of the joint box (deterministic)
+  static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53};
+  auto halton = [](int k, int base) {
+    double f = 1.0, r = 0.0;
+    while (k > 0) {
+      f /= base;
+      r += f * (k % base);
+      k /= base;
+    }
+    return r;
+  };
   double reach = 0.0;
-  for (size_t i = 1; i < joints_.size(); ++i) reach += joints_[i].X_PJ.translation().norm();
-  for (const ChainJoint& j : joints_) {
-    if (j.type == JointType::kPrismatic) reach += std::max(std::abs(j.lower), std::abs(j.upper));
+  Eigen::VectorXd q(n);
+  for (int k = 1; k <= 4096; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const double lo = std::isfinite(joints_[i].lower) ? joints_[i].lower : -M_PI;
+      const double hi = std::isfinite(joints_[i].upper) ? joints_[i].upper : M_PI;
+      q[i] = lo + (hi - lo) * halton(k, kPrimes[i % 16]);
+    }
+    reach = std::max(reach, (CalcToolPose(q).translation() - p_shoulder).norm());
   }
-  return reach + X_LT_.translation().norm();
+  return reach;
 }
 
 Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b) {

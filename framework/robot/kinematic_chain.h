@@ -98,8 +98,9 @@ class KinematicChain {
   /// Diagonal of the joint-space mass matrix M(q), size n (kg·m² or kg).
   Eigen::VectorXd CalcMassMatrixDiagonal(const Eigen::VectorXd& q) const;
 
-  /// Upper bound of the distance from the first joint's origin to the tool origin (sum of the
-  /// segment lengths, with prismatic joints at their upper limits), m.
+  /// Estimated reach, m: the largest distance from the shoulder (the origin of joint 2's frame at
+  /// q = 0; joint 1's for a one-joint chain) to the tool origin over 4096 quasi-random
+  /// configurations inside the limits (a slight underestimate of the true maximum).
   double EstimateReach() const;
 
  private:

@@ -46,6 +46,10 @@ void SimulationConfig::Validate() const {
       throw ConfigError(fmt::format("{}: expected a number >= 0; got {}", field, v));
     }
   };
+  if (servo_type != "computed_torque" && servo_type != "pd_gravity") {
+    throw ConfigError(fmt::format(
+        "servo_type: expected one of [computed_torque, pd_gravity]; got '{}'", servo_type));
+  }
   positive("accuracy", accuracy);
   non_negative("fixed_step", fixed_step);
   positive("setpoint_rate_hz", setpoint_rate_hz);
@@ -157,16 +161,20 @@ double HalfExtentAlong(const ObjectSpec& spec, const Eigen::Vector3d& d_O) {
 // every integrator stage; the set-point [t0, q_sp (n), qdot_sp (n)] is a discrete state variable
 class ServoForce : public SimTK::Force::Custom::Implementation {
  public:
-  ServoForce(const SimTK::GeneralForceSubsystem& forces, std::vector<SimTK::MobilizedBody> arm,
-             const KinematicChain* chain, Eigen::VectorXd kp, Eigen::VectorXd kd,
-             Eigen::Vector3d g_W, bool enabled)
+  // computed_torque: τ = M(q) (kp e + kd ė) + g(q) with scalar gains; otherwise τ = kp e + kd ė + g(q)
+  // with per-joint gains
+  ServoForce(const SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
+             std::vector<SimTK::MobilizedBody> arm, const KinematicChain* chain, Eigen::VectorXd kp,
+             Eigen::VectorXd kd, Eigen::Vector3d g_W, bool enabled, bool computed_torque)
       : forces_(forces),
+        matter_(matter),
         arm_(std::move(arm)),
         chain_(chain),
         kp_(std::move(kp)),
         kd_(std::move(kd)),
         g_W_(g_W),
-        enabled_(enabled) {}
+        enabled_(enabled),
+        computed_torque_(computed_torque) {}
 
   void realizeTopology(SimTK::State& state) const override {
     const int n = chain_->num_joints();
@@ -187,11 +195,20 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
     Eigen::VectorXd q(n);
     for (int i = 0; i < n; ++i) q[i] = arm_[i].getOneQ(state, SimTK::MobilizerQIndex(0));
     const Eigen::VectorXd g = chain_->CalcGravityCompensation(q, g_W_, payload_);
+    Eigen::VectorXd a(n);
     for (int i = 0; i < n; ++i) {
       const double u = arm_[i].getOneU(state, SimTK::MobilizerUIndex(0));
       const double q_ref = sp[1 + i] + sp[1 + n + i] * dt;
-      const double tau = kp_[i] * (q_ref - q[i]) + kd_[i] * (sp[1 + n + i] - u) + g[i];
-      arm_[i].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau, mobility_forces);
+      a[i] = kp_[i] * (q_ref - q[i]) + kd_[i] * (sp[1 + n + i] - u);
+    }
+    if (computed_torque_) {
+      SimTK::Vector a_all(state.getNU(), 0.0), Ma;
+      for (int i = 0; i < n; ++i) a_all[arm_[i].getFirstUIndex(state)] = a[i];
+      matter_.multiplyByM(state, a_all, Ma);
+      for (int i = 0; i < n; ++i) a[i] = Ma[arm_[i].getFirstUIndex(state)];
+    }
+    for (int i = 0; i < n; ++i) {
+      arm_[i].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), a[i] + g[i], mobility_forces);
     }
   }
 
@@ -199,11 +216,13 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
 
  private:
   const SimTK::GeneralForceSubsystem& forces_;
+  const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<SimTK::MobilizedBody> arm_;
   const KinematicChain* chain_;
   Eigen::VectorXd kp_, kd_;
   Eigen::Vector3d g_W_;
   bool enabled_;
+  bool computed_torque_;
   Inertial payload_;
   mutable SimTK::DiscreteVariableIndex index_;
 };
@@ -279,10 +298,13 @@ class SimulatedRobot::Impl {
     }
     // the servo
     const double w = 2.0 * SimTK::Pi * config_.servo_bandwidth_hz;
-    kp_ = inertia * w * w;
-    kd_ = inertia * 2.0 * config_.servo_damping_ratio * w;
-    auto* servo = new ServoForce(*forces_, arm_, &model_.chain, kp_, kd_,
-                                 Eigen::Vector3d(0, 0, -config_.gravity), config_.servo);
+    const bool computed_torque = config_.servo_type == "computed_torque";
+    const Eigen::VectorXd scale = computed_torque ? Eigen::VectorXd::Ones(n_) : inertia;
+    kp_ = scale * w * w;
+    kd_ = scale * 2.0 * config_.servo_damping_ratio * w;
+    auto* servo = new ServoForce(*forces_, *matter_, arm_, &model_.chain, kp_, kd_,
+                                 Eigen::Vector3d(0, 0, -config_.gravity), config_.servo,
+                                 computed_torque);
     servo_ = servo;
     SimTK::Force::Custom(*forces_, servo);  // the force subsystem owns it
     // objects: ground -> free object body -> free handle body (welded to the tool when gripped)

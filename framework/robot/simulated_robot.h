@@ -48,6 +48,9 @@ struct SimulationConfig {
   double setpoint_rate_hz = 100.0; ///< servo set-point update rate
   double gravity = 9.81;           ///< m/s², along -z of the world
   bool servo = true;               ///< joint servo on
+  /// "computed_torque": τ = M(q) (Kp e + Kd ė) + g(q) (Simbody's mass matrix, uniform bandwidth);
+  /// "pd_gravity": τ = Kp e + Kd ė + g(q) with gains scaled per joint to M_ii at the start pose
+  std::string servo_type = "computed_torque";
   double servo_bandwidth_hz = 8.0;
   double servo_damping_ratio = 1.0;
   bool joint_stops = true;
@@ -72,6 +75,8 @@ struct SimulationConfig {
     a->Visit("setpoint_rate_hz", &setpoint_rate_hz, Range{1.0, 1e5}, Doc{"servo set-point rate"});
     a->Visit("gravity", &gravity, Range{0.0, 100.0}, Doc{"m/s^2 along -z"});
     a->Visit("servo", &servo, Doc{"joint servo on"});
+    a->Visit("servo_type", &servo_type, core::OneOf{{"computed_torque", "pd_gravity"}},
+             Doc{"joint servo law"});
     a->Visit("servo_bandwidth_hz", &servo_bandwidth_hz, Range{0.01, 1000.0});
     a->Visit("servo_damping_ratio", &servo_damping_ratio, Range{0.0, 10.0});
     a->Visit("joint_stops", &joint_stops, Doc{"compliant stops at the URDF limits"});

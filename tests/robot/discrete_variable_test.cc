@@ -34,7 +34,7 @@ class HoldingForce : public SimTK::Force::Custom::Implementation {
   mutable SimTK::DiscreteVariableIndex index_;
 };
 
-TEST(DiscreteVariableTest, ForceWithDiscreteVariableRunsInThisBuildType) {
+TEST(RobotDiscreteVariableTest, ForceWithDiscreteVariableRunsInThisBuildType) {
 #ifdef NDEBUG
   FAIL() << "this translation unit must be compiled without NDEBUG";
 #endif

@@ -20,7 +20,7 @@ double PoseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.translation() - b.translation()).norm() + RotationError(a.linear(), b.linear()).norm();
 }
 
-TEST(InverseKinematicsTest, ClosedFormRoundTripsAndContainsTheOriginal) {
+TEST(RobotInverseKinematicsTest, ClosedFormRoundTripsAndContainsTheOriginal) {
   const RobotModel m = LoadRobotModel(PumaUrdf());
   ASSERT_TRUE(HasSphericalWristStructure(m.chain));
   core::RandomGenerator rng(TestSeed(21));
@@ -47,7 +47,7 @@ TEST(InverseKinematicsTest, ClosedFormRoundTripsAndContainsTheOriginal) {
   EXPECT_GT(total_branches, 2 * 300);
 }
 
-TEST(InverseKinematicsTest, ClosedFormFindsAllEightBranchesAwayFromLimits) {
+TEST(RobotInverseKinematicsTest, ClosedFormFindsAllEightBranchesAwayFromLimits) {
   // with the limits opened to several turns every pose of general position has 8 branches
   RobotModel m = LoadRobotModel(PumaUrdf());
   std::vector<ChainJoint> joints = m.chain.joints();
@@ -63,7 +63,7 @@ TEST(InverseKinematicsTest, ClosedFormFindsAllEightBranchesAwayFromLimits) {
   EXPECT_EQ(all.size(), 8u);
 }
 
-TEST(InverseKinematicsTest, NumericAgreesWithClosedFormOnThePuma) {
+TEST(RobotInverseKinematicsTest, NumericAgreesWithClosedFormOnThePuma) {
   const RobotModel m = LoadRobotModel(PumaUrdf());
   core::RandomGenerator rng(TestSeed(22));
   for (int trial = 0; trial < 40; ++trial) {
@@ -81,7 +81,7 @@ TEST(InverseKinematicsTest, NumericAgreesWithClosedFormOnThePuma) {
   }
 }
 
-TEST(InverseKinematicsTest, NumericFromFarSeedsStillSolves) {
+TEST(RobotInverseKinematicsTest, NumericFromFarSeedsStillSolves) {
   const RobotModel m = LoadRobotModel(PumaUrdf());
   core::RandomGenerator rng(TestSeed(23));
   for (int trial = 0; trial < 10; ++trial) {
@@ -93,7 +93,7 @@ TEST(InverseKinematicsTest, NumericFromFarSeedsStillSolves) {
   }
 }
 
-TEST(InverseKinematicsTest, UnreachablePosesAreReported) {
+TEST(RobotInverseKinematicsTest, UnreachablePosesAreReported) {
   const RobotModel m = LoadRobotModel(PumaUrdf());
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.8, 0.2, 0.4);  // beyond the 0.49 m reach
@@ -108,7 +108,7 @@ TEST(InverseKinematicsTest, UnreachablePosesAreReported) {
   EXPECT_FALSE(via_model.ok());
 }
 
-TEST(InverseKinematicsTest, PosesReachableOnlyOutsideTheLimitsAreReported) {
+TEST(RobotInverseKinematicsTest, PosesReachableOnlyOutsideTheLimitsAreReported) {
   const RobotModel m = LoadRobotModel(PumaUrdf());
   // a pose with every geometric solution outside a narrowed θ1 range
   std::vector<ChainJoint> joints = m.chain.joints();
@@ -123,7 +123,7 @@ TEST(InverseKinematicsTest, PosesReachableOnlyOutsideTheLimitsAreReported) {
   EXPECT_THAT(r.reason, HasSubstr("none within the joint limits (limiting: 'joint1'"));
 }
 
-TEST(InverseKinematicsTest, SecondArmPositionIk) {
+TEST(RobotInverseKinematicsTest, SecondArmPositionIk) {
   const RobotModel m = LoadRobotModel(Arm4Urdf());
   EXPECT_FALSE(HasSphericalWristStructure(m.chain));
   core::RandomGenerator rng(TestSeed(24));
@@ -139,7 +139,7 @@ TEST(InverseKinematicsTest, SecondArmPositionIk) {
   }
 }
 
-TEST(InverseKinematicsTest, ObjectiveGradientMatchesFiniteDifferences) {
+TEST(RobotInverseKinematicsTest, ObjectiveGradientMatchesFiniteDifferences) {
   const RobotModel m = LoadRobotModel(Arm4Urdf());
   core::RandomGenerator rng(TestSeed(25));
   const Eigen::Isometry3d target = m.chain.CalcToolPose(RandomConfiguration(m.chain, rng));

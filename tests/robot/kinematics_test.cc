@@ -14,7 +14,7 @@ using testing::PumaUrdf;
 using testing::RandomConfiguration;
 using testing::TestSeed;
 
-TEST(KinematicsTest, PumaZeroPoseMatchesTheDhTable) {
+TEST(RobotKinematicsTest, PumaZeroPoseMatchesTheDhTable) {
   const RobotModel m = LoadRobotModel(PumaUrdf());
   ASSERT_EQ(m.chain.num_joints(), 6);
   const Eigen::Isometry3d X_WT = m.chain.CalcToolPose(Eigen::VectorXd::Zero(6));
@@ -45,7 +45,7 @@ void ExpectJacobianMatchesFiniteDifferences(const KinematicChain& chain, std::ui
   }
 }
 
-TEST(KinematicsTest, JacobianMatchesFiniteDifferences) {
+TEST(RobotKinematicsTest, JacobianMatchesFiniteDifferences) {
   const std::uint64_t seed = TestSeed(11);
   ExpectJacobianMatchesFiniteDifferences(LoadRobotModel(PumaUrdf()).chain, seed);
   ExpectJacobianMatchesFiniteDifferences(LoadRobotModel(Arm4Urdf()).chain, seed);
@@ -76,13 +76,13 @@ void ExpectGravityIsPotentialGradient(const KinematicChain& chain, std::uint64_t
   }
 }
 
-TEST(KinematicsTest, GravityCompensationIsThePotentialGradient) {
+TEST(RobotKinematicsTest, GravityCompensationIsThePotentialGradient) {
   const std::uint64_t seed = TestSeed(12);
   ExpectGravityIsPotentialGradient(LoadRobotModel(PumaUrdf()).chain, seed);
   ExpectGravityIsPotentialGradient(LoadRobotModel(Arm4Urdf()).chain, seed);
 }
 
-TEST(KinematicsTest, PayloadAddsToGravityCompensation) {
+TEST(RobotKinematicsTest, PayloadAddsToGravityCompensation) {
   const KinematicChain chain = LoadRobotModel(PumaUrdf()).chain;
   Eigen::VectorXd q(6);
   q << 0.3, 0.5, -1.2, 0.2, 0.7, -0.4;
@@ -106,7 +106,7 @@ TEST(KinematicsTest, PayloadAddsToGravityCompensation) {
   EXPECT_NEAR((d - expected).norm(), 0.0, 1e-12);
 }
 
-TEST(KinematicsTest, CombineAndTransformInertials) {
+TEST(RobotKinematicsTest, CombineAndTransformInertials) {
   Inertial a;
   a.mass = 1.0;
   a.p_BCm = Eigen::Vector3d(1, 0, 0);
@@ -126,11 +126,13 @@ TEST(KinematicsTest, CombineAndTransformInertials) {
   EXPECT_NEAR(r.I_Cm_B(1, 1), 0.0, 1e-12);
 }
 
-TEST(KinematicsTest, ReachEstimate) {
+TEST(RobotKinematicsTest, ReachEstimate) {
   const KinematicChain chain = LoadRobotModel(PumaUrdf()).chain;
-  // segments 330.2 + (203.2, 63.5) + 63.5 + 203.2 + 0 + 0 mm + flange 63.5 + tool 15 mm
-  EXPECT_NEAR(chain.EstimateReach(),
-              0.3302 * 0 + std::hypot(0.2032, 0.0635) + 0.0635 + 0.2032 + 0.0785 + 0.3302, 1e-9);
+  // bounded by the stretched arm: shoulder-to-wrist 406.4 mm in the arm plane with the 127 mm
+  // lateral offset, plus the wrist-to-tool 78.5 mm pointing the same way
+  const double bound = std::hypot(0.4064, 0.127) + 0.0785;
+  EXPECT_LE(chain.EstimateReach(), bound + 1e-12);
+  EXPECT_GT(chain.EstimateReach(), 0.97 * bound);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ double LimitMargin(const KinematicChain& chain, const Eigen::VectorXd& q) {
   return margin;
 }
 
-TEST(Puma260WorkspaceTest, SeedLocationsAreReachableWithTheToolPointingDown) {
+TEST(RobotPuma260WorkspaceTest, SeedLocationsAreReachableWithTheToolPointingDown) {
   const RobotModel m = LoadRobotModel(testing::PumaUrdf());
   const double seed_mm[][3] = {{220, 223, 429}, {220, 92, 378},  {220, 223, 402}, {-68, 240, 530},
                                {-70, 180, 530}, {-72, 170, 530}, {307, 65, 460},  {225, 205, 460},

@@ -5,6 +5,7 @@
 
 #include "framework/core/error.h"
 #include "framework/robot/inverse_kinematics.h"
+#include "framework/robot/robot_info.h"
 #include "framework/robot/robot_model.h"
 #include "tests/robot/test_support.h"
 
@@ -171,6 +172,21 @@ TEST(RobotModelTest, RejectsAClosedFormMarkerOnAnArmWithoutTheStructure) {
                    "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>",
                    "  <rpd:ik solver=\"closed_form\"/>\n"),
                "arm.urdf:14:3: <rpd:ik solver=\"closed_form\">: the chain is not a 6R arm", false);
+}
+
+TEST(RobotModelTest, DescribeRobotListsJointsMassesToolPoseAndReach) {
+  const std::string text = DescribeRobot(LoadRobotModel(PumaUrdf()));
+  EXPECT_THAT(text, HasSubstr("robot: puma260"));
+  EXPECT_THAT(text, HasSubstr("chain: base_link -> tcp, 6 joints"));
+  EXPECT_THAT(text, HasSubstr("joint4"));
+  EXPECT_THAT(text, HasSubstr("-580.0 deg"));
+  EXPECT_THAT(text, HasSubstr("tool pose at q = 0: position (0.2032, 0.1270, 0.6119) m"));
+  EXPECT_THAT(text, HasSubstr("estimated reach: 0.503"));
+  EXPECT_THAT(text, HasSubstr("inverse kinematics: closed form"));
+  EXPECT_THAT(text, HasSubstr("encoder counts = 445 + 56175 * width (open 4939)"));
+  const std::string arm = DescribeRobot(LoadRobotModel(Arm4Urdf()));
+  EXPECT_THAT(arm, HasSubstr("prismatic"));
+  EXPECT_THAT(arm, HasSubstr("gripper: none"));
 }
 
 TEST(RobotModelTest, UnreadableFileIsAnIoError) {

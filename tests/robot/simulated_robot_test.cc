@@ -47,7 +47,7 @@ Eigen::VectorXd PumaConfiguration(const Eigen::Isometry3d& X) {
   return r.q;
 }
 
-TEST(SimulatedRobotTest, SimbodyToolPoseEqualsForwardKinematics) {
+TEST(RobotSimulatedRobotTest, SimbodyToolPoseEqualsForwardKinematics) {
   core::RandomGenerator rng(TestSeed(31));
   for (const RobotModel* m : {&Puma(), &Arm4()}) {
     auto robot = SimulatedRobot::Create(*m);
@@ -67,7 +67,7 @@ TEST(SimulatedRobotTest, SimbodyToolPoseEqualsForwardKinematics) {
   }
 }
 
-TEST(SimulatedRobotTest, InertiasMatchSimbodyKineticEnergy) {
+TEST(RobotSimulatedRobotTest, InertiasMatchSimbodyKineticEnergy) {
   // ½ M_ii for a unit speed of joint i alone: checks mass, centre of mass and inertia frames
   core::RandomGenerator rng(TestSeed(32));
   for (const RobotModel* m : {&Puma(), &Arm4()}) {
@@ -84,7 +84,7 @@ TEST(SimulatedRobotTest, InertiasMatchSimbodyKineticEnergy) {
   }
 }
 
-TEST(SimulatedRobotTest, FreeArmConservesEnergy) {
+TEST(RobotSimulatedRobotTest, FreeArmConservesEnergy) {
   SimulationConfig config;
   config.servo = false;
   config.joint_stops = false;
@@ -111,14 +111,14 @@ TEST(SimulatedRobotTest, FreeArmConservesEnergy) {
   }
 }
 
-TEST(SimulatedRobotTest, ServoHoldsAgainstGravity) {
+TEST(RobotSimulatedRobotTest, ServoHoldsAgainstGravity) {
   const Eigen::VectorXd q0 = PumaConfiguration(ToolDown({0.22, 0.22, 0.45}));
   auto robot = SimulatedRobot::Create(Puma(), {}, q0);
   ASSERT_TRUE(robot->Advance(1.0).ok());
   EXPECT_LT((robot->q() - q0).norm(), 1e-6);
 }
 
-TEST(SimulatedRobotTest, ResolvedRateFollowsAConstantVelocity) {
+TEST(RobotSimulatedRobotTest, ResolvedRateFollowsAConstantVelocity) {
   const Eigen::Isometry3d X0 = ToolDown({0.17, 0.22, 0.45});
   auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(X0));
   Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
@@ -142,7 +142,7 @@ TEST(SimulatedRobotTest, ResolvedRateFollowsAConstantVelocity) {
   EXPECT_LT(RotationError(robot->ToolPose().linear(), X0.linear()).norm(), 2e-3);
 }
 
-TEST(SimulatedRobotTest, StraightLineMoveEndsAtItsTarget) {
+TEST(RobotSimulatedRobotTest, StraightLineMoveEndsAtItsTarget) {
   auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown({0.22, 0.092, 0.428})));
   const Eigen::Isometry3d target = ToolDown({0.22, 0.223, 0.452});
   const MotionResult r = robot->MoveLinear(target);
@@ -152,7 +152,7 @@ TEST(SimulatedRobotTest, StraightLineMoveEndsAtItsTarget) {
   EXPECT_LT(r.rotation_error, 1e-2);
 }
 
-TEST(SimulatedRobotTest, StraightLineStaysOnTheLine) {
+TEST(RobotSimulatedRobotTest, StraightLineStaysOnTheLine) {
   const Eigen::Isometry3d start = ToolDown({0.22, 0.10, 0.45});
   auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(start));
   MotionLimits limits;
@@ -167,7 +167,7 @@ TEST(SimulatedRobotTest, StraightLineStaysOnTheLine) {
   }
 }
 
-TEST(SimulatedRobotTest, JointMoveReachesItsTarget) {
+TEST(RobotSimulatedRobotTest, JointMoveReachesItsTarget) {
   auto robot = SimulatedRobot::Create(Puma());
   Eigen::VectorXd target(6);
   target << 0.5, 0.4, -1.5, 0.3, 1.0, -0.2;
@@ -182,7 +182,7 @@ TEST(SimulatedRobotTest, JointMoveReachesItsTarget) {
   EXPECT_THAT(bad.reason, HasSubstr("joint 'joint5': target 4 outside"));
 }
 
-TEST(SimulatedRobotTest, UnreachableLineIsRefusedBeforeMoving) {
+TEST(RobotSimulatedRobotTest, UnreachableLineIsRefusedBeforeMoving) {
   const Eigen::Isometry3d start = ToolDown({0.22, 0.22, 0.45});
   auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(start));
   const Eigen::VectorXd q_before = robot->q();
@@ -194,7 +194,7 @@ TEST(SimulatedRobotTest, UnreachableLineIsRefusedBeforeMoving) {
   EXPECT_LT((robot->q() - q_before).norm(), 1e-12);
 }
 
-TEST(SimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) {
+TEST(RobotSimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) {
   const Eigen::Vector3d p_obj(0.22, 0.223, 0.429);
   auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown(p_obj + Eigen::Vector3d(0, 0, 0.05))));
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
@@ -234,7 +234,7 @@ TEST(SimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) {
   EXPECT_LT((robot->ObjectPose("cube1").translation() - Eigen::Vector3d(0.30, 0.06, 0.45)).norm(), 1e-9);
 }
 
-TEST(SimulatedRobotTest, ClosingOnNothingClosesFully) {
+TEST(RobotSimulatedRobotTest, ClosingOnNothingClosesFully) {
   auto robot = SimulatedRobot::Create(Puma());
   ASSERT_TRUE(robot->CloseGripper().ok());
   EXPECT_FALSE(robot->GrippedObject().has_value());
@@ -242,7 +242,7 @@ TEST(SimulatedRobotTest, ClosingOnNothingClosesFully) {
   EXPECT_EQ(robot->GripperCounts(), 445);
 }
 
-TEST(SimulatedRobotTest, SecondArmMovesAndTeleoperates) {
+TEST(RobotSimulatedRobotTest, SecondArmMovesAndTeleoperates) {
   auto robot = SimulatedRobot::Create(Arm4(), {}, Arm4().chain.Clamp(Eigen::Vector4d(0.2, 0.05, 0.3, -0.4)));
   Eigen::Vector4d target(-0.4, 0.1, 0.6, 0.5);
   const MotionResult j = robot->MoveJoints(target);
@@ -262,7 +262,7 @@ TEST(SimulatedRobotTest, SecondArmMovesAndTeleoperates) {
   EXPECT_NEAR(robot->ToolPose().translation().z() - p0.z(), 0.02, 2e-3);
 }
 
-TEST(SimulatedRobotTest, EveryIntegratorRuns) {
+TEST(RobotSimulatedRobotTest, EveryIntegratorRuns) {
   for (const std::string& name : IntegratorNames()) {
     SimulationConfig config;
     config.integrator = name;
@@ -282,7 +282,7 @@ TEST(SimulatedRobotTest, EveryIntegratorRuns) {
   }
 }
 
-TEST(SimulatedRobotTest, NanIsReportedNotPropagated) {
+TEST(RobotSimulatedRobotTest, NanIsReportedNotPropagated) {
   auto robot = SimulatedRobot::Create(Puma());
   robot->SetState(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Constant(6, std::nan("")));
   const MotionResult r = robot->Advance(0.01);
@@ -292,7 +292,7 @@ TEST(SimulatedRobotTest, NanIsReportedNotPropagated) {
   EXPECT_EQ(robot->MoveJoints(Eigen::VectorXd::Zero(6)).status, MotionStatus::kSimulationFailed);
 }
 
-TEST(SimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
+TEST(RobotSimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
   SimulationConfig c;
   c.integrator = "RungeKutta3";
   c.fixed_step = 0.001;
@@ -312,7 +312,7 @@ TEST(SimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
   }
 }
 
-TEST(SimulatedRobotTest, AddObjectValidates) {
+TEST(RobotSimulatedRobotTest, AddObjectValidates) {
   auto robot = SimulatedRobot::Create(Puma());
   robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1, Eigen::Isometry3d::Identity());
   EXPECT_THROW(robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1,
