@@ -1,0 +1,110 @@
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "framework/core/error.h"
+#include "framework/dialog/session.h"
+#include "framework/induction/knowledge_base.h"
+#include "framework/language/symbolic_state.h"
+#include "framework/language/text_format.h"
+#include "oracles/perfect_oracle.h"
+#include "framework/induction/plan_check.h"
+
+namespace rpd::induction {
+namespace {
+
+using ::testing::HasSubstr;
+
+InducedPlan InduceScenario(const std::string& name, world::Scenario* out) {
+  *out = world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/" + name + ".yaml");
+  oracles::PerfectOracle oracle(*out, {});
+  dialog::Session session(oracle);
+  InductionResult r = Induce(out->world, GroundTruthFromScenario(*out), session);
+  EXPECT_TRUE(r.ok) << r.reason;
+  return r.plan;
+}
+
+std::string TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rpd_kb_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+TEST(KnowledgeBaseTest, StoredPlanHasOnlyVariablesForObjects) {
+  world::Scenario s;
+  const InducedPlan plan = InduceScenario("paper_case", &s);
+  const StoredPlan stored = MakeStoredPlan(plan, s.world, "paper_case", "paper_case");
+  const std::string text = language::FormatPlanFile(stored.file);
+  for (const char* o : {"(cyl1,", "(cyl2,", "(cub1,", "(cub2,"}) {
+    EXPECT_EQ(text.find(o), std::string::npos) << o << " in\n" << text;
+  }
+  // the objects, then the start places the criteria dialog made variables (bound at the grip)
+  EXPECT_EQ(stored.entry.parameters,
+            (std::vector<std::string>{"cyl1", "cub1", "cyl2", "p2", "p7"}));
+  EXPECT_EQ(stored.entry.disjuncts, 2);
+  EXPECT_THAT(text, HasSubstr("plan paper_case(?cyl1,?cub1,?cyl2,?p2,?p7) {"));
+  EXPECT_THAT(text, HasSubstr("paper_case_OG1(?cyl1,?p2) ;\n    if not space(cylinder,(-70 180 530)) "
+                              "then paper_case_OG2(?cub1) ;\n    paper_case_OG4(?cyl2,?p7)"));
+  EXPECT_TRUE(language::Validate(stored.file).empty());
+  ASSERT_EQ(stored.entry.groups.size(), 3u);
+  EXPECT_EQ(stored.entry.groups[1].role, "conditioned");
+  EXPECT_EQ(stored.entry.groups[0].place_support, "shelf9");
+  EXPECT_NEAR(stored.entry.groups[0].grasp_offset.z(), 0.02, 1e-9);
+  // the stored precondition unifies with the demonstration's world: the objects are found again
+  const auto bindings = language::Unify(stored.file.plans[0].pre, StateOf(s.world));
+  ASSERT_FALSE(bindings.empty());
+  EXPECT_EQ(language::FormatTerm(bindings[0].at("cyl1")), "cyl1");
+  EXPECT_EQ(language::FormatTerm(bindings[0].at("cub1")), "cub1");
+}
+
+TEST(KnowledgeBaseTest, StoreLoadAndUseAsMacro) {
+  const std::string dir = TempDir("store");
+  {
+    KnowledgeBase kb(dir);
+    for (const char* name : {"paper_case", "pallet"}) {
+      world::Scenario s;
+      const InducedPlan plan = InduceScenario(name, &s);
+      kb.Store(MakeStoredPlan(plan, s.world, name, name));
+    }
+  }
+  KnowledgeBase kb(dir);  // reopened from the index
+  ASSERT_EQ(kb.entries().size(), 2u);
+  EXPECT_EQ(kb.entries()[1].name, "pallet");
+  EXPECT_EQ(kb.entries()[1].groups[0].role, "loop");
+  const language::PlanFile paper = kb.Load("paper_case");
+  EXPECT_EQ(paper.plans.size(), 4u);
+  // a plan that calls both stored plans as macros validates against the library
+  language::PlanFile outer;
+  language::Operator both = language::Operator::Plan(
+      "both", {kb.Macro("paper_case"), kb.Macro("pallet")});
+  outer.plans.push_back(both);
+  std::vector<std::string> known;
+  for (const auto& p : kb.Library().plans) known.push_back(p.name);
+  EXPECT_TRUE(language::Validate(outer, known).empty());
+  EXPECT_EQ(kb.Macro("paper_case").pre.size(), 2u);
+  EXPECT_THAT([&] { kb.Load("nothing"); },
+              ::testing::ThrowsMessage<DataError>(HasSubstr("no plan named 'nothing'")));
+  // storing again under the same name replaces the entry
+  world::Scenario s;
+  kb.Store(MakeStoredPlan(InduceScenario("paper_case", &s), s.world, "paper_case"));
+  EXPECT_EQ(KnowledgeBase(dir).entries().size(), 2u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KnowledgeBaseTest, DamagedIndexAndBadNamesAreErrors) {
+  const std::string dir = TempDir("bad");
+  std::filesystem::create_directories(dir);
+  core::WriteFileAtomically(dir + "/index.yaml", "format: rpd-knowledge-base\nversion: 2\n");
+  EXPECT_THAT([&] { KnowledgeBase kb(dir); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("index.yaml:2:10: version")));
+  world::Scenario s;
+  const InducedPlan plan = InduceScenario("paper_case", &s);
+  EXPECT_THAT([&] { MakeStoredPlan(plan, s.world, "9lives"); },
+              ::testing::ThrowsMessage<DataError>(HasSubstr("got '9lives'")));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rpd::induction
