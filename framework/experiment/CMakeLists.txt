@@ -1,8 +1,12 @@
 rpd_add_library(experiment
-  SOURCES experiment_config.cc mpi_transport.cc report.cc results_db.cc runner.cc
+  SOURCES experiment_config.cc mpi_transport.cc plot.cc report.cc results_db.cc runner.cc
   PUBLIC_DEPS rpd::core
   PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
 if(MPI_C_FOUND)
   target_link_libraries(rpd_experiment PRIVATE MPI::MPI_C)
   target_compile_definitions(rpd_experiment PRIVATE RPD_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
+if(TARGET PkgConfig::PLPLOT)
+  target_link_libraries(rpd_experiment PRIVATE PkgConfig::PLPLOT)
+  target_compile_definitions(rpd_experiment PRIVATE RPD_HAVE_PLPLOT=1)
 endif()

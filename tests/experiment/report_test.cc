@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/atomic_file.h"
+#include "framework/experiment/plot.h"
 
 namespace rpd::experiment {
 namespace {
@@ -94,6 +95,18 @@ TEST(ReportTest, TableValues) {
   EXPECT_NEAR(t.rows[2].metrics.at("success").mean, 2.0 / 3.0, 1e-12);
   EXPECT_EQ(t.rows[2].failures, 1);
   EXPECT_EQ(t.rows[3].failure_classes.at("needless"), 3);
+}
+
+TEST(PlotTest, WritesPngAndSvgPerMetric) {
+  if (!PlottingAvailable()) GTEST_SKIP() << "built without PLplot";
+  const ResultsDb db(MakeDb(), true);
+  const std::string dir = testing::TempDir() + "/rpd_plot_test";
+  std::filesystem::remove_all(dir);
+  const auto files = PlotTable(BuildTable(db), dir, "report");
+  ASSERT_EQ(files.size(), 4u);  // two metrics, PNG and SVG
+  for (const auto& f : files) EXPECT_GT(std::filesystem::file_size(f), 1000u) << f;
+  const std::string svg = core::ReadFile(dir + "/success.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
 }
 
 TEST(ReportTest, UnknownFormatIsAnError) {
