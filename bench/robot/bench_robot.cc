@@ -3,8 +3,8 @@
 //  - the free arm (servo off, gravity and stops on) and resolved-rate teleoperation of the PUMA
 //    (a 0.1 m/s circle commanded every 10 ms for 2 s) at 100 Hz and 1 kHz set-point rates with
 //    each integrator: counter sim_x = simulated seconds per second of thread CPU time (single
-//    thread; the machine is shared, so CPU time stands for an idle core's wall time), err_mm = largest
-//    tool-point distance from a reference run (RungeKuttaMerson, accuracy 1e-9, same rate),
+//    thread; the machine is shared, so CPU time stands for an idle core's wall time), err_mm =
+//    largest tool-point distance from a reference run (RungeKuttaMerson, accuracy 1e-9, same rate),
 //    track_mm = largest distance from the commanded pose.
 // Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true for medians.
 #include <time.h>
@@ -190,7 +190,8 @@ void BM_Teleop(benchmark::State& state, Variant v, double rate_hz) {
     wall += CpuSeconds() - t0;
     ++runs;
     err = 0.0;
-    for (size_t k = 0; k < points.size(); ++k) err = std::max(err, (points[k] - reference[k]).norm());
+    for (size_t k = 0; k < points.size(); ++k)
+      err = std::max(err, (points[k] - reference[k]).norm());
   }
   state.counters["sim_x"] = kTeleopSeconds * runs / wall;
   state.counters["err_mm"] = err * 1e3;

@@ -64,11 +64,13 @@ bool ClosestPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& d1, const E
   return true;
 }
 
-double PointLineDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
+double PointLineDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& p,
+                         const Eigen::Vector3d& d) {
   return (x - p - d * d.dot(x - p)).norm();
 }
 
-// Paden-Kahan subproblem 1: the angle that rotates u onto v about ω (vectors from a point on the axis)
+// Paden-Kahan subproblem 1: the angle that rotates u onto v about ω (vectors from a point on the
+// axis)
 double Subproblem1(const Eigen::Vector3d& w, const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
   const Eigen::Vector3d up = u - w * w.dot(u), vp = v - w * w.dot(v);
   return std::atan2(w.dot(up.cross(vp)), up.dot(vp));
@@ -86,8 +88,8 @@ std::vector<std::pair<double, double>> Subproblem2(const Eigen::Vector3d& w1,
   const double alpha = (w1.dot(v) - b * w2.dot(u)) / denom;
   const double beta = (w2.dot(u) - b * w1.dot(v)) / denom;
   const Eigen::Vector3d w12 = w1.cross(w2);
-  double gamma2 = (u.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * b) /
-                  w12.squaredNorm();
+  double gamma2 =
+      (u.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * b) / w12.squaredNorm();
   const double scale = std::max(1e-12, u.squaredNorm());
   if (gamma2 < -1e-10 * scale) return out;
   gamma2 = std::max(0.0, gamma2);
@@ -211,8 +213,7 @@ std::vector<Eigen::Matrix<double, 6, 1>> GeometricSolutions(const SphericalWrist
     const Eigen::Vector3d pp = E3 * s.wrist;
     const auto t12s = Subproblem2(a[0], a[1], pp - s.shoulder, p_c - s.shoulder);
     for (const auto& [t1, t2] : t12s) {
-      const Eigen::Isometry3d E123 =
-          Screw(a[0], p[0], t1) * Screw(a[1], p[1], t2) * E3;
+      const Eigen::Isometry3d E123 = Screw(a[0], p[0], t1) * Screw(a[1], p[1], t2) * E3;
       const Eigen::Matrix3d R_G = (E123.inverse() * X_t * X_T0_inv).linear();
       const auto t45s = Subproblem2(a[3], a[4], a[5], R_G * a[5]);
       for (const auto& [t4, t5] : t45s) {
@@ -257,8 +258,10 @@ std::vector<Eigen::VectorXd> SolveClosedFormIkAll(const KinematicChain& chain,
     for (int i = 0; i < 6 && inside; ++i) {
       const ChainJoint& j = chain.joint(i);
       const std::optional<double> v = NearestTurn(raw[i], q_seed[i], j.lower, j.upper);
-      if (!v) inside = false;
-      else q[i] = *v;
+      if (!v)
+        inside = false;
+      else
+        q[i] = *v;
     }
     if (!inside) continue;
     bool duplicate = false;
@@ -377,8 +380,8 @@ double NloptObjective(unsigned n, const double* x, double* grad, void* data) {
   ++d->evaluations;
   const Eigen::Map<const Eigen::VectorXd> q(x, n);
   Eigen::VectorXd g;
-  const double f = internal::IkObjective(*d->chain, *d->target, d->task, d->length, q,
-                                         grad ? &g : nullptr);
+  const double f =
+      internal::IkObjective(*d->chain, *d->target, d->task, d->length, q, grad ? &g : nullptr);
   if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = g;
   return f;
 }
@@ -397,9 +400,9 @@ Eigen::VectorXd Polish(const KinematicChain& chain, const Eigen::Isometry3d& X_t
       r = e_p;
       if (Jr) *Jr = J.bottomRows<3>();
     } else {
-      const Eigen::Vector3d e_r = task == IkTask::kPose
-                                      ? RotationError(X_t.linear(), X.linear())
-                                      : Eigen::Vector3d(X.linear().col(2).cross(X_t.linear().col(2)));
+      const Eigen::Vector3d e_r =
+          task == IkTask::kPose ? RotationError(X_t.linear(), X.linear())
+                                : Eigen::Vector3d(X.linear().col(2).cross(X_t.linear().col(2)));
       r.resize(6);
       r << e_r, e_p;
       if (Jr) *Jr = J;

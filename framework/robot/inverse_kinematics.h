@@ -37,8 +37,8 @@ const char* IkStatusName(IkStatus status);
 
 struct IkResult {
   IkStatus status = IkStatus::kUnreachable;
-  Eigen::VectorXd q;            ///< the solution (size n) when solved, else the best attempt or empty
-  std::string reason;           ///< why it failed (empty when solved)
+  Eigen::VectorXd q;   ///< the solution (size n) when solved, else the best attempt or empty
+  std::string reason;  ///< why it failed (empty when solved)
   double position_error = 0.0;  ///< m, |p_WT(q) - p_target|
   double rotation_error = 0.0;  ///< rad, of the constrained part of the orientation
   bool ok() const { return status == IkStatus::kSolved; }
@@ -53,11 +53,11 @@ enum class IkTask {
 
 struct IkOptions {
   IkTask task = IkTask::kPose;
-  double position_tolerance = 1e-6;    ///< m
-  double rotation_tolerance = 1e-6;    ///< rad
-  int max_starts = 12;                 ///< numeric: the seed plus deterministic quasi-random starts
-  int max_evaluations_per_start = 400; ///< numeric
-  double orientation_length = 0.1;     ///< m: weight of 1 rad of orientation error in the objective
+  double position_tolerance = 1e-6;  ///< m
+  double rotation_tolerance = 1e-6;  ///< rad
+  int max_starts = 12;               ///< numeric: the seed plus deterministic quasi-random starts
+  int max_evaluations_per_start = 400;  ///< numeric
+  double orientation_length = 0.1;  ///< m: weight of 1 rad of orientation error in the objective
 };
 
 /// True for a chain of six revolute joints whose axes 1 and 2 intersect and axes 4, 5, 6 meet in

@@ -33,8 +33,8 @@ Inertial CombineInertials(const Inertial& a, const Inertial& b) {
   auto shifted = [&](const Inertial& part) {
     const Eigen::Vector3d d = part.p_BCm - out.p_BCm;
     return Eigen::Matrix3d(part.I_Cm_B +
-                           part.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                        d * d.transpose()));
+                           part.mass *
+                               (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
   };
   out.I_Cm_B = shifted(a) + shifted(b);
   return out;
@@ -63,18 +63,18 @@ KinematicChain::KinematicChain(std::string base_link, std::vector<ChainJoint> jo
       X_LT_(X_LT) {
   if (joints_.empty()) throw DataError("kinematic chain: no moving joint");
   if (joints_.size() != bodies_.size()) {
-    throw DataError(fmt::format("kinematic chain: {} joints but {} bodies", joints_.size(),
-                                bodies_.size()));
+    throw DataError(
+        fmt::format("kinematic chain: {} joints but {} bodies", joints_.size(), bodies_.size()));
   }
   for (size_t i = 0; i < joints_.size(); ++i) {
     const ChainJoint& j = joints_[i];
     if (std::abs(j.axis.norm() - 1.0) > 1e-9) {
-      throw DataError(fmt::format("joint '{}': axis is not a unit vector (norm {})", j.name,
-                                  j.axis.norm()));
+      throw DataError(
+          fmt::format("joint '{}': axis is not a unit vector (norm {})", j.name, j.axis.norm()));
     }
     if (!(j.lower <= j.upper)) {
-      throw DataError(fmt::format("joint '{}': lower limit {} above upper limit {}", j.name,
-                                  j.lower, j.upper));
+      throw DataError(
+          fmt::format("joint '{}': lower limit {} above upper limit {}", j.name, j.lower, j.upper));
     }
     if (!(bodies_[i].mass > 0.0)) {
       throw DataError(fmt::format("joint '{}': the body it moves has mass {} (expected > 0)",

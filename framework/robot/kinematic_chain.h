@@ -4,11 +4,11 @@
 // computed from it: forward kinematics, the geometric Jacobian, gravity torques and the diagonal of
 // the joint-space inertia. All SI: metres, radians, kilograms, seconds.
 //
-// Frames follow URDF: body i (moved by joint i) has its frame at joint i's frame J_i; at q_i = 0 the
-// body frame coincides with J_i, whose pose in the parent body is X_PJ. A revolute joint rotates the
-// body about `axis` (a unit vector in J_i), a prismatic one translates it along `axis`. Fixed joints
-// of the URDF are folded into the neighbouring X_PJ and into the bodies' inertias. The tool frame T
-// is fixed in the last body (X_LT).
+// Frames follow URDF: body i (moved by joint i) has its frame at joint i's frame J_i; at q_i = 0
+// the body frame coincides with J_i, whose pose in the parent body is X_PJ. A revolute joint
+// rotates the body about `axis` (a unit vector in J_i), a prismatic one translates it along `axis`.
+// Fixed joints of the URDF are folded into the neighbouring X_PJ and into the bodies' inertias. The
+// tool frame T is fixed in the last body (X_LT).
 
 #include <string>
 #include <vector>
@@ -22,9 +22,10 @@ enum class JointType { kRevolute, kPrismatic };
 
 /// Mass properties of one body, in its own frame B.
 struct Inertial {
-  double mass = 0.0;                                  ///< kg
-  Eigen::Vector3d p_BCm = Eigen::Vector3d::Zero();    ///< centre of mass in B, m
-  Eigen::Matrix3d I_Cm_B = Eigen::Matrix3d::Zero();   ///< inertia about the centre of mass, B axes, kg·m²
+  double mass = 0.0;                                ///< kg
+  Eigen::Vector3d p_BCm = Eigen::Vector3d::Zero();  ///< centre of mass in B, m
+  Eigen::Matrix3d I_Cm_B =
+      Eigen::Matrix3d::Zero();  ///< inertia about the centre of mass, B axes, kg·m²
 };
 
 /// Combines two inertials expressed in the same frame.
@@ -39,9 +40,9 @@ Eigen::Matrix3d InertiaAboutOrigin(const Inertial& in);
 struct ChainJoint {
   std::string name;
   JointType type = JointType::kRevolute;
-  bool continuous = false;                               ///< URDF "continuous": no position limits
+  bool continuous = false;  ///< URDF "continuous": no position limits
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< joint frame in the parent body
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();      ///< unit axis in the joint frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< unit axis in the joint frame
   double lower = 0.0;           ///< rad or m (-inf for continuous joints)
   double upper = 0.0;           ///< rad or m (+inf for continuous joints)
   double velocity_limit = 0.0;  ///< rad/s or m/s (0: not given)
@@ -56,8 +57,8 @@ class KinematicChain {
   KinematicChain() = default;
   /// Throws rpd::DataError if sizes disagree, an axis is not unit length, a limit is reversed or
   /// a body has non-positive mass.
-  KinematicChain(std::string base_link, std::vector<ChainJoint> joints, std::vector<Inertial> bodies,
-                 Eigen::Isometry3d X_LT, std::string tool_link);
+  KinematicChain(std::string base_link, std::vector<ChainJoint> joints,
+                 std::vector<Inertial> bodies, Eigen::Isometry3d X_LT, std::string tool_link);
 
   int num_joints() const { return static_cast<int>(joints_.size()); }
   const std::vector<ChainJoint>& joints() const { return joints_; }

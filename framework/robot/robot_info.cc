@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <Eigen/Geometry>
 
 namespace rpd::robot {
 
@@ -18,8 +18,8 @@ std::string DescribeRobot(const RobotModel& model) {
   out += fmt::format("robot: {} ({})\n", model.name, model.source);
   out += fmt::format("chain: {} -> {}, {} joints\n", chain.base_link(), chain.tool_link(),
                      chain.num_joints());
-  out += fmt::format("{:<3} {:<14} {:<10} {:>12} {:>12} {:>10} {:>10} {:>9}\n", "#", "joint", "type",
-                     "lower", "upper", "velocity", "damping", "mass_kg");
+  out += fmt::format("{:<3} {:<14} {:<10} {:>12} {:>12} {:>10} {:>10} {:>9}\n", "#", "joint",
+                     "type", "lower", "upper", "velocity", "damping", "mass_kg");
   double total_mass = 0.0;
   for (int i = 0; i < chain.num_joints(); ++i) {
     const ChainJoint& j = chain.joint(i);
@@ -38,7 +38,8 @@ std::string DescribeRobot(const RobotModel& model) {
                          j.lower * kDeg, j.upper * kDeg);
     }
   }
-  out += fmt::format("moving mass: {:.4f} kg (fixed links and gripper jaws folded in)\n", total_mass);
+  out +=
+      fmt::format("moving mass: {:.4f} kg (fixed links and gripper jaws folded in)\n", total_mass);
   const Eigen::Isometry3d X = chain.CalcToolPose(Eigen::VectorXd::Zero(chain.num_joints()));
   const Eigen::Vector3d p = X.translation();
   // roll-pitch-yaw as in URDF: R = Rz(yaw) Ry(pitch) Rx(roll)
@@ -48,8 +49,10 @@ std::string DescribeRobot(const RobotModel& model) {
       "tool pose at q = 0: position ({:.4f}, {:.4f}, {:.4f}) m, rpy ({:.2f}, {:.2f}, {:.2f}) deg, "
       "quaternion (w {:.6f}, x {:.6f}, y {:.6f}, z {:.6f})\n",
       p.x(), p.y(), p.z(), ypr[2] * kDeg, ypr[1] * kDeg, ypr[0] * kDeg, q.w(), q.x(), q.y(), q.z());
-  out += fmt::format("estimated reach: {:.4f} m (largest shoulder-to-tool distance over 4096 sampled configurations)\n",
-                     chain.EstimateReach());
+  out += fmt::format(
+      "estimated reach: {:.4f} m (largest shoulder-to-tool distance over 4096 sampled "
+      "configurations)\n",
+      chain.EstimateReach());
   out += fmt::format("inverse kinematics: {}\n",
                      model.ik_solver == IkSolverKind::kClosedFormSphericalWrist
                          ? "closed form (spherical wrist, up to 8 branches)"

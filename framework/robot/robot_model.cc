@@ -11,9 +11,9 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <fmt/format.h>
 
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
@@ -44,8 +44,8 @@ class Loader {
     CheckXml(xml);
     urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
     if (!model) {
-      throw ParseError(fmt::format("{}: urdfdom rejected the description (its reason is printed above)",
-                                   file_));
+      throw ParseError(
+          fmt::format("{}: urdfdom rejected the description (its reason is printed above)", file_));
     }
     RobotModel out;
     out.name = model->getName();
@@ -98,12 +98,14 @@ class Loader {
          e = e->NextSiblingElement("link")) {
       const char* name = e->Attribute("name");
       if (!name) throw ParseError(fmt::format("{}: <link> lacks the 'name' attribute", At(e)));
-      if (links_.count(name)) throw ParseError(fmt::format("{}: link '{}' defined twice", At(e), name));
+      if (links_.count(name))
+        throw ParseError(fmt::format("{}: link '{}' defined twice", At(e), name));
       links_[name] = e;
       link_where_[name] = {e->Row(), e->Column()};
       if (const TiXmlElement* in = e->FirstChildElement("inertial")) {
         if (!in->FirstChildElement("mass") || !in->FirstChildElement("mass")->Attribute("value")) {
-          throw ParseError(fmt::format("{}: link '{}': <inertial> lacks <mass value=...>", At(in), name));
+          throw ParseError(
+              fmt::format("{}: link '{}': <inertial> lacks <mass value=...>", At(in), name));
         }
         const TiXmlElement* inertia = in->FirstChildElement("inertia");
         if (!inertia) {
@@ -112,7 +114,8 @@ class Loader {
         for (const char* key : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
           const char* v = inertia->Attribute(key);
           if (!v) {
-            throw ParseError(fmt::format("{}: link '{}': <inertia> lacks '{}'", At(inertia), name, key));
+            throw ParseError(
+                fmt::format("{}: link '{}': <inertia> lacks '{}'", At(inertia), name, key));
           }
           ParseNumber(At(inertia), fmt::format("link '{}': <inertia> {}", name, key), v);
         }
@@ -130,13 +133,15 @@ class Loader {
       }
       joint_where_[name] = {e->Row(), e->Column()};
       const char* type_c = e->Attribute("type");
-      if (!type_c) throw ParseError(fmt::format("{}: joint '{}': lacks the 'type' attribute", At(e), name));
+      if (!type_c)
+        throw ParseError(fmt::format("{}: joint '{}': lacks the 'type' attribute", At(e), name));
       const std::string type = type_c;
       if (type == "floating" || type == "planar") {
-        throw ParseError(fmt::format(
-            "{}: joint '{}': unsupported joint type '{}' (expected revolute, continuous, prismatic or "
-            "fixed)",
-            At(e), name, type));
+        throw ParseError(
+            fmt::format("{}: joint '{}': unsupported joint type '{}' (expected revolute, "
+                        "continuous, prismatic or "
+                        "fixed)",
+                        At(e), name, type));
       }
       if (type != "revolute" && type != "continuous" && type != "prismatic" && type != "fixed") {
         throw ParseError(fmt::format(
@@ -165,7 +170,8 @@ class Loader {
         for (const char* key : {"lower", "upper"}) {
           const char* v = limit->Attribute(key);
           if (!v) {
-            throw ParseError(fmt::format("{}: joint '{}': <limit> lacks '{}'", At(limit), name, key));
+            throw ParseError(
+                fmt::format("{}: joint '{}': <limit> lacks '{}'", At(limit), name, key));
           }
           ParseNumber(At(limit), fmt::format("joint '{}': <limit> {}", name, key), v);
         }
@@ -175,7 +181,8 @@ class Loader {
         for (const char* key : {"effort", "velocity"}) {
           const char* v = limit->Attribute(key);
           if (!v) {
-            throw ParseError(fmt::format("{}: joint '{}': <limit> lacks '{}'", At(limit), name, key));
+            throw ParseError(
+                fmt::format("{}: joint '{}': <limit> lacks '{}'", At(limit), name, key));
           }
           ParseNumber(At(limit), fmt::format("joint '{}': <limit> {}", name, key), v);
         }
@@ -191,8 +198,8 @@ class Loader {
     if (const TiXmlElement* tool = robot->FirstChildElement("rpd:tool")) {
       const char* link = tool->Attribute("link");
       if (!link || !links_.count(link)) {
-        throw ParseError(fmt::format("{}: <rpd:tool> needs link=\"...\" naming a defined link",
-                                     At(tool)));
+        throw ParseError(
+            fmt::format("{}: <rpd:tool> needs link=\"...\" naming a defined link", At(tool)));
       }
       tool_link_ = link;
     }
@@ -201,7 +208,8 @@ class Loader {
       const std::string s = solver ? solver : "";
       if (s != "auto" && s != "closed_form" && s != "numeric") {
         throw ParseError(fmt::format(
-            "{}: <rpd:ik> solver: expected one of [auto, closed_form, numeric]; got '{}'", At(ik), s));
+            "{}: <rpd:ik> solver: expected one of [auto, closed_form, numeric]; got '{}'", At(ik),
+            s));
       }
       ik_solver_ = s;
       ik_where_ = At(ik);
@@ -225,8 +233,10 @@ class Loader {
         std::istringstream in(axis);
         in >> p.closing_axis_T.x() >> p.closing_axis_T.y() >> p.closing_axis_T.z();
         if (in.fail() || p.closing_axis_T.norm() < 1e-9) {
-          throw ParseError(fmt::format("{}: <rpd:gripper> closing_axis: expected three numbers, "
-                                       "not all zero; got '{}'", where, axis));
+          throw ParseError(
+              fmt::format("{}: <rpd:gripper> closing_axis: expected three numbers, "
+                          "not all zero; got '{}'",
+                          where, axis));
         }
         p.closing_axis_T.normalize();
       }
@@ -243,10 +253,11 @@ class Loader {
       }
       if (!(p.min_width >= 0.0 && p.max_width > p.min_width && p.speed > 0.0 &&
             p.counts_per_metre != 0.0 && p.finger_length > 0.0 && p.finger_depth > 0.0)) {
-        throw DataError(fmt::format(
-            "{}: <rpd:gripper>: expected 0 <= min_width < max_width, speed > 0, counts_per_metre != 0 "
-            "and positive finger sizes",
-            where));
+        throw DataError(
+            fmt::format("{}: <rpd:gripper>: expected 0 <= min_width < max_width, speed > 0, "
+                        "counts_per_metre != 0 "
+                        "and positive finger sizes",
+                        where));
       }
       gripper_ = p;
     }
@@ -307,8 +318,8 @@ class Loader {
       for (const std::string& jaw : gripper_->jaw_joints) {
         const urdf::JointConstSharedPtr j = model.getJoint(jaw);
         if (!j || j->type != urdf::Joint::PRISMATIC) {
-          throw DataError(fmt::format("{}: joint '{}': a gripper jaw must be prismatic", AtJoint(jaw),
-                                      jaw));
+          throw DataError(
+              fmt::format("{}: joint '{}': a gripper jaw must be prismatic", AtJoint(jaw), jaw));
         }
       }
     }
@@ -356,8 +367,8 @@ class Loader {
       if (next->type == urdf::Joint::FIXED) {
         X_BL = X_PJ;
         if (!bodies.empty()) {
-          bodies.back() = CombineInertials(bodies.back(),
-                                           TransformInertial(LinkInertial(*next_link), X_BL));
+          bodies.back() =
+              CombineInertials(bodies.back(), TransformInertial(LinkInertial(*next_link), X_BL));
         }
       } else {
         ChainJoint cj;
@@ -369,7 +380,8 @@ class Loader {
           throw DataError(fmt::format("{}: joint '{}': <axis> is zero", AtJoint(cj.name), cj.name));
         }
         cj.axis.normalize();
-        cj.type = next->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+        cj.type =
+            next->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
         if (next->type == urdf::Joint::CONTINUOUS) {
           cj.continuous = true;
           cj.lower = -std::numeric_limits<double>::infinity();
@@ -389,8 +401,9 @@ class Loader {
         if (next->dynamics) cj.damping = next->dynamics->damping;
         const Inertial body = LinkInertial(*next_link);
         if (!next_link->inertial) {
-          throw ParseError(fmt::format("{}: link '{}': missing <inertial> (it is moved by joint '{}')",
-                                       AtLink(next_link->name), next_link->name, cj.name));
+          throw ParseError(
+              fmt::format("{}: link '{}': missing <inertial> (it is moved by joint '{}')",
+                          AtLink(next_link->name), next_link->name, cj.name));
         }
         if (!(body.mass > 0.0)) {
           throw DataError(fmt::format("{}: link '{}': <mass> must be > 0 for a moving link; got {}",
@@ -403,8 +416,8 @@ class Loader {
       link = next_link;
     }
     if (joints.empty()) {
-      throw DataError(fmt::format("{}: the chain from link '{}' has no moving joint", file_,
-                                  root->name));
+      throw DataError(
+          fmt::format("{}: the chain from link '{}' has no moving joint", file_, root->name));
     }
     if (!tool_link_.empty() && !tool_found) {
       throw DataError(fmt::format("{}: <rpd:tool> link '{}' is not on the chain from '{}'", file_,
@@ -418,10 +431,11 @@ class Loader {
     out->gripper = gripper_;
     const bool closed_form_possible = HasSphericalWristStructure(out->chain);
     if (ik_solver_ == "closed_form" && !closed_form_possible) {
-      throw DataError(fmt::format(
-          "{}: <rpd:ik solver=\"closed_form\">: the chain is not a 6R arm with intersecting axes 1-2 "
-          "and a spherical wrist",
-          ik_where_));
+      throw DataError(
+          fmt::format("{}: <rpd:ik solver=\"closed_form\">: the chain is not a 6R arm with "
+                      "intersecting axes 1-2 "
+                      "and a spherical wrist",
+                      ik_where_));
     }
     out->ik_solver = (ik_solver_ != "numeric" && closed_form_possible)
                          ? IkSolverKind::kClosedFormSphericalWrist

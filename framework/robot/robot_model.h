@@ -3,12 +3,13 @@
 // A robot description loaded from a URDF file: the serial kinematic chain, the gripper's parameters
 // and the inverse-kinematics solver the chain supports.
 //
-// URDF handling (README.md has the details): urdfdom reads the model; TinyXML (urdfdom's own parser)
-// pre-checks the file so that errors name the file, line, column and element. Fixed joints are
-// folded into their neighbours; the jaws of the gripper (the prismatic joints listed in
-// <rpd:gripper jaw_joints="...">) are kept out of the chain: their links' masses are folded into the
-// body that carries them and the jaw width is simulated kinematically (robot/simulated_robot.h).
-// rpd-specific data live in three optional elements directly under <robot>:
+// URDF handling (README.md has the details): urdfdom reads the model; TinyXML (urdfdom's own
+// parser) pre-checks the file so that errors name the file, line, column and element. Fixed joints
+// are folded into their neighbours; the jaws of the gripper (the prismatic joints listed in
+// <rpd:gripper jaw_joints="...">) are kept out of the chain: their links' masses are folded into
+// the body that carries them and the jaw width is simulated kinematically
+// (robot/simulated_robot.h). rpd-specific data live in three optional elements directly under
+// <robot>:
 //   <rpd:tool link="tcp"/>          the tool frame (default: the last link of the chain)
 //   <rpd:gripper jaw_joints="a b" max_width="0.08" min_width="0" speed="0.1"
 //                counts_offset="445" counts_per_metre="56175" closing_axis="0 1 0"
@@ -35,8 +36,9 @@ struct GripperParams {
   double counts_offset = 445.0;         ///< encoder counts at width 0
   double counts_per_metre = 56175.0;    ///< encoder counts per metre of width
   Eigen::Vector3d closing_axis_T = Eigen::Vector3d::UnitY();  ///< jaw motion direction, tool frame
-  double finger_length = 0.03;  ///< m, extent of the grasp zone along the tool z axis (centred at T)
-  double finger_depth = 0.02;   ///< m, extent of the pads along the axis normal to both
+  double finger_length =
+      0.03;                    ///< m, extent of the grasp zone along the tool z axis (centred at T)
+  double finger_depth = 0.02;  ///< m, extent of the pads along the axis normal to both
 
   /// The encoder reading (device counts, rounded to an integer value) for a jaw width in metres.
   double CountsFromWidth(double width) const;
@@ -51,12 +53,13 @@ enum class IkSolverKind {
 
 /// A loaded robot description. Immutable once built.
 struct RobotModel {
-  std::string name;          ///< <robot name="...">
-  std::string source;        ///< file the model was read from (or the label given)
+  std::string name;    ///< <robot name="...">
+  std::string source;  ///< file the model was read from (or the label given)
   KinematicChain chain;
   std::optional<GripperParams> gripper;
   IkSolverKind ik_solver = IkSolverKind::kNumeric;
-  std::vector<std::string> warnings;  ///< non-fatal findings (e.g. a link without <inertial> welded)
+  std::vector<std::string>
+      warnings;  ///< non-fatal findings (e.g. a link without <inertial> welded)
 };
 
 /// Reads a URDF file. Throws rpd::IoError (unreadable), rpd::ParseError (malformed XML, missing or

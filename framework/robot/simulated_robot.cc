@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Cholesky>
 #include <fmt/format.h>
+#include <Eigen/Cholesky>
 
 #include "framework/core/error.h"
 #include "framework/robot/inverse_kinematics.h"
@@ -126,8 +126,9 @@ Eigen::Isometry3d FromTransform(const SimTK::Transform& X) {
 
 SimTK::MassProperties ToMassProperties(const Inertial& in) {
   const Eigen::Matrix3d I = InertiaAboutOrigin(in);
-  return SimTK::MassProperties(in.mass, ToVec3(in.p_BCm),
-                               SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+  return SimTK::MassProperties(
+      in.mass, ToVec3(in.p_BCm),
+      SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
 }
 
 Inertial ObjectInertial(const ObjectSpec& spec) {
@@ -161,11 +162,12 @@ double HalfExtentAlong(const ObjectSpec& spec, const Eigen::Vector3d& d_O) {
 // every integrator stage; the set-point [t0, q_sp (n), qdot_sp (n)] is a discrete state variable
 class ServoForce : public SimTK::Force::Custom::Implementation {
  public:
-  // computed_torque: τ = M(q) (kp e + kd ė) + g(q) with scalar gains; otherwise τ = kp e + kd ė + g(q)
-  // with per-joint gains
-  ServoForce(const SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
-             std::vector<SimTK::MobilizedBody> arm, const KinematicChain* chain, Eigen::VectorXd kp,
-             Eigen::VectorXd kd, Eigen::Vector3d g_W, bool enabled, bool computed_torque)
+  // computed_torque: τ = M(q) (kp e + kd ė) + g(q) with scalar gains; otherwise τ = kp e + kd ė +
+  // g(q) with per-joint gains
+  ServoForce(const SimTK::GeneralForceSubsystem& forces,
+             const SimTK::SimbodyMatterSubsystem& matter, std::vector<SimTK::MobilizedBody> arm,
+             const KinematicChain* chain, Eigen::VectorXd kp, Eigen::VectorXd kd,
+             Eigen::Vector3d g_W, bool enabled, bool computed_torque)
       : forces_(forces),
         matter_(matter),
         arm_(std::move(arm)),
@@ -178,8 +180,9 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
 
   void realizeTopology(SimTK::State& state) const override {
     const int n = chain_->num_joints();
-    index_ = forces_.allocateDiscreteVariable(state, SimTK::Stage::Dynamics,
-                                              new SimTK::Value<SimTK::Vector>(SimTK::Vector(2 * n + 1, 0.0)));
+    index_ = forces_.allocateDiscreteVariable(
+        state, SimTK::Stage::Dynamics,
+        new SimTK::Value<SimTK::Vector>(SimTK::Vector(2 * n + 1, 0.0)));
   }
 
   SimTK::DiscreteVariableIndex index() const { return index_; }
@@ -302,15 +305,16 @@ class SimulatedRobot::Impl {
     const Eigen::VectorXd scale = computed_torque ? Eigen::VectorXd::Ones(n_) : inertia;
     kp_ = scale * w * w;
     kd_ = scale * 2.0 * config_.servo_damping_ratio * w;
-    auto* servo = new ServoForce(*forces_, *matter_, arm_, &model_.chain, kp_, kd_,
-                                 Eigen::Vector3d(0, 0, -config_.gravity), config_.servo,
-                                 computed_torque);
+    auto* servo =
+        new ServoForce(*forces_, *matter_, arm_, &model_.chain, kp_, kd_,
+                       Eigen::Vector3d(0, 0, -config_.gravity), config_.servo, computed_torque);
     servo_ = servo;
     SimTK::Force::Custom(*forces_, servo);  // the force subsystem owns it
     // objects: ground -> free object body -> free handle body (welded to the tool when gripped)
     for (const ObjectRecord& rec : objects_) {
       const SimTK::Body::Rigid body(ToMassProperties(ObjectInertial(rec.spec)));
-      SimTK::MobilizedBody::Free obj(matter_->Ground(), SimTK::Transform(), body, SimTK::Transform());
+      SimTK::MobilizedBody::Free obj(matter_->Ground(), SimTK::Transform(), body,
+                                     SimTK::Transform());
       const double hm = 1e-3 * rec.spec.mass;
       const SimTK::Body::Rigid handle_body(
           SimTK::MassProperties(hm, SimTK::Vec3(0), SimTK::Inertia(hm * 1e-4)));
@@ -344,13 +348,18 @@ class SimulatedRobot::Impl {
   std::unique_ptr<SimTK::Integrator> MakeIntegrator() const {
     std::unique_ptr<SimTK::Integrator> integ;
     const std::string& name = config_.integrator;
-    if (name == "RungeKuttaMerson") integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(*system_);
-    else if (name == "RungeKutta3") integ = std::make_unique<SimTK::RungeKutta3Integrator>(*system_);
-    else if (name == "RungeKuttaFeldberg") integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(*system_);
+    if (name == "RungeKuttaMerson")
+      integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(*system_);
+    else if (name == "RungeKutta3")
+      integ = std::make_unique<SimTK::RungeKutta3Integrator>(*system_);
+    else if (name == "RungeKuttaFeldberg")
+      integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(*system_);
     else if (name == "SemiExplicitEuler") {
       integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(*system_, config_.fixed_step);
-    } else if (name == "SemiExplicitEuler2") integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(*system_);
-    else if (name == "Verlet") integ = std::make_unique<SimTK::VerletIntegrator>(*system_);
+    } else if (name == "SemiExplicitEuler2")
+      integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(*system_);
+    else if (name == "Verlet")
+      integ = std::make_unique<SimTK::VerletIntegrator>(*system_);
     RPD_DEMAND(integ != nullptr, "unknown integrator survived validation");
     integ->setAccuracy(config_.accuracy);
     // weld (grasp) constraint violation kept to a micrometre whatever the accuracy
@@ -401,9 +410,9 @@ class SimulatedRobot::Impl {
         const auto status = integ_->stepTo(t_end, t_end);
         ++steps_;
         if (status == SimTK::Integrator::EndOfSimulation || integ_->isSimulationOver()) {
-          return Fail(fmt::format("integrator stopped at t = {:.6f} s: {}", integ_->getTime(),
-                                  SimTK::Integrator::getTerminationReasonString(
-                                      integ_->getTerminationReason())));
+          return Fail(fmt::format(
+              "integrator stopped at t = {:.6f} s: {}", integ_->getTime(),
+              SimTK::Integrator::getTerminationReasonString(integ_->getTerminationReason())));
         }
         const SimTK::State& s = integ_->getState();
         for (int i = 0; i < s.getNQ(); ++i) {
@@ -507,7 +516,8 @@ class SimulatedRobot::Impl {
     SimTK::State s = integ_->getState();
     system_->realize(s, SimTK::Stage::Position);
     const SimTK::Transform X_WO = object_bodies_[k].getBodyTransform(s);
-    const SimTK::Transform X_WT = arm_.back().getBodyTransform(s) * ToTransform(model_.chain.X_LT());
+    const SimTK::Transform X_WT =
+        arm_.back().getBodyTransform(s) * ToTransform(model_.chain.X_LT());
     handles_[k].unlock(s);
     handles_[k].setQToFitTransform(s, ~X_WO * X_WT);
     handles_[k].lock(s, SimTK::Motion::Position);
@@ -573,8 +583,8 @@ class SimulatedRobot::Impl {
   MotionResult MoveJoints(const Eigen::VectorXd& q_target, const MotionLimits& limits) {
     if (failed_) return FailedResult();
     if (q_target.size() != n_) {
-      throw DataError(fmt::format("MoveJoints: target of size {} for a {}-joint chain",
-                                  q_target.size(), n_));
+      throw DataError(
+          fmt::format("MoveJoints: target of size {} for a {}-joint chain", q_target.size(), n_));
     }
     MotionResult r;
     const KinematicChain& chain = model_.chain;
@@ -596,7 +606,8 @@ class SimulatedRobot::Impl {
     double v_s = std::numeric_limits<double>::infinity(), a_s = v_s;
     for (int i = 0; i < n_; ++i) {
       if (std::abs(d[i]) < 1e-15) continue;
-      const double v_lim = chain.joint(i).velocity_limit > 0.0 ? chain.joint(i).velocity_limit : 1.0;
+      const double v_lim =
+          chain.joint(i).velocity_limit > 0.0 ? chain.joint(i).velocity_limit : 1.0;
       v_s = std::min(v_s, limits.joint_speed_fraction * v_lim / std::abs(d[i]));
       a_s = std::min(a_s, limits.joint_acceleration / std::abs(d[i]));
     }
@@ -696,7 +707,8 @@ class SimulatedRobot::Impl {
       rep.reason = failure_;
       return rep;
     }
-    if (!(period > 0.0)) throw DataError(fmt::format("StepTeleop: period must be > 0; got {}", period));
+    if (!(period > 0.0))
+      throw DataError(fmt::format("StepTeleop: period must be > 0; got {}", period));
     const KinematicChain& chain = model_.chain;
     const bool full_pose = n_ >= 6;
     const int rows = full_pose ? 6 : 3;
@@ -734,7 +746,8 @@ class SimulatedRobot::Impl {
       double scale = 1.0;
       for (int i = 0; i < n_; ++i) {
         const double v_lim = chain.joint(i).velocity_limit;
-        if (v_lim > 0.0 && std::abs(qd[i]) > v_lim) scale = std::min(scale, v_lim / std::abs(qd[i]));
+        if (v_lim > 0.0 && std::abs(qd[i]) > v_lim)
+          scale = std::min(scale, v_lim / std::abs(qd[i]));
       }
       if (scale < 1.0) rep.limited = true;
       qd *= scale;
@@ -791,7 +804,8 @@ std::unique_ptr<SimulatedRobot> SimulatedRobot::Create(const RobotModel& model,
   const int n = chain.num_joints();
   Eigen::VectorXd q0 = q0_in.size() == 0 ? chain.Clamp(Eigen::VectorXd::Zero(n)) : q0_in;
   if (q0.size() != n) {
-    throw DataError(fmt::format("SimulatedRobot: q0 of size {} for a {}-joint chain", q0.size(), n));
+    throw DataError(
+        fmt::format("SimulatedRobot: q0 of size {} for a {}-joint chain", q0.size(), n));
   }
   if (!chain.WithinLimits(q0)) {
     throw DataError("SimulatedRobot: q0 lies outside the joint limits");
@@ -828,8 +842,8 @@ Eigen::Isometry3d SimulatedRobot::SimbodyToolPose() const {
 void SimulatedRobot::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   Impl& m = *impl_;
   if (q.size() != m.n_ || v.size() != m.n_) {
-    throw DataError(fmt::format("SetState: sizes {} and {} for a {}-joint chain", q.size(),
-                                v.size(), m.n_));
+    throw DataError(
+        fmt::format("SetState: sizes {} and {} for a {}-joint chain", q.size(), v.size(), m.n_));
   }
   SimTK::State s = m.integ_->getState();
   for (int i = 0; i < m.n_; ++i) {
@@ -864,7 +878,8 @@ void SimulatedRobot::AddObject(const ObjectSpec& spec, const Eigen::Isometry3d& 
     }
   }
   if (!(spec.mass > 0.0) || !(spec.size.minCoeff() > 0.0)) {
-    throw DataError(fmt::format("AddObject: object '{}' needs a positive mass and sizes", spec.name));
+    throw DataError(
+        fmt::format("AddObject: object '{}' needs a positive mass and sizes", spec.name));
   }
   // keep every object where it is now, then rebuild with the new one
   for (size_t k = 0; k < m.objects_.size(); ++k) m.objects_[k].X_WO = m.ObjectPoseNow(k);
@@ -959,7 +974,8 @@ TeleopReport SimulatedRobot::StepTeleop(const Eigen::Matrix<double, 6, 1>& V_WT,
   return impl_->StepTeleop(V_WT, period);
 }
 
-MotionResult SimulatedRobot::MoveJoints(const Eigen::VectorXd& q_target, const MotionLimits& limits) {
+MotionResult SimulatedRobot::MoveJoints(const Eigen::VectorXd& q_target,
+                                        const MotionLimits& limits) {
   return impl_->MoveJoints(q_target, limits);
 }
 

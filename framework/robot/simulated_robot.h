@@ -3,18 +3,18 @@
 // The robot simulated in Simbody (hidden behind a pimpl: no Simbody header leaks from here).
 //
 // Model: one body per chain joint (Pin or Slider mobilizers whose frames are rotated so that the
-// URDF axis becomes Simbody's pin Z / slider X), mass properties re-expressed about the body origin,
-// uniform gravity, compliant joint stops (MobilityLinearStop) whose stiffness is scaled to each
-// joint's inertia (stop_frequency_hz), URDF joint damping.
-// Control: the joint servo is a Force::Custom evaluated at every integrator stage: PD on the
-// set-point with first-order hold (q_sp + q̇_sp (t - t_k)) plus gravity compensation from the chain
-// (including a gripped payload). The set-points live in a discrete state variable of that force and
-// change every 1/setpoint_rate_hz seconds. The gains are scaled per joint to the diagonal of the
-// mass matrix at the start configuration (servo_bandwidth_hz, servo_damping_ratio).
-// Objects: each object is a free body that is locked (held in place) while it rests, and is carried
-// by the gripper through a Constraint::Weld while gripped; released, it is locked again where it is.
-// Contact is not simulated (README.md). The gripper's jaws are kinematic: the width moves at
-// GripperParams::speed toward its command and stops on an object between the jaws.
+// URDF axis becomes Simbody's pin Z / slider X), mass properties re-expressed about the body
+// origin, uniform gravity, compliant joint stops (MobilityLinearStop) whose stiffness is scaled to
+// each joint's inertia (stop_frequency_hz), URDF joint damping. Control: the joint servo is a
+// Force::Custom evaluated at every integrator stage: PD on the set-point with first-order hold
+// (q_sp + q̇_sp (t - t_k)) plus gravity compensation from the chain (including a gripped payload).
+// The set-points live in a discrete state variable of that force and change every
+// 1/setpoint_rate_hz seconds. The gains are scaled per joint to the diagonal of the mass matrix at
+// the start configuration (servo_bandwidth_hz, servo_damping_ratio). Objects: each object is a free
+// body that is locked (held in place) while it rests, and is carried by the gripper through a
+// Constraint::Weld while gripped; released, it is locked again where it is. Contact is not
+// simulated (README.md). The gripper's jaws are kinematic: the width moves at GripperParams::speed
+// toward its command and stops on an object between the jaws.
 //
 // Errors: invalid configs throw rpd::ConfigError; expected failures (unreachable targets, a
 // simulation that produced NaN) are returned in MotionResult with a reason. After a NaN the robot
@@ -43,11 +43,12 @@ inline const std::vector<std::string>& IntegratorNames() {
 
 struct SimulationConfig {
   std::string integrator = "RungeKuttaMerson";  ///< one of IntegratorNames()
-  double accuracy = 1e-3;          ///< relative accuracy of error-controlled integration
-  double fixed_step = 0.0;         ///< s; > 0: fixed step without error control; SemiExplicitEuler needs it
-  double setpoint_rate_hz = 100.0; ///< servo set-point update rate
-  double gravity = 9.81;           ///< m/s², along -z of the world
-  bool servo = true;               ///< joint servo on
+  double accuracy = 1e-3;  ///< relative accuracy of error-controlled integration
+  double fixed_step =
+      0.0;  ///< s; > 0: fixed step without error control; SemiExplicitEuler needs it
+  double setpoint_rate_hz = 100.0;  ///< servo set-point update rate
+  double gravity = 9.81;            ///< m/s², along -z of the world
+  bool servo = true;                ///< joint servo on
   /// "computed_torque": τ = M(q) (Kp e + Kd ė) + g(q) (Simbody's mass matrix, uniform bandwidth);
   /// "pd_gravity": τ = Kp e + Kd ė + g(q) with gains scaled per joint to M_ii at the start pose
   std::string servo_type = "computed_torque";
@@ -56,11 +57,11 @@ struct SimulationConfig {
   bool joint_stops = true;
   double stop_frequency_hz = 50.0;  ///< natural frequency of a joint against its stop
   double stop_damping_ratio = 0.5;
-  bool joint_damping = true;        ///< apply URDF <dynamics damping>
-  double dls_damping = 0.02;        ///< λ of damped least squares (resolved rate), m
-  double cartesian_gain = 10.0;     ///< 1/s, pose-error feedback of resolved-rate control
-  double settle_time = 0.5;         ///< s, longest wait at the end of a move for the servo to settle
-  double settle_tolerance = 1e-4;   ///< m, tool position error that ends the settling early
+  bool joint_damping = true;       ///< apply URDF <dynamics damping>
+  double dls_damping = 0.02;       ///< λ of damped least squares (resolved rate), m
+  double cartesian_gain = 10.0;    ///< 1/s, pose-error feedback of resolved-rate control
+  double settle_time = 0.5;        ///< s, longest wait at the end of a move for the servo to settle
+  double settle_tolerance = 1e-4;  ///< m, tool position error that ends the settling early
 
   /// Throws rpd::ConfigError naming the field when a value is invalid.
   void Validate() const;
@@ -71,7 +72,8 @@ struct SimulationConfig {
     using core::Range;
     a->Visit("integrator", &integrator, core::OneOf{IntegratorNames()}, Doc{"Simbody integrator"});
     a->Visit("accuracy", &accuracy, Range{1e-14, 1.0}, Doc{"relative accuracy (error control)"});
-    a->Visit("fixed_step", &fixed_step, Range{0.0, 1.0}, Doc{"s; > 0: fixed step, no error control"});
+    a->Visit("fixed_step", &fixed_step, Range{0.0, 1.0},
+             Doc{"s; > 0: fixed step, no error control"});
     a->Visit("setpoint_rate_hz", &setpoint_rate_hz, Range{1.0, 1e5}, Doc{"servo set-point rate"});
     a->Visit("gravity", &gravity, Range{0.0, 100.0}, Doc{"m/s^2 along -z"});
     a->Visit("servo", &servo, Doc{"joint servo on"});
@@ -95,12 +97,12 @@ struct SimulationConfig {
 
 /// Velocity and acceleration limits of programmed moves (VAL II SPEED, in SI).
 struct MotionLimits {
-  double linear_speed = 0.25;          ///< m/s (MoveLinear)
-  double linear_acceleration = 1.0;    ///< m/s²
-  double angular_speed = 1.5;          ///< rad/s (MoveLinear)
-  double angular_acceleration = 6.0;   ///< rad/s²
-  double joint_speed_fraction = 0.5;   ///< of each URDF velocity limit (MoveJoints); 1 rad/s if none
-  double joint_acceleration = 4.0;     ///< rad/s² or m/s² (MoveJoints)
+  double linear_speed = 0.25;         ///< m/s (MoveLinear)
+  double linear_acceleration = 1.0;   ///< m/s²
+  double angular_speed = 1.5;         ///< rad/s (MoveLinear)
+  double angular_acceleration = 6.0;  ///< rad/s²
+  double joint_speed_fraction = 0.5;  ///< of each URDF velocity limit (MoveJoints); 1 rad/s if none
+  double joint_acceleration = 4.0;    ///< rad/s² or m/s² (MoveJoints)
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -115,8 +117,8 @@ struct MotionLimits {
 
 enum class MotionStatus {
   kOk,
-  kUnreachable,       ///< a target (or a point of the path) has no IK solution; nothing moved past it
-  kNotSettled,        ///< the move ran but the tool did not settle within settle_time
+  kUnreachable,  ///< a target (or a point of the path) has no IK solution; nothing moved past it
+  kNotSettled,   ///< the move ran but the tool did not settle within settle_time
   kSimulationFailed,  ///< NaN or integrator failure (the robot is now failed())
 };
 
@@ -166,10 +168,10 @@ class SimulatedRobot {
   const RobotModel& model() const;
   const SimulationConfig& config() const;
 
-  double time() const;                 ///< s
-  Eigen::VectorXd q() const;           ///< joint positions, size n
-  Eigen::VectorXd v() const;           ///< joint velocities, size n
-  Eigen::VectorXd setpoint() const;    ///< current servo set-point, size n
+  double time() const;               ///< s
+  Eigen::VectorXd q() const;         ///< joint positions, size n
+  Eigen::VectorXd v() const;         ///< joint velocities, size n
+  Eigen::VectorXd setpoint() const;  ///< current servo set-point, size n
   /// Tool pose from the simulated joint positions (forward kinematics of the chain).
   Eigen::Isometry3d ToolPose() const;
   /// Tool pose as Simbody computes it (realizes positions; for cross-checks).

@@ -9,3 +9,8 @@ rpd_add_test(robot_discrete_variable_test SOURCES discrete_variable_test.cc
              DEPS SimTKsimbody SimTKmath SimTKcommon)
 rpd_simbody_sources(discrete_variable_test.cc)
 set_property(SOURCE discrete_variable_test.cc APPEND PROPERTY COMPILE_OPTIONS -std=c++17)
+# runs the rpd executable (built first when the whole tree is configured)
+rpd_add_test(robot_cli_test SOURCES cli_test.cc DEPS)
+if(TARGET rpd AND NOT RPD_ONLY_FOLDERS)
+  add_dependencies(robot_cli_test rpd)
+endif()

@@ -41,10 +41,10 @@ TEST(RobotDiscreteVariableTest, ForceWithDiscreteVariableRunsInThisBuildType) {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
-  SimTK::MobilizedBody::Pin pin(matter.Ground(), SimTK::Transform(),
-                                SimTK::Body::Rigid(SimTK::MassProperties(
-                                    1.0, SimTK::Vec3(0.1, 0, 0), SimTK::Inertia(0.02))),
-                                SimTK::Transform());
+  SimTK::MobilizedBody::Pin pin(
+      matter.Ground(), SimTK::Transform(),
+      SimTK::Body::Rigid(SimTK::MassProperties(1.0, SimTK::Vec3(0.1, 0, 0), SimTK::Inertia(0.02))),
+      SimTK::Transform());
   auto* impl = new HoldingForce(forces, pin);
   SimTK::Force::Custom(forces, impl);
   SimTK::State state = system.realizeTopology();
@@ -55,8 +55,8 @@ TEST(RobotDiscreteVariableTest, ForceWithDiscreteVariableRunsInThisBuildType) {
   while (integ.getTime() < 2.0) integ.stepTo(2.0, 2.0);
   EXPECT_NEAR(pin.getOneQ(integ.getState(), SimTK::MobilizerQIndex(0)), 0.5, 1e-3);
   // change the set-point in the state: the servo follows
-  SimTK::Value<SimTK::Real>::updDowncast(forces.updDiscreteVariable(integ.updAdvancedState(),
-                                                                    impl->index()))
+  SimTK::Value<SimTK::Real>::updDowncast(
+      forces.updDiscreteVariable(integ.updAdvancedState(), impl->index()))
       .upd() = -0.25;
   integ.reinitialize(SimTK::Stage::Dynamics, false);
   while (integ.getTime() < 4.0) integ.stepTo(4.0, 4.0);

@@ -10,8 +10,8 @@
 namespace rpd::robot {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Arm4Urdf;
+using ::testing::HasSubstr;
 using testing::PumaUrdf;
 using testing::RandomConfiguration;
 using testing::TestSeed;

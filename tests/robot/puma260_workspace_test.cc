@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
+#include <Eigen/SVD>
 
 #include "framework/robot/inverse_kinematics.h"
 #include "framework/robot/robot_model.h"
@@ -40,7 +40,8 @@ TEST(RobotPuma260WorkspaceTest, SeedLocationsAreReachableWithTheToolPointingDown
         X.linear() = (Eigen::AngleAxisd(k * M_PI / 4, Eigen::Vector3d::UnitZ()) *
                       Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
                          .toRotationMatrix();
-        for (const Eigen::VectorXd& q : SolveClosedFormIkAll(m.chain, X, Eigen::VectorXd::Zero(6))) {
+        for (const Eigen::VectorXd& q :
+             SolveClosedFormIkAll(m.chain, X, Eigen::VectorXd::Zero(6))) {
           const double margin = LimitMargin(m.chain, q);
           // distance from the elbow singularity: the forearm is straight at θ3 = -π/2 - atan(...)
           Eigen::JacobiSVD<Eigen::MatrixXd> svd(m.chain.CalcJacobian(q));
@@ -52,9 +53,10 @@ TEST(RobotPuma260WorkspaceTest, SeedLocationsAreReachableWithTheToolPointingDown
           }
         }
       }
-      std::printf("(%4.0f, %4.0f, %4.0f) mm +%2.0f mm: limit margin %.1f deg, min singular value "
-                  "%.3f, theta3 %.1f deg\n",
-                  p[0], p[1], p[2], above * 1000, best_margin / kDeg, best_sigma, best_elbow / kDeg);
+      std::printf(
+          "(%4.0f, %4.0f, %4.0f) mm +%2.0f mm: limit margin %.1f deg, min singular value "
+          "%.3f, theta3 %.1f deg\n",
+          p[0], p[1], p[2], above * 1000, best_margin / kDeg, best_sigma, best_elbow / kDeg);
       EXPECT_GT(best_margin, 5.0 * kDeg) << p[0] << " " << p[1] << " " << p[2] << " +" << above;
       EXPECT_GT(best_sigma, 0.01) << "near a singularity";
     }

@@ -12,8 +12,8 @@
 namespace rpd::robot {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Arm4Urdf;
+using ::testing::HasSubstr;
 using testing::PumaUrdf;
 
 TEST(RobotModelTest, LoadsThePuma) {
@@ -52,12 +52,13 @@ TEST(RobotModelTest, LoadsTheSecondArmWithFoldedFixedJoint) {
 }
 
 // a minimal two-joint arm; the pieces are replaced by the tests
-std::string Arm(const std::string& j2_type = "revolute",
-                const std::string& j2_limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>",
-                const std::string& l2_inertial =
-                    "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
-                    "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>",
-                const std::string& extra = "") {
+std::string Arm(
+    const std::string& j2_type = "revolute",
+    const std::string& j2_limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>",
+    const std::string& l2_inertial =
+        "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+        "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>",
+    const std::string& extra = "") {
   return "<?xml version=\"1.0\"?>\n"
          "<robot name=\"arm\">\n"
          "  <link name=\"base\"/>\n"
@@ -70,7 +71,8 @@ std::string Arm(const std::string& j2_type = "revolute",
          "  <joint name=\"j2\" type=\"" +
          j2_type +
          "\">\n"
-         "    <parent link=\"l1\"/><child link=\"l2\"/><origin xyz=\"0.3 0 0\"/><axis xyz=\"0 1 0\"/>\n"
+         "    <parent link=\"l1\"/><child link=\"l2\"/><origin xyz=\"0.3 0 0\"/><axis xyz=\"0 1 "
+         "0\"/>\n"
          "    " +
          j2_limit +
          "\n"
@@ -113,10 +115,11 @@ TEST(RobotModelTest, RejectsAnIncompleteLimit) {
 }
 
 TEST(RobotModelTest, RejectsUnknownAndUnsupportedJointTypes) {
-  ExpectThrows(Arm("ball"),
-               "arm.urdf:9:3: joint 'j2': unknown joint type 'ball' (expected revolute, continuous, "
-               "prismatic or fixed)",
-               true);
+  ExpectThrows(
+      Arm("ball"),
+      "arm.urdf:9:3: joint 'j2': unknown joint type 'ball' (expected revolute, continuous, "
+      "prismatic or fixed)",
+      true);
   ExpectThrows(Arm("floating"),
                "arm.urdf:9:3: joint 'j2': unsupported joint type 'floating' (expected revolute, "
                "continuous, prismatic or fixed)",

@@ -15,8 +15,8 @@
 namespace rpd::robot {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Arm4Urdf;
+using ::testing::HasSubstr;
 using testing::PumaUrdf;
 using testing::RandomConfiguration;
 using testing::TestSeed;
@@ -78,7 +78,8 @@ TEST(RobotSimulatedRobotTest, InertiasMatchSimbodyKineticEnergy) {
       const Eigen::VectorXd d = m->chain.CalcMassMatrixDiagonal(q);
       for (int i = 0; i < n; ++i) {
         robot->SetState(q, Eigen::VectorXd::Unit(n, i));
-        EXPECT_NEAR(robot->KineticEnergy(), 0.5 * d[i], 1e-12 + 1e-10 * d[i]) << m->name << " " << i;
+        EXPECT_NEAR(robot->KineticEnergy(), 0.5 * d[i], 1e-12 + 1e-10 * d[i])
+            << m->name << " " << i;
       }
     }
   }
@@ -143,7 +144,8 @@ TEST(RobotSimulatedRobotTest, ResolvedRateFollowsAConstantVelocity) {
 }
 
 TEST(RobotSimulatedRobotTest, StraightLineMoveEndsAtItsTarget) {
-  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown({0.22, 0.092, 0.428})));
+  auto robot =
+      SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown({0.22, 0.092, 0.428})));
   const Eigen::Isometry3d target = ToolDown({0.22, 0.223, 0.452});
   const MotionResult r = robot->MoveLinear(target);
   ASSERT_TRUE(r.ok()) << r.reason;
@@ -196,7 +198,8 @@ TEST(RobotSimulatedRobotTest, UnreachableLineIsRefusedBeforeMoving) {
 
 TEST(RobotSimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) {
   const Eigen::Vector3d p_obj(0.22, 0.223, 0.429);
-  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown(p_obj + Eigen::Vector3d(0, 0, 0.05))));
+  auto robot = SimulatedRobot::Create(
+      Puma(), {}, PumaConfiguration(ToolDown(p_obj + Eigen::Vector3d(0, 0, 0.05))));
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   X_WO.translation() = p_obj;
   robot->AddObject("cyl1", ObjectShape::kCylinder, Eigen::Vector3d(0.04, 0.04, 0.06), 0.1, X_WO);
@@ -231,7 +234,8 @@ TEST(RobotSimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) 
   ASSERT_TRUE(robot->Advance(0.3).ok());
   EXPECT_LT((robot->ObjectPose("cyl1").translation() - released.translation()).norm(), 1e-9);
   // the other object never moved
-  EXPECT_LT((robot->ObjectPose("cube1").translation() - Eigen::Vector3d(0.30, 0.06, 0.45)).norm(), 1e-9);
+  EXPECT_LT((robot->ObjectPose("cube1").translation() - Eigen::Vector3d(0.30, 0.06, 0.45)).norm(),
+            1e-9);
 }
 
 TEST(RobotSimulatedRobotTest, ClosingOnNothingClosesFully) {
@@ -243,13 +247,15 @@ TEST(RobotSimulatedRobotTest, ClosingOnNothingClosesFully) {
 }
 
 TEST(RobotSimulatedRobotTest, SecondArmMovesAndTeleoperates) {
-  auto robot = SimulatedRobot::Create(Arm4(), {}, Arm4().chain.Clamp(Eigen::Vector4d(0.2, 0.05, 0.3, -0.4)));
+  auto robot =
+      SimulatedRobot::Create(Arm4(), {}, Arm4().chain.Clamp(Eigen::Vector4d(0.2, 0.05, 0.3, -0.4)));
   Eigen::Vector4d target(-0.4, 0.1, 0.6, 0.5);
   const MotionResult j = robot->MoveJoints(target);
   ASSERT_TRUE(j.ok()) << j.reason;
   EXPECT_LT((robot->q() - target).norm(), 2e-3);
   // a goal position reached by a nearby configuration, so the line between stays in the workspace
-  Eigen::Isometry3d goal = Arm4().chain.CalcToolPose(target + Eigen::Vector4d(0.15, -0.03, 0.2, -0.2));
+  Eigen::Isometry3d goal =
+      Arm4().chain.CalcToolPose(target + Eigen::Vector4d(0.15, -0.03, 0.2, -0.2));
   const MotionResult l = robot->MoveLinear(goal);
   ASSERT_TRUE(l.ok()) << l.reason;
   EXPECT_LT((robot->ToolPose().translation() - goal.translation()).norm(), 0.5e-3);
@@ -301,7 +307,8 @@ TEST(RobotSimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
   const SimulationConfig d = core::LoadYamlString<SimulationConfig>(yaml, "sim.yaml");
   EXPECT_EQ(core::SaveYamlString(d), yaml);
   EXPECT_EQ(d.integrator, "RungeKutta3");
-  EXPECT_THROW(core::LoadYamlString<SimulationConfig>("integrator: Euler\n", "sim.yaml"), ConfigError);
+  EXPECT_THROW(core::LoadYamlString<SimulationConfig>("integrator: Euler\n", "sim.yaml"),
+               ConfigError);
   SimulationConfig bad;
   bad.integrator = "Euler";
   try {
@@ -314,7 +321,8 @@ TEST(RobotSimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
 
 TEST(RobotSimulatedRobotTest, AddObjectValidates) {
   auto robot = SimulatedRobot::Create(Puma());
-  robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1, Eigen::Isometry3d::Identity());
+  robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1,
+                   Eigen::Isometry3d::Identity());
   EXPECT_THROW(robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1,
                                 Eigen::Isometry3d::Identity()),
                DataError);

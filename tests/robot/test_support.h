@@ -14,8 +14,12 @@
 
 namespace rpd::robot::testing {
 
-inline std::string PumaUrdf() { return std::string(RPD_SOURCE_DIR) + "/robots/puma260/puma260.urdf"; }
-inline std::string Arm4Urdf() { return std::string(RPD_SOURCE_DIR) + "/tests/data/robot/arm4.urdf"; }
+inline std::string PumaUrdf() {
+  return std::string(RPD_SOURCE_DIR) + "/robots/puma260/puma260.urdf";
+}
+inline std::string Arm4Urdf() {
+  return std::string(RPD_SOURCE_DIR) + "/tests/data/robot/arm4.urdf";
+}
 
 /// The test seed: RPD_TEST_SEED if set, else `fallback`; printed so a failure can be replayed.
 inline std::uint64_t TestSeed(std::uint64_t fallback) {
