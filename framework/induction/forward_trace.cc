@@ -59,31 +59,30 @@ Conjunction Effects::Post() const {
 }
 
 Effects Fuse(const Effects& first, const Effects& second, const SpaceOverlap& overlap) {
+  // linear in the size of `first` (which grows when a whole demonstration is fused); each of
+  // `first`'s lists is already free of duplicates and add and del are disjoint
   Effects out;
   out.pre = first.pre;
   for (const auto& p : second.pre) {
-    if (!Contains(first.add, p)) AddUnique(&out.pre, p);
+    if (!Contains(first.add, p) && !Contains(first.pre, p)) out.pre.push_back(p);
   }
   // adds of the first that the second does not undo
+  out.add.reserve(first.add.size() + second.add.size());
   for (const auto& a : first.add) {
     const bool undone = std::any_of(second.del.begin(), second.del.end(), [&](const Literal& d) {
       return LiteralsMatch(a, d) || SpacesOverlap(a, d, overlap);
     });
-    if (!undone) AddUnique(&out.add, a);
+    if (!undone && !Contains(second.add, a)) out.add.push_back(a);
   }
   for (const auto& a : second.add) AddUnique(&out.add, a);
   for (const auto& d : first.del) {
-    if (!Contains(second.add, d)) AddUnique(&out.del, d);
+    if (!Contains(second.add, d) && !Contains(second.del, d)) out.del.push_back(d);
   }
   for (const auto& d : second.del) {
-    // deleting what the first added: the atom was not there before the first either, unless
-    // it was (we cannot tell from effects alone), so keep the delete unless first added it
-    if (!Contains(first.add, d)) AddUnique(&out.del, d);
+    // deleting what the first added: it was not there before the first (as far as the effects
+    // tell), so the pair cancels; an atom both added and deleted by `second` counts as added
+    if (!Contains(first.add, d) && !Contains(second.add, d)) AddUnique(&out.del, d);
   }
-  // an atom both added and deleted: the add wins (the later operation decides)
-  out.del.erase(std::remove_if(out.del.begin(), out.del.end(),
-                               [&](const Literal& d) { return Contains(out.add, d); }),
-                out.del.end());
   return out;
 }
 
@@ -160,13 +159,19 @@ Conjunction ObjectRelations(const world::World& world, const std::string& object
                             const world::RelationOptions& options) {
   Conjunction out;
   const world::Object& o = world.GetObject(object);
+  const double base_z = o.X_WO.position.z();
   for (const auto& other : world.objects()) {
     if (other.name == object) continue;
+    // IsOn needs the base within rest_tolerance of the other's top face: a cheap filter first
+    if (std::abs(other.TopZ() - base_z) > 2 * options.rest_tolerance + 1e-6) continue;
     if (world::IsOn(world, object, other.name, options)) {
       out.push_back(Pos("on", {Sym(object), Sym(other.name)}));
     }
   }
   for (const auto& c : world.Compartments()) {
+    // IsIn needs the footprint inside the region: skip regions far away horizontally
+    const Eigen::Vector3d d = c.FloorPose().position - o.X_WO.position;
+    if (d.head<2>().norm() > c.compartment->size.head<2>().norm() + 0.2) continue;
     if (world::IsIn(world, object, c.compartment->name, options)) {
       out.push_back(Pos("in", {Sym(object), Sym(c.compartment->name)}));
     }

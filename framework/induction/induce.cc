@@ -112,9 +112,12 @@ Conjunction Without(const Conjunction& c, const std::vector<Literal>& drop) {
   return out;
 }
 
-Condition WithoutLiterals(Condition c, const std::vector<Literal>& drop) {
-  for (const auto& d : drop) c = language::RemoveLiteral(c, d);
-  return c;
+Condition WithoutLiterals(const Condition& c, const std::vector<Literal>& drop) {
+  if (drop.empty()) return c;
+  return language::DropLiterals(c, [&](const Literal& l) {
+    return std::any_of(drop.begin(), drop.end(),
+                       [&](const Literal& d) { return LiteralsMatch(l, d); });
+  });
 }
 
 // anti-unification of group conditions (the loop body)
@@ -343,7 +346,11 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
       }
     }
     selections[k] = Condition::FromConjunction(relational);
-    precondition = WithoutLiterals(precondition, drops[k]);
+  }
+  {
+    std::vector<Literal> all_drops;
+    for (const auto& d : drops) all_drops.insert(all_drops.end(), d.begin(), d.end());
+    precondition = WithoutLiterals(precondition, all_drops);
   }
 
   // the generalized pieces
@@ -465,12 +472,14 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
           loop.condition = language::ParseCondition(a.condition, "loop answer");
           loop.body_plan = groups[k0].name;
           // the precondition: the looped groups' own requirements are now the loop's
+          std::vector<Literal> own;
           for (int k : q.groups) {
             for (const auto& d : group_plans[k].pre.disjuncts()) {
-              precondition = WithoutLiterals(precondition, d);
+              own.insert(own.end(), d.begin(), d.end());
             }
             if (k != k0) looped[k] = true;
           }
+          precondition = WithoutLiterals(precondition, own);
           // the generalized body replaces the first group's plan
           Operator& body_plan = group_plans[k0];
           body_plan.pre = Condition::FromConjunction(*pre_g);

@@ -1,0 +1,85 @@
+// Induction time: the seed's example (paper_case, perfect oracle), and its growth with the number
+// of object groups on synthetic demonstrations: N cubes on a square grid of a large tray, each
+// moved to its own place on a second grid of the same tray (N groups, N movable objects, every
+// group intended with the accept_all oracle, so the backward trace keeps all of them and the loop
+// search runs over the whole sequence). Floor (issue 7): 64 groups in under 50 ms.
+
+#include <cmath>
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include "framework/dialog/session.h"
+#include "framework/induction/induce.h"
+#include "oracles/accept_all_oracle.h"
+#include "oracles/perfect_oracle.h"
+
+namespace rpd::induction {
+namespace {
+
+world::Scenario SyntheticScenario(int n) {
+  world::Scenario s;
+  s.config.name = "synthetic";
+  const int side = static_cast<int>(std::ceil(std::sqrt(n)));
+  const double pitch = 0.04;
+  const double width = side * pitch + 0.04;
+  world::Object tray;
+  tray.name = "tray";
+  tray.type = "tray";
+  tray.role = world::ObjectRole::kSupport;
+  tray.shape = world::Shape::Box(2 * width + 0.1, width, 0.01);
+  tray.X_WO = world::Pose(Eigen::Vector3d(0.2, 0.0, 0.45));
+  s.world.AddObject(tray);
+  const Eigen::Vector3d corner(0.2 - width - 0.05 + 0.04, -width / 2 + 0.04, 0.46);
+  for (int i = 0; i < n; ++i) {
+    world::Object c;
+    c.name = fmt::format("c{}", i + 1);
+    c.type = "cube";
+    c.shape = world::Shape::Box(0.02, 0.02, 0.02);
+    c.X_WO = world::Pose(corner + Eigen::Vector3d((i % side) * pitch, (i / side) * pitch, 0));
+    s.world.AddObject(c);
+    world::ManipulationConfig m;
+    m.object = c.name;
+    m.to_position = c.X_WO.position + Eigen::Vector3d(width + 0.05, 0, 0);
+    s.config.script.push_back(m);
+  }
+  return s;
+}
+
+void BM_InduceSynthetic(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const world::Scenario s = SyntheticScenario(n);
+  const BoSequence bos = GroundTruthFromScenario(s);
+  for (auto _ : state) {
+    oracles::AcceptAllOracle oracle;
+    dialog::Session session(oracle);
+    const InductionResult r = Induce(s.world, bos, session);
+    if (!r.ok) state.SkipWithError(r.reason.c_str());
+    benchmark::DoNotOptimize(r.plan.precondition.size());
+  }
+  state.counters["groups"] = n;
+  state.counters["bos"] = static_cast<double>(bos.size());
+  state.SetComplexityN(n);
+}
+BENCHMARK(BM_InduceSynthetic)
+    ->RangeMultiplier(2)
+    ->Range(4, 256)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
+
+void BM_InducePaperCase(benchmark::State& state) {
+  const world::Scenario s =
+      world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/paper_case.yaml");
+  const BoSequence bos = GroundTruthFromScenario(s);
+  for (auto _ : state) {
+    oracles::PerfectOracle oracle(s, {});
+    dialog::Session session(oracle);
+    const InductionResult r = Induce(s.world, bos, session);
+    if (!r.ok) state.SkipWithError(r.reason.c_str());
+    benchmark::DoNotOptimize(r.plan.precondition.size());
+  }
+}
+BENCHMARK(BM_InducePaperCase)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace rpd::induction
