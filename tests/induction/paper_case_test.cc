@@ -175,5 +175,41 @@ TEST(PaperCaseTest, BadSequencesAreExpectedOutcomes) {
   EXPECT_NE(r.reason.find("not segmentable"), std::string::npos);
 }
 
+// segmented input: the review is the first question; the perfect oracle corrects the
+// segmentation toward the ground truth and the induction goes on with the corrected sequence
+TEST(PaperCaseTest, SegmentationReviewCorrectsAMislabelledBo) {
+  const world::Scenario s = PaperCase();
+  BoSequence bos = GroundTruthFromScenario(s);
+  std::vector<dialog::ReviewItem> truth;
+  for (size_t i = 0; i < bos.size(); ++i) {
+    bos[i].first_sample = static_cast<int>(10 * i);
+    bos[i].last_sample = static_cast<int>(10 * i + 9);
+    truth.push_back({std::string(language::BoName(bos[i].kind)), bos[i].first_sample,
+                     bos[i].last_sample});
+  }
+  BoSequence wrong = bos;
+  wrong[10].kind = language::BoKind::kApproach;  // OG2's grip seen as an approach
+  InductionOptions options;
+  options.review_segmentation = true;
+  {
+    oracles::PerfectOracle oracle(s, truth);
+    dialog::Session session(oracle);
+    const InductionResult r = Induce(s.world, wrong, session, options);
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_EQ(FormatPlanOutline(r.plan),
+              "OG1 ; if not space(cylinder,(-70 180 530)) then OG2 ; OG4");
+    ASSERT_FALSE(session.transcript().entries.empty());
+    EXPECT_EQ(session.transcript().entries[0].kind, "segmentation");
+    EXPECT_EQ(session.transcript().entries[0].corrections, 1);
+  }
+  {
+    oracles::AcceptAllOracle oracle;  // accepts the wrong segmentation
+    dialog::Session session(oracle);
+    const InductionResult r = Induce(s.world, wrong, session, options);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.reason.find("BO 12"), std::string::npos) << r.reason;
+  }
+}
+
 }  // namespace
 }  // namespace rpd::induction
