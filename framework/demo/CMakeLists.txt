@@ -10,3 +10,11 @@ target_compile_options(rpd_demo_ode PRIVATE ${RPD_WARNING_FLAGS})
 target_link_libraries(rpd_demo_ode PUBLIC rpd::core Eigen3::Eigen PRIVATE rpd::sundials)
 target_link_options(rpd_demo_ode PRIVATE "LINKER:--no-undefined")
 set_property(GLOBAL APPEND PROPERTY RPD_LIBRARY_TARGETS rpd_demo_ode)
+
+# rpd::demo: the demonstrator (operator model, teach bowl, co-simulation with the Simbody PUMA).
+rpd_add_library(demo
+  SOURCES demonstrator.cc generate.cc operator_model.cc operator_profile.cc teach_bowl.cc
+  PUBLIC_DEPS rpd::core rpd::world rpd::trace rpd::robot rpd::demo_ode)
+# scenario names and the robot description resolve against the source tree (generate.h)
+set_source_files_properties(generate.cc PROPERTIES
+  COMPILE_DEFINITIONS RPD_DEMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,90 @@
+#include "framework/demo/generate.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "framework/core/error.h"
+#include "framework/core/progress.h"
+#include "framework/robot/robot_model.h"
+#include "framework/trace/trace_io.h"
+
+#ifndef RPD_DEMO_SOURCE_DIR
+#define RPD_DEMO_SOURCE_DIR "."
+#endif
+
+namespace rpd::demo {
+
+namespace fs = std::filesystem;
+
+std::string DataRoot() {
+  if (const char* env = std::getenv("RPD_DATA_DIR"); env != nullptr && env[0] != '\0') return env;
+  return RPD_DEMO_SOURCE_DIR;
+}
+
+std::string ResolveScenarioPath(const std::string& name_or_path) {
+  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  const fs::path dir = fs::path(DataRoot()) / "datasets" / "scenarios";
+  const fs::path candidate = dir / (name_or_path + ".yaml");
+  if (name_or_path.find('/') == std::string::npos && fs::is_regular_file(candidate)) {
+    return candidate.string();
+  }
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  throw ConfigError(
+      fmt::format("scenario: expected a scenario file or one of [{}] (in {}); got '{}'",
+                  fmt::join(names, ", "), dir.string(), name_or_path));
+}
+
+std::string ResolveDataPath(const std::string& path) {
+  if (fs::exists(path)) return path;
+  return (fs::path(DataRoot()) / path).string();
+}
+
+GenerateReport GenerateTraces(const GenerateOptions& options) {
+  if (options.count < 0) {
+    throw ConfigError(fmt::format("count: expected a number >= 0; got {}", options.count));
+  }
+  const world::Scenario scenario = world::LoadScenario(ResolveScenarioPath(options.scenario));
+  const OperatorProfile profile = LoadOperatorProfile(options.profile);
+  const robot::RobotModel model = robot::LoadRobotModel(ResolveDataPath(options.robot));
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) {
+    throw IoError(
+        fmt::format("{}: cannot create the output folder: {}", options.out_dir, ec.message()));
+  }
+  core::SaveYamlFile(options.config, (fs::path(options.out_dir) / "demonstrator.yaml").string());
+  core::SaveYamlFile(profile, (fs::path(options.out_dir) / "profile.yaml").string());
+
+  GenerateReport report;
+  core::Progress progress(options.count, "generate " + scenario.name(),
+                          options.progress && options.count > 0, stderr);
+  for (int i = 0; i < options.count; ++i) {
+    const std::uint64_t seed = DemonstrationSeed(options.seed, i);
+    Demonstration d = GenerateDemonstration(scenario, model, profile, seed, options.config);
+    progress.Advance();
+    report.simulated_time += d.simulated_time;
+    if (!d.ok) {
+      report.failures.push_back(fmt::format("index {} (seed {}): {}", i, seed, d.reason));
+      continue;
+    }
+    d.trace.metadata.extra["batch"] = {{"seed", options.seed}, {"index", i}};
+    const std::string path =
+        (fs::path(options.out_dir) / fmt::format("{}_{:04d}.csv", scenario.name(), i)).string();
+    trace::WriteTrace(d.trace, path);
+    report.written.push_back(path);
+  }
+  progress.Finish();
+  return report;
+}
+
+}  // namespace rpd::demo
