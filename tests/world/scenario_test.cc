@@ -134,6 +134,50 @@ TEST(ScenarioTest, PaperCaseScriptYieldsTheSeedsFinalRelations) {
   EXPECT_THAT(texts, Not(Contains("space(cylinder,(-70 180 530))")));
 }
 
+// what each manipulation adds to and removes from the symbolic state: the lasting changes the
+// forward trace fuses into the groups' postconditions (seed Figure 10)
+TEST(ScenarioTest, PaperCaseGroupsChangeTheRelationsAsInFigureTen) {
+  const Scenario scenario = LoadScenario(kScenarios + "/paper_case.yaml");
+  World world = scenario.world;
+  std::vector<std::vector<std::string>> added;
+  std::vector<std::vector<std::string>> removed;
+  for (const ManipulationConfig& m : scenario.script()) {
+    const auto before = Texts(world);
+    ASSERT_TRUE(PickAndPlace(world, m.object, ManipulationTarget(world, m)).ok);
+    const auto after = Texts(world);
+    added.emplace_back();
+    removed.emplace_back();
+    for (const auto& a : after) {
+      if (std::find(before.begin(), before.end(), a) == before.end()) added.back().push_back(a);
+    }
+    for (const auto& b : before) {
+      if (std::find(after.begin(), after.end(), b) == after.end()) removed.back().push_back(b);
+    }
+  }
+  using ::testing::IsSupersetOf;
+  using ::testing::UnorderedElementsAre;
+  EXPECT_THAT(added[0],
+              UnorderedElementsAre("position(cyl1,(-68 240 530))", "in(cyl1,shelf9)",
+                                   "space(cube,(220 225 460))", "space(cylinder,(220 225 460))"));
+  EXPECT_THAT(removed[0],
+              UnorderedElementsAre("position(cyl1,(220 225 460))", "on(cyl1,tray)",
+                                   "space(cube,(-68 240 530))", "space(cylinder,(-68 240 530))"));
+  // cub1 leaves shelf10: room for a cube and for a cylinder there
+  EXPECT_THAT(added[1], UnorderedElementsAre(
+                            "position(cub1,(225 205 460))", "on(cub1,tray)",
+                            "space(cube,(-72 170 530))", "space(cube,(-70 180 530))",
+                            "space(cylinder,(-72 170 530))", "space(cylinder,(-70 180 530))"));
+  EXPECT_THAT(removed[1], UnorderedElementsAre("position(cub1,(-72 170 530))", "in(cub1,shelf10)"));
+  EXPECT_THAT(added[2],
+              UnorderedElementsAre("position(cub2,(125 245 460))", "space(cube,(180 140 460))",
+                                   "space(cylinder,(180 140 460))"));
+  EXPECT_THAT(removed[2], UnorderedElementsAre("position(cub2,(180 140 460))"));
+  EXPECT_THAT(added[3], IsSupersetOf({"position(cyl2,(-70 180 530))", "in(cyl2,shelf10)",
+                                      "space(cylinder,(307 65 460))"}));
+  EXPECT_THAT(removed[3], IsSupersetOf({"position(cyl2,(307 65 460))", "on(cyl2,tray)",
+                                        "space(cylinder,(-70 180 530))"}));
+}
+
 TEST(ScenarioTest, PaperCaseIntentionIsTheSeedsFigureEleven) {
   const Scenario scenario = LoadScenario(kScenarios + "/paper_case.yaml");
   const std::vector<std::string> expected = {
