@@ -45,8 +45,7 @@ struct Value {
   bool operator==(const Value& other) const;
 };
 
-/// One ground atom such as in(cyl1, shelf9) or position(cyl1, (-0.068, 0.240,
-/// 0.530)).
+/// One ground atom such as in(cyl1, shelf9) or position(cyl1, (-0.068, 0.240, 0.530)).
 struct Fact {
   std::string predicate;
   std::vector<Value> args;
