@@ -1,3 +1,8 @@
 rpd_add_test(induction_paper_case_test SOURCES paper_case_test.cc DEPS rpd::induction rpd::oracles)
 rpd_add_test(induction_properties_test SOURCES properties_test.cc DEPS rpd::induction rpd::oracles)
 rpd_add_test(induction_knowledge_base_test SOURCES knowledge_base_test.cc DEPS rpd::induction rpd::oracles)
+# `rpd induce` end to end (needs the whole rpd executable, which links every stage)
+if(TARGET rpd_analysis AND TARGET rpd)
+  rpd_add_test(induction_cli_test SOURCES cli_test.cc DEPS rpd::induction)
+  add_dependencies(induction_cli_test rpd)
+endif()
