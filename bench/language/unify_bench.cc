@@ -41,7 +41,8 @@ std::vector<Fact> MakeFacts(int n) {
       facts.push_back({"in", {Value::Symbol(name), Value::Symbol(fmt::format("shelf{}", i % 10))}});
     }
     for (const char* t : {"cylinder", "cube"}) {
-      facts.push_back({"space", {Value::Symbol(t), Value::Position(p + Eigen::Vector3d(0, 0, 0.1))}});
+      facts.push_back(
+          {"space", {Value::Symbol(t), Value::Position(p + Eigen::Vector3d(0, 0, 0.1))}});
     }
   }
   return facts;

@@ -23,7 +23,8 @@ namespace {
 using namespace rpd::language;
 
 bool EndsWith(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // reads FILE as text or JSON; a parse error is printed as is and ends rpd with code 2
@@ -88,12 +89,12 @@ void AddPlanCommands(CLI::App& app) {
       throw rpd::DataError(translate_file + ": expected a plan file with at least one plan");
     }
     CheckValid(doc, translate_file);
-    const Operator* chosen = plan_name.empty() ? &doc.plans.plans.back()
-                                               : doc.plans.Find(plan_name);
+    const Operator* chosen =
+        plan_name.empty() ? &doc.plans.plans.back() : doc.plans.Find(plan_name);
     if (!chosen) {
-      throw rpd::ConfigError(
-          translate_file + ": --plan: expected the name of a plan of the file; got '" +
-          plan_name + "'");
+      throw rpd::ConfigError(translate_file +
+                             ": --plan: expected the name of a plan of the file; got '" +
+                             plan_name + "'");
     }
     const auto translator = MakeTranslator(language);
     const std::string out =

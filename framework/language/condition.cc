@@ -131,9 +131,8 @@ void Condition::Normalize() {
   // already kept; then restore the original order of the survivors
   std::vector<size_t> order(consistent.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return consistent[a].size() < consistent[b].size();
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return consistent[a].size() < consistent[b].size(); });
   std::vector<bool> keep(consistent.size(), false);
   std::vector<size_t> kept;
   for (size_t idx : order) {
@@ -158,14 +157,12 @@ void Condition::Normalize() {
 Condition Condition::Canonical() const {
   Condition c = *this;
   for (auto& d : c.disjuncts_) {
-    std::stable_sort(d.begin(), d.end(), [](const Literal& a, const Literal& b) {
-      return CompareLiterals(a, b) < 0;
-    });
+    std::stable_sort(d.begin(), d.end(),
+                     [](const Literal& a, const Literal& b) { return CompareLiterals(a, b) < 0; });
   }
-  std::stable_sort(c.disjuncts_.begin(), c.disjuncts_.end(),
-                   [](const Conjunction& a, const Conjunction& b) {
-                     return CompareConjunctions(a, b) < 0;
-                   });
+  std::stable_sort(
+      c.disjuncts_.begin(), c.disjuncts_.end(),
+      [](const Conjunction& a, const Conjunction& b) { return CompareConjunctions(a, b) < 0; });
   return c;
 }
 
@@ -239,8 +236,7 @@ bool IsSpaceAtom(const Atom& atom) {
 }
 }  // namespace
 
-bool LiteralSatisfies(const Literal& effect, const Literal& required,
-                      const MatchOptions& options) {
+bool LiteralSatisfies(const Literal& effect, const Literal& required, const MatchOptions& options) {
   if (effect.negated != required.negated) return false;
   if (AtomsMatch(effect.atom, required.atom)) return true;
   if (!effect.negated && options.space_overlap && IsSpaceAtom(effect.atom) &&

@@ -159,8 +159,7 @@ Condition ReplaceTerm(const Condition& condition, const Term& from, const Term& 
 Conjunction ReplaceTerm(const Conjunction& conjunction, const Term& from, const Term& to);
 
 /// Generalization: removes every literal for which `drop` returns true (from every disjunct).
-Condition DropLiterals(const Condition& condition,
-                       const std::function<bool(const Literal&)>& drop);
+Condition DropLiterals(const Condition& condition, const std::function<bool(const Literal&)>& drop);
 /// Removes every literal matching `literal`.
 Condition RemoveLiteral(const Condition& condition, const Literal& literal);
 

@@ -33,7 +33,8 @@ json TermToJson(const Term& term) {
       return {{"position", Vector(term.position())}};
     case Term::Kind::kFrame: {
       json f = {{"p_WT", Vector(term.position())}};
-      if (const auto& q = term.frame().q_WT) f["q_WT"] = json::array({q->w(), q->x(), q->y(), q->z()});
+      if (const auto& q = term.frame().q_WT)
+        f["q_WT"] = json::array({q->w(), q->x(), q->y(), q->z()});
       return {{"frame", f}};
     }
   }
@@ -146,9 +147,9 @@ bool IsName(const std::string& s) {
 }
 
 bool IsReserved(const std::string& s) {
-  static const std::set<std::string> k = {"plan", "if",    "then",  "else", "while",
+  static const std::set<std::string> k = {"plan", "if",     "then",  "else", "while",
                                           "do",   "repeat", "until", "not",  "v",
-                                          "true", "false", "equal", "nil"};
+                                          "true", "false",  "equal", "nil"};
   return k.count(s) > 0;
 }
 
@@ -158,8 +159,8 @@ class Reader {
 
   [[noreturn]] void Fail(const std::string& path, std::string_view expected,
                          std::string_view got) const {
-    throw rpd::ParseError(
-        fmt::format("{}: {}: expected {}; got {}", file_, path.empty() ? "/" : path, expected, got));
+    throw rpd::ParseError(fmt::format("{}: {}: expected {}; got {}", file_,
+                                      path.empty() ? "/" : path, expected, got));
   }
 
   const json& Object(const json& j, const std::string& path,
@@ -208,8 +209,9 @@ class Reader {
 
   Term ReadTerm(const json& j, const std::string& path) const {
     Object(j, path, {"symbol", "variable", "number", "position", "frame"});
-    if (j.size() != 1) Fail(path, "exactly one of symbol, variable, number, position, frame",
-                            fmt::format("{} keys", j.size()));
+    if (j.size() != 1)
+      Fail(path, "exactly one of symbol, variable, number, position, frame",
+           fmt::format("{} keys", j.size()));
     const std::string key = j.begin().key();
     const json& value = j.begin().value();
     const std::string sub = path + "/" + key;
@@ -234,8 +236,9 @@ class Reader {
   std::string Name(const json& j, const std::string& path, bool not_reserved) const {
     const std::string s = String(j, path);
     if (!IsName(s) || (not_reserved && IsReserved(s))) {
-      Fail(path, not_reserved ? "a name ([A-Za-z_][A-Za-z0-9_-]*, not a reserved word)"
-                              : "a name ([A-Za-z_][A-Za-z0-9_-]*)",
+      Fail(path,
+           not_reserved ? "a name ([A-Za-z_][A-Za-z0-9_-]*, not a reserved word)"
+                        : "a name ([A-Za-z_][A-Za-z0-9_-]*)",
            fmt::format("'{}'", s));
     }
     return s;
@@ -256,7 +259,8 @@ class Reader {
     const bool ok = object ? (t.is_symbol() || t.is_variable())
                            : (t.kind() == Term::Kind::kFrame || (variable_ok && t.is_variable()));
     if (!ok) {
-      Fail(path, object ? "a symbol or a variable" : (variable_ok ? "a frame or a variable" : "a frame"),
+      Fail(path,
+           object ? "a symbol or a variable" : (variable_ok ? "a frame or a variable" : "a frame"),
            "another kind of term");
     }
     return t;
@@ -293,7 +297,8 @@ class Reader {
   }
 
   BasicOperation ReadBasic(const json& j, const std::string& path) const {
-    Object(j, path, {"bo", "source", "destination", "object", "selection", "frame", "width_counts"});
+    Object(j, path,
+           {"bo", "source", "destination", "object", "selection", "frame", "width_counts"});
     const std::string name = String(Member(j, path, "bo"), path + "/bo");
     auto kind = BoKindFromName(name);
     if (!kind) {
@@ -319,7 +324,8 @@ class Reader {
       bo.selection = ReadCondition(j["selection"], path + "/selection");
     }
     if (j.contains("frame")) bo.frame = ReadKind(j["frame"], path + "/frame", false, false);
-    if (j.contains("width_counts")) bo.width_counts = Number(j["width_counts"], path + "/width_counts");
+    if (j.contains("width_counts"))
+      bo.width_counts = Number(j["width_counts"], path + "/width_counts");
     if (!bo.object && !bo.frame && !bo.width_counts) {
       Fail(path, "at least one of 'object', 'frame', 'width_counts'", "none");
     }
@@ -328,7 +334,8 @@ class Reader {
 
   std::string PlanName(const json& j, const std::string& path) const {
     const std::string s = Name(j, path, true);
-    if (BoKindFromName(s)) Fail(path, "a plan name (not a basic operation)", fmt::format("'{}'", s));
+    if (BoKindFromName(s))
+      Fail(path, "a plan name (not a basic operation)", fmt::format("'{}'", s));
     return s;
   }
 
@@ -354,10 +361,10 @@ class Reader {
       op = Operator::Basic(ReadBasic(Member(j, path, "bo"), path + "/bo"));
     } else if (kind == "if") {
       Object(j, path, {"kind", "pre", "post", "condition", "then", "else"});
-      op = Operator::If(ReadCondition(Member(j, path, "condition"), path + "/condition"),
-                        ReadSequence(Member(j, path, "then"), path + "/then"),
-                        j.contains("else") ? ReadSequence(j["else"], path + "/else")
-                                           : std::vector<Operator>{});
+      op = Operator::If(
+          ReadCondition(Member(j, path, "condition"), path + "/condition"),
+          ReadSequence(Member(j, path, "then"), path + "/then"),
+          j.contains("else") ? ReadSequence(j["else"], path + "/else") : std::vector<Operator>{});
     } else if (kind == "while") {
       Object(j, path, {"kind", "pre", "post", "condition", "body"});
       op = Operator::While(ReadCondition(Member(j, path, "condition"), path + "/condition"),
@@ -387,7 +394,8 @@ class Reader {
       }
       op = Operator::Call(PlanName(Member(j, path, "name"), path + "/name"), std::move(args));
     } else {
-      Fail(path + "/kind", "one of basic, if, while, repeat, plan, call", fmt::format("'{}'", kind));
+      Fail(path + "/kind", "one of basic, if, while, repeat, plan, call",
+           fmt::format("'{}'", kind));
     }
     if (j.contains("pre")) op.pre = ReadCondition(j["pre"], path + "/pre");
     if (j.contains("post")) op.post = ReadCondition(j["post"], path + "/post");
@@ -448,7 +456,8 @@ Document ParseJson(std::string_view text, std::string_view file_name) {
   try {
     j = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
-    throw rpd::ParseError(fmt::format("{}: invalid JSON at byte {}: {}", file_name, e.byte, e.what()));
+    throw rpd::ParseError(
+        fmt::format("{}: invalid JSON at byte {}: {}", file_name, e.byte, e.what()));
   }
   return DocumentFromJson(j, file_name);
 }

@@ -28,8 +28,8 @@ std::string_view BoName(BoKind kind) {
 }
 
 std::optional<BoKind> BoKindFromName(std::string_view name) {
-  for (BoKind k : {BoKind::kGrip, BoKind::kUngrip, BoKind::kApproach, BoKind::kDepart,
-                   BoKind::kTransfer}) {
+  for (BoKind k :
+       {BoKind::kGrip, BoKind::kUngrip, BoKind::kApproach, BoKind::kDepart, BoKind::kTransfer}) {
     if (BoName(k) == name) return k;
   }
   return std::nullopt;
@@ -191,8 +191,7 @@ void CheckBasics(const std::string& plan, const std::vector<Operator>& body, Iss
 
 }  // namespace
 
-std::vector<ValidationIssue> Validate(const PlanFile& file,
-                                      const std::vector<std::string>& known) {
+std::vector<ValidationIssue> Validate(const PlanFile& file, const std::vector<std::string>& known) {
   Issues issues;
   std::map<std::string, const Operator*> plans;
   for (const auto& p : file.plans) {
@@ -229,8 +228,8 @@ std::vector<ValidationIssue> Validate(const PlanFile& file,
       edges[p.name].push_back(c->name);
       if (it->second->params.size() != c->args.size()) {
         Add(&issues, *c,
-            fmt::format("plan '{}': call of '{}': expected {} arguments; got {}", p.name,
-                        c->name, it->second->params.size(), c->args.size()));
+            fmt::format("plan '{}': call of '{}': expected {} arguments; got {}", p.name, c->name,
+                        it->second->params.size(), c->args.size()));
       }
     }
   }
@@ -289,9 +288,9 @@ void Flatten(const Operator& plan, const PlanFile& library, const Binding& bindi
         bo.selection = Substitute(bo.selection, binding);
         if (bo.is_motion() && (bo.source.kind() != Term::Kind::kFrame ||
                                bo.destination.kind() != Term::Kind::kFrame)) {
-          throw rpd::DataError(fmt::format(
-              "flatten: plan '{}': {} has a source or destination that is not a frame",
-              plan.name, BoName(bo.kind)));
+          throw rpd::DataError(
+              fmt::format("flatten: plan '{}': {} has a source or destination that is not a frame",
+                          plan.name, BoName(bo.kind)));
         }
         out->push_back(std::move(bo));
         break;
@@ -299,14 +298,13 @@ void Flatten(const Operator& plan, const PlanFile& library, const Binding& bindi
       case Operator::Kind::kCall: {
         const Operator* callee = library.Find(op.name);
         if (!callee) {
-          throw rpd::DataError(
-              fmt::format("flatten: plan '{}' calls '{}', which is not defined", plan.name,
-                          op.name));
+          throw rpd::DataError(fmt::format("flatten: plan '{}' calls '{}', which is not defined",
+                                           plan.name, op.name));
         }
         if (callee->params.size() != op.args.size()) {
-          throw rpd::DataError(fmt::format(
-              "flatten: plan '{}': call of '{}': expected {} arguments; got {}", plan.name,
-              op.name, callee->params.size(), op.args.size()));
+          throw rpd::DataError(
+              fmt::format("flatten: plan '{}': call of '{}': expected {} arguments; got {}",
+                          plan.name, op.name, callee->params.size(), op.args.size()));
         }
         Binding inner;
         for (size_t i = 0; i < op.args.size(); ++i) {

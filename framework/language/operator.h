@@ -55,14 +55,14 @@ struct Operator {
   Condition pre;   // precondition (true by default)
   Condition post;  // postcondition (true by default)
 
-  BasicOperation basic;           // kBasic
-  Condition condition;            // kIf (branch condition), kWhile (loop while), kRepeat (until)
-  std::vector<Operator> body;     // kPlan: the sequence; kIf: then; kWhile/kRepeat: loop body
+  BasicOperation basic;             // kBasic
+  Condition condition;              // kIf (branch condition), kWhile (loop while), kRepeat (until)
+  std::vector<Operator> body;       // kPlan: the sequence; kIf: then; kWhile/kRepeat: loop body
   std::vector<Operator> else_body;  // kIf only (empty: no else)
-  std::string name;               // kPlan: its name; kCall: the called plan
+  std::string name;                 // kPlan: its name; kCall: the called plan
   std::vector<std::string> params;  // kPlan: parameter variable names (without '?')
   std::vector<Term> args;           // kCall: arguments, one per parameter of the called plan
-  int line = 0;    // where the parser found it (1-based; 0: not parsed from text)
+  int line = 0;                     // where the parser found it (1-based; 0: not parsed from text)
   int column = 0;
 
   static Operator Basic(BasicOperation bo);
@@ -89,7 +89,8 @@ struct PlanFile {
 /// An instantiated BO program: a flat list of BOs with concrete frames (input of translators).
 using Program = std::vector<BasicOperation>;
 
-/// A problem found by Validate, at the operator's place in the text it was parsed from (0: unknown).
+/// A problem found by Validate, at the operator's place in the text it was parsed from (0:
+/// unknown).
 struct ValidationIssue {
   int line = 0;
   int column = 0;
@@ -101,7 +102,7 @@ struct ValidationIssue {
 /// directly or indirectly; grip/ungrip have an object, a frame or a width; motions have frames or
 /// variables as source and destination. Returns the problems found (empty: valid).
 std::vector<ValidationIssue> Validate(const PlanFile& file,
-                                  const std::vector<std::string>& known_plans = {});
+                                      const std::vector<std::string>& known_plans = {});
 
 /// Flattens a plan that holds only BOs and calls (no branches, no loops) into a program, inlining
 /// calls from `library` and substituting call arguments for parameters. Throws rpd::DataError

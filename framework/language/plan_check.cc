@@ -37,8 +37,8 @@ CheckResult CheckDocumentText(const std::string& text, const std::string& file_n
   CheckResult result;
   Document doc;
   try {
-    doc = EndsWith(file_name, ".json") ? ParseJson(text, file_name)
-                                       : ParseDocument(text, file_name);
+    doc =
+        EndsWith(file_name, ".json") ? ParseJson(text, file_name) : ParseDocument(text, file_name);
   } catch (const rpd::ParseError& e) {
     result.exit_code = 2;
     result.errors = std::string(e.what()) + "\n";

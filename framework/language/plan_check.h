@@ -18,9 +18,9 @@ struct CheckOptions {
 };
 
 struct CheckResult {
-  int exit_code = 0;    // 0: valid; 2: parse error or validation problems
-  std::string output;   // the normalized document (empty on error)
-  std::string errors;   // "FILE:LINE:COL: message" lines
+  int exit_code = 0;   // 0: valid; 2: parse error or validation problems
+  std::string output;  // the normalized document (empty on error)
+  std::string errors;  // "FILE:LINE:COL: message" lines
 };
 
 /// Checks `text` as the contents of `file_name`. Never throws for bad input (the errors are in the

@@ -288,11 +288,10 @@ class ConjunctionSolver {
 void SortUnique(std::vector<Binding>* bindings) {
   std::sort(bindings->begin(), bindings->end(),
             [](const Binding& a, const Binding& b) { return CompareBindings(a, b) < 0; });
-  bindings->erase(std::unique(bindings->begin(), bindings->end(),
-                              [](const Binding& a, const Binding& b) {
-                                return CompareBindings(a, b) == 0;
-                              }),
-                  bindings->end());
+  bindings->erase(
+      std::unique(bindings->begin(), bindings->end(),
+                  [](const Binding& a, const Binding& b) { return CompareBindings(a, b) == 0; }),
+      bindings->end());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <utility>
 #include <vector>
@@ -223,9 +224,7 @@ struct Token {
   int column = 1;
 };
 
-bool IsNameStart(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
+bool IsNameStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool IsNameChar(char c) { return IsNameStart(c) || (c >= '0' && c <= '9') || c == '-'; }
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 
@@ -242,8 +241,8 @@ std::string Describe(const Token& t) {
 
 [[noreturn]] void Fail(std::string_view file, int line, int column, std::string_view expected,
                        std::string_view got) {
-  throw rpd::ParseError(
-      fmt::format("{}: expected {}; got {}", rpd::FormatLocation(file, line, column), expected, got));
+  throw rpd::ParseError(fmt::format("{}: expected {}; got {}",
+                                    rpd::FormatLocation(file, line, column), expected, got));
 }
 
 std::vector<Token> Lex(std::string_view text, std::string_view file) {
@@ -333,7 +332,12 @@ std::vector<Token> Lex(std::string_view text, std::string_view file) {
       t.text = std::string(text.substr(i, j - i));
       const char* begin = t.text.data() + (t.text[0] == '+' ? 1 : 0);
       const auto result = std::from_chars(begin, t.text.data() + t.text.size(), t.number);
-      if (result.ec != std::errc() || !std::isfinite(t.number)) {
+      if (result.ec == std::errc::result_out_of_range) {
+        // underflow (subnormal or below) is a value, overflow is not
+        t.number = std::strtod(t.text.c_str(), nullptr);
+      }
+      if ((result.ec != std::errc() && result.ec != std::errc::result_out_of_range) ||
+          !std::isfinite(t.number)) {
         Fail(file, line, column, "a finite number", "'" + t.text + "'");
       }
       t.number += 0.0;
@@ -363,9 +367,9 @@ std::vector<Token> Lex(std::string_view text, std::string_view file) {
 // parsing
 
 const std::set<std::string>& Keywords() {
-  static const std::set<std::string> k = {"plan", "if",   "then", "else",  "while",
-                                          "do",   "repeat", "until", "not", "v",
-                                          "true", "false", "equal", "nil"};
+  static const std::set<std::string> k = {"plan", "if",     "then",  "else", "while",
+                                          "do",   "repeat", "until", "not",  "v",
+                                          "true", "false",  "equal", "nil"};
   return k;
 }
 
@@ -600,9 +604,8 @@ class Parser {
     const Token& t = Peek();
     if (t.type == Token::Type::kPunct) return t.text[0] == '[';
     if (t.type != Token::Type::kName) return false;
-    static const std::set<std::string> not_starts = {"then", "else", "do",    "until", "not",
-                                                     "v",    "true", "false", "equal", "nil",
-                                                     "plan"};
+    static const std::set<std::string> not_starts = {"then", "else",  "do",    "until", "not", "v",
+                                                     "true", "false", "equal", "nil",   "plan"};
     return !not_starts.count(t.text);
   }
 

@@ -56,8 +56,8 @@ void CheckValIIName(std::string_view name) {
   bool ok = !name.empty() && name.size() <= 15 &&
             ((name[0] >= 'a' && name[0] <= 'z') || (name[0] >= 'A' && name[0] <= 'Z'));
   for (char c : name) {
-    ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                c == '.');
+    ok = ok &&
+         ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.');
   }
   if (!ok) {
     throw rpd::ConfigError(fmt::format(

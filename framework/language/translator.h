@@ -32,7 +32,7 @@ struct TranslationOptions {
 struct RobotCommand {
   enum class Kind { kMoveJoint, kMoveLinear, kOpenGripper, kCloseGripper };
   Kind kind = Kind::kMoveJoint;
-  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();          // moves: target TCP position, metres
+  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();            // moves: target TCP position, metres
   Eigen::Quaterniond q_WT = Eigen::Quaterniond::Identity();  // moves: target TCP orientation
   std::optional<double> width_counts;  // close: the demonstrated encoder reading, if known
 };
@@ -40,7 +40,8 @@ struct RobotCommand {
 /// transfer -> kMoveJoint to the destination; approach, depart -> kMoveLinear to the destination;
 /// grip -> kCloseGripper; ungrip -> kOpenGripper. Throws rpd::DataError (naming the BO's index)
 /// when a motion's destination is not a frame.
-std::vector<RobotCommand> ToCommands(const Program& program, const TranslationOptions& options = {});
+std::vector<RobotCommand> ToCommands(const Program& program,
+                                     const TranslationOptions& options = {});
 
 /// Turns a program into the text of one robot language.
 class ProgramTranslator {

@@ -78,8 +78,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
       const std::string again =
           rpd::language::FormatDocument(rpd::language::ParseDocument(printed, "printed"));
-      if (again != printed) Finding("JSON document prints differently after a text round trip",
-                                    printed, again);
+      if (again != printed)
+        Finding("JSON document prints differently after a text round trip", printed, again);
     } catch (const rpd::ParseError& e) {
       Finding("JSON document prints as text that does not parse", printed, e.what());
     }

@@ -3,3 +3,4 @@ rpd_add_test(language_symbolic_state_test SOURCES symbolic_state_test.cc DEPS rp
 rpd_add_test(language_text_format_test SOURCES text_format_test.cc DEPS rpd::language)
 rpd_add_test(language_translator_test SOURCES translator_test.cc DEPS rpd::language)
 rpd_add_test(language_plan_check_test SOURCES plan_check_test.cc DEPS rpd::language)
+rpd_add_test(language_world_integration_test SOURCES world_integration_test.cc DEPS rpd::language rpd::world)

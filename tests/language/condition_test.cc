@@ -89,8 +89,9 @@ TEST(ConditionTest, ConjoinRefusesHugeProducts) {
   Condition acc = c;
   EXPECT_THROW(
       {
-        for (int i = 0; i < 5; ++i) acc = Conjoin(acc, ReplaceTerm(c, Term::Symbol("a"),
-                                                                   Term::Symbol(fmt::format("b{}", i))));
+        for (int i = 0; i < 5; ++i)
+          acc =
+              Conjoin(acc, ReplaceTerm(c, Term::Symbol("a"), Term::Symbol(fmt::format("b{}", i))));
       },
       rpd::DataError);
 }
@@ -115,8 +116,7 @@ TEST(ConditionTest, MeetsWithSpaceOverlap) {
   overlap.space_overlap = [](std::string_view, const Eigen::Vector3d& a, std::string_view,
                              const Eigen::Vector3d& b) { return (a - b).norm() < 0.015; };
   EXPECT_TRUE(Meets(freed, upre, overlap));
-  EXPECT_EQ(FormatConjunction(MetLiterals(freed, upre, overlap)),
-            "space(cylinder,(-70 180 530))");
+  EXPECT_EQ(FormatConjunction(MetLiterals(freed, upre, overlap)), "space(cylinder,(-70 180 530))");
   EXPECT_EQ(P(Subtract(upre, freed, overlap)), "on(cyl2,tray)");
   // exact space atoms meet without a callback
   EXPECT_TRUE(Meets(C("space(cylinder,(-70 180 530.4))").disjuncts()[0], upre));
@@ -139,8 +139,8 @@ TEST(ConditionTest, SubstituteAndGeneralize) {
   EXPECT_EQ(P(Substitute(dropped, Binding{{"o", Term::Symbol("cyl2")}})),
             "on(cyl2,tray) ^ type(cyl2,cylinder)");
   // substitution can make disjuncts equal: they merge
-  EXPECT_EQ(P(Substitute(C("p(?x) v p(?y)"), Binding{{"x", Term::Symbol("a")},
-                                                     {"y", Term::Symbol("a")}})),
+  EXPECT_EQ(P(Substitute(C("p(?x) v p(?y)"),
+                         Binding{{"x", Term::Symbol("a")}, {"y", Term::Symbol("a")}})),
             "p(a)");
 }
 
@@ -217,7 +217,8 @@ int AtomIndex(const Atom& atom) { return atom.args[0].name()[1] - '0'; }
 bool EvalDnf(const Condition& c, unsigned world) {
   for (const auto& d : c.disjuncts()) {
     bool all = true;
-    for (const auto& lit : d) all = all && ((((world >> AtomIndex(lit.atom)) & 1u) != 0) != lit.negated);
+    for (const auto& lit : d)
+      all = all && ((((world >> AtomIndex(lit.atom)) & 1u) != 0) != lit.negated);
     if (all) return true;
   }
   return false;
@@ -316,27 +317,35 @@ TEST(ConditionRandomTest, OperationsMatchTruthTable) {
 // the seed's determine-branches on the Figure 6 example, with this algebra
 
 TEST(ConditionTest, DetermineBranchesOnSeedExampleGivesFigure13) {
-  const Conjunction post1 = C("position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) "
-                              "^ space(cylinder,(220 225 460))").disjuncts()[0];
-  const Condition pre1 = C("on(cyl1,tray) ^ type(cyl1,cylinder) ^ position(cyl1,(220 225 460)) ^ "
-                           "space(cylinder,(-68 240 530))");
+  const Conjunction post1 =
+      C("position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) "
+        "^ space(cylinder,(220 225 460))")
+          .disjuncts()[0];
+  const Condition pre1 =
+      C("on(cyl1,tray) ^ type(cyl1,cylinder) ^ position(cyl1,(220 225 460)) ^ "
+        "space(cylinder,(-68 240 530))");
   const Conjunction post2 = C("position(cub1,(225 205 460)) ^ on(cub1,tray) ^ type(cub1,cube) ^ "
-                              "space(cube,(-72 170 530))").disjuncts()[0];
-  const Condition pre2 = C("in(cub1,shelf10) ^ type(cub1,cube) ^ position(cub1,(-72 170 530)) ^ "
-                           "space(cube,(225 205 460))");
+                              "space(cube,(-72 170 530))")
+                                .disjuncts()[0];
+  const Condition pre2 =
+      C("in(cub1,shelf10) ^ type(cub1,cube) ^ position(cub1,(-72 170 530)) ^ "
+        "space(cube,(225 205 460))");
   const Conjunction post3 =
       C("position(cub2,(125 245 460)) ^ on(cub2,tray) ^ type(cub2,cube)").disjuncts()[0];
   const Condition pre3 = C("on(cub2,tray) ^ type(cub2,cube) ^ position(cub2,(260 140 460))");
   const Conjunction post4 = C("position(cyl2,(-70 180 530)) ^ in(cyl2,shelf10) ^ "
-                              "type(cyl2,cylinder) ^ space(cylinder,(307 65 460))").disjuncts()[0];
-  const Condition pre4 = C("on(cyl2,tray) ^ type(cyl2,cylinder) ^ position(cyl2,(307 65 460)) ^ "
-                           "space(cylinder,(-70 180 530))");
+                              "type(cyl2,cylinder) ^ space(cylinder,(307 65 460))")
+                                .disjuncts()[0];
+  const Condition pre4 =
+      C("on(cyl2,tray) ^ type(cyl2,cylinder) ^ position(cyl2,(307 65 460)) ^ "
+        "space(cylinder,(-70 180 530))");
   MatchOptions overlap;  // regions of radius 7.5 mm: places closer than 15 mm overlap
   overlap.space_overlap = [](std::string_view, const Eigen::Vector3d& a, std::string_view,
                              const Eigen::Vector3d& b) { return (a - b).norm() < 0.015; };
 
-  Condition ui = C("position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) ^ "
-                   "position(cyl2,(-70 180 530)) ^ in(cyl2,shelf10) ^ type(cyl2,cylinder)");
+  Condition ui =
+      C("position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) ^ "
+        "position(cyl2,(-70 180 530)) ^ in(cyl2,shelf10) ^ type(cyl2,cylinder)");
   Condition upre = Condition::True();
   struct Group {
     const Conjunction* post;

@@ -26,7 +26,8 @@ TEST(PlanCheckTest, Figure12PlanIsValid) {
   const std::string path = std::string(RPD_SOURCE_DIR) + "/tests/data/language/fig12_plan.plan";
   const CheckResult r = CheckDocumentText(core::ReadFile(path), "fig12_plan.plan");
   EXPECT_EQ(r.exit_code, 0) << r.errors;
-  EXPECT_NE(r.output.find("    if not space(cylinder,(-70 180 530)) then OG2 ;\n"), std::string::npos);
+  EXPECT_NE(r.output.find("    if not space(cylinder,(-70 180 530)) then OG2 ;\n"),
+            std::string::npos);
   // and through JSON
   CheckOptions json;
   json.json = true;
@@ -46,9 +47,8 @@ TEST(PlanCheckTest, ParseErrorsExitTwoWithLocation) {
 }
 
 TEST(PlanCheckTest, ValidationProblemsExitTwoWithLocation) {
-  const CheckResult r =
-      CheckDocumentText("plan main {\n  body:\n    OG1 ;\n    OG9(x)\n}\nplan OG1 { body: }\n",
-                        "p.plan");
+  const CheckResult r = CheckDocumentText(
+      "plan main {\n  body:\n    OG1 ;\n    OG9(x)\n}\nplan OG1 { body: }\n", "p.plan");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.errors, "p.plan:4:5: plan 'main': calls 'OG9', which is not defined\n");
 }

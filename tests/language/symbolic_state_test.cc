@@ -17,20 +17,31 @@ namespace {
 using rpd::world::Fact;
 using rpd::world::Value;
 
-Fact F(std::string predicate, std::vector<Value> args) { return Fact{std::move(predicate), std::move(args)}; }
+Fact F(std::string predicate, std::vector<Value> args) {
+  return Fact{std::move(predicate), std::move(args)};
+}
 Value S(const char* s) { return Value::Symbol(s); }
-Value Pmm(double x, double y, double z) { return Value::Position(Eigen::Vector3d(x, y, z) / 1000.0); }
+Value Pmm(double x, double y, double z) {
+  return Value::Position(Eigen::Vector3d(x, y, z) / 1000.0);
+}
 
 // the seed's Figure 6 start, by hand
 SymbolicState SeedWorld() {
   return SymbolicState(std::vector<Fact>{
-      F("type", {S("cyl1"), S("cylinder")}), F("position", {S("cyl1"), Pmm(220, 225, 460)}),
-      F("on", {S("cyl1"), S("tray")}),       F("type", {S("cyl2"), S("cylinder")}),
-      F("position", {S("cyl2"), Pmm(307, 65, 460)}), F("on", {S("cyl2"), S("tray")}),
-      F("type", {S("cub1"), S("cube")}),     F("position", {S("cub1"), Pmm(-72, 170, 530)}),
-      F("in", {S("cub1"), S("shelf10")}),    F("type", {S("cub2"), S("cube")}),
-      F("position", {S("cub2"), Pmm(260, 140, 460)}), F("on", {S("cub2"), S("tray")}),
-      F("space", {S("cylinder"), Pmm(-68, 240, 530)}), F("space", {S("cube"), Pmm(-68, 240, 530)}),
+      F("type", {S("cyl1"), S("cylinder")}),
+      F("position", {S("cyl1"), Pmm(220, 225, 460)}),
+      F("on", {S("cyl1"), S("tray")}),
+      F("type", {S("cyl2"), S("cylinder")}),
+      F("position", {S("cyl2"), Pmm(307, 65, 460)}),
+      F("on", {S("cyl2"), S("tray")}),
+      F("type", {S("cub1"), S("cube")}),
+      F("position", {S("cub1"), Pmm(-72, 170, 530)}),
+      F("in", {S("cub1"), S("shelf10")}),
+      F("type", {S("cub2"), S("cube")}),
+      F("position", {S("cub2"), Pmm(260, 140, 460)}),
+      F("on", {S("cub2"), S("tray")}),
+      F("space", {S("cylinder"), Pmm(-68, 240, 530)}),
+      F("space", {S("cube"), Pmm(-68, 240, 530)}),
   });
 }
 
@@ -158,7 +169,8 @@ TEST(SymbolicStateTest, IndexNarrowsCandidates) {
   EXPECT_EQ(s.CountCandidates(on_tray), 3u);
   const Atom cyl1_pos{"position", {Term::Symbol("cyl1"), Term::Variable("p")}};
   EXPECT_EQ(s.CountCandidates(cyl1_pos), 1u);
-  const Atom at{"position", {Term::Variable("x"), Term::Position(Eigen::Vector3d(0.22, 0.225, 0.46))}};
+  const Atom at{"position",
+                {Term::Variable("x"), Term::Position(Eigen::Vector3d(0.22, 0.225, 0.46))}};
   EXPECT_EQ(s.CountCandidates(at), 1u);
   EXPECT_EQ(s.CountCandidates(Atom{"holds", {Term::Variable("x")}}), 0u);
   EXPECT_EQ(s.CountCandidates(Atom{"type", {Term::Variable("x"), Term::Variable("t")}}), 4u);
@@ -167,7 +179,8 @@ TEST(SymbolicStateTest, IndexNarrowsCandidates) {
 TEST(SymbolicStateTest, AddDeduplicatesAndRemoveDeletes) {
   SymbolicState s = SeedWorld();
   s.Add(Atom{"on", {Term::Symbol("cyl1"), Term::Symbol("tray")}});
-  s.Add(Atom{"position", {Term::Symbol("cyl1"), Term::Position(Eigen::Vector3d(0.2204, 0.225, 0.46))}});
+  s.Add(Atom{"position",
+             {Term::Symbol("cyl1"), Term::Position(Eigen::Vector3d(0.2204, 0.225, 0.46))}});
   EXPECT_EQ(s.size(), 14u);
   s.Remove(Atom{"on", {Term::Symbol("cyl1"), Term::Symbol("tray")}});
   EXPECT_EQ(s.size(), 13u);
@@ -176,8 +189,9 @@ TEST(SymbolicStateTest, AddDeduplicatesAndRemoveDeletes) {
     s.Add(Atom{"on", {Term::Variable("x"), Term::Symbol("tray")}});
     FAIL();
   } catch (const rpd::DataError& e) {
-    EXPECT_STREQ(e.what(),
-                 "symbolic state: expected a ground atom; got one with a variable (predicate 'on')");
+    EXPECT_STREQ(
+        e.what(),
+        "symbolic state: expected a ground atom; got one with a variable (predicate 'on')");
   }
 }
 

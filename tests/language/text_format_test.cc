@@ -77,10 +77,12 @@ TEST(TextFormatTest, Figure13AsPrintedBySeedNormalizes) {
 }
 
 TEST(TextFormatTest, Figure12AsPrintedBySeedNormalizes) {
-  const Operator seed = ParsePlanFile(
-      "plan fig12 { body: OG1 ;; put first cylinder in the shelf\n"
-      "if (equal (space(cylinder, (-70 180 530))) nil) OG2 ;; manipulate cube if necessary\n"
-      "OG4 ;; put second cylinder in the shelf\n}").plans[0];
+  const Operator seed =
+      ParsePlanFile(
+          "plan fig12 { body: OG1 ;; put first cylinder in the shelf\n"
+          "if (equal (space(cylinder, (-70 180 530))) nil) OG2 ;; manipulate cube if necessary\n"
+          "OG4 ;; put second cylinder in the shelf\n}")
+          .plans[0];
   const PlanFile file = ParsePlanFile(core::ReadFile(DataPath("fig12_plan.plan")));
   const Operator* fig12 = file.Find("fig12");
   ASSERT_NE(fig12, nullptr);
@@ -92,6 +94,11 @@ TEST(TextFormatTest, Figure12AsPrintedBySeedNormalizes) {
   EXPECT_EQ(fig12->pre.size(), 2u);
   EXPECT_EQ(file.Find("OG1")->body.size(), 8u);
   EXPECT_EQ(FormatCondition(file.Find("OG1")->body[2].post), "holds(manipulator,cyl1)");
+}
+
+TEST(TextFormatTest, TinyAndHugeNumbers) {
+  EXPECT_EQ(FormatCondition(ParseCondition("p(5e-324,1e-400,-1.5e+300)")), "p(5e-324,0,-1.5e+300)");
+  EXPECT_EQ(FormatCondition(ParseCondition("p((0.0000004 -0.0000004 1e-300))")), "p((0 0 0))");
 }
 
 TEST(TextFormatTest, TermsPrintInMillimetres) {
@@ -111,9 +118,9 @@ TEST(TextFormatTest, TermsPrintInMillimetres) {
 TEST(TextFormatTest, BasicOperationsAsInFigure8) {
   for (const char* text :
        {"transfer((220,92,378),(220,223,402))", "approach((220,223,402),(220,223,429))",
-        "grip((220,223,429),(2692))", "depart((220,223,425),(202,255,320))",
-        "ungrip(cyl1)", "grip(?o | type(?o,cylinder) ^ on(?o,tray),(220,223,429),(2692))",
-        "transfer(?from,?to)", "grip((2692))",
+        "grip((220,223,429),(2692))", "depart((220,223,425),(202,255,320))", "ungrip(cyl1)",
+        "grip(?o | type(?o,cylinder) ^ on(?o,tray),(220,223,429),(2692))", "transfer(?from,?to)",
+        "grip((2692))",
         "[pre: enclosed(cyl1,manipulator); post: holds(manipulator,cyl1)] grip(cyl1)",
         "[post: not holds(manipulator,cyl1)] ungrip(cyl1)",
         "if on(?x,tray) v in(?x,s) then { OG1 ; OG2(?x,(1 2 3)) } else OG3",
@@ -131,7 +138,8 @@ TEST(TextFormatTest, BasicOperationsAsInFigure8) {
 }
 
 TEST(TextFormatTest, ProgramsAndPlanParameters) {
-  const Program p = ParseProgram("transfer((0,0,100),(0,0,50))\napproach((0,0,50),(0,0,10)) ; grip((0,0,10),(2692))");
+  const Program p = ParseProgram(
+      "transfer((0,0,100),(0,0,50))\napproach((0,0,50),(0,0,10)) ; grip((0,0,10),(2692))");
   ASSERT_EQ(p.size(), 3u);
   EXPECT_EQ(FormatBasicOperation(p[2]), "grip((0,0,10),(2692))");
   const PlanFile file = ParsePlanFile(
@@ -156,10 +164,10 @@ TEST(TextFormatTest, ValidateFindsProblems) {
   for (const auto& i : Validate(file, {})) {
     issues.push_back(fmt::format("{}:{}: {}", i.line, i.column, i.message));
   }
-  EXPECT_EQ(issues, (std::vector<std::string>{
-                        "4:1: plan 'a' is defined twice",
-                        "1:20: plan 'a': call of 'c': expected 2 arguments; got 1",
-                        "1:1: plans call themselves: a -> b -> a"}))
+  EXPECT_EQ(issues,
+            (std::vector<std::string>{"4:1: plan 'a' is defined twice",
+                                      "1:20: plan 'a': call of 'c': expected 2 arguments; got 1",
+                                      "1:1: plans call themselves: a -> b -> a"}))
       << ::testing::PrintToString(issues);
 }
 
@@ -182,10 +190,12 @@ TEST_P(ParseErrorTest, MessageIsExact) {
 INSTANTIATE_TEST_SUITE_P(
     Messages, ParseErrorTest,
     ::testing::Values(
-        ErrorCase{"", "x.plan:1:1: expected a literal (a predicate such as in(a,b), or not, true, "
-                      "false, '('); got end of input"},
-        ErrorCase{"in(cyl1,shelf9) ^", "x.plan:1:18: expected a literal (a predicate such as "
-                                       "in(a,b), or not, true, false, '('); got end of input"},
+        ErrorCase{"",
+                  "x.plan:1:1: expected a literal (a predicate such as in(a,b), or not, true, "
+                  "false, '('); got end of input"},
+        ErrorCase{"in(cyl1,shelf9) ^",
+                  "x.plan:1:18: expected a literal (a predicate such as "
+                  "in(a,b), or not, true, false, '('); got end of input"},
         ErrorCase{"in(cyl1 shelf9)", "x.plan:1:9: expected ')'; got 'shelf9'"},
         ErrorCase{"in(cyl1,shelf9) in(a,b)",
                   "x.plan:1:17: expected '^', 'v' or end of input; got 'in'"},
@@ -193,36 +203,41 @@ INSTANTIATE_TEST_SUITE_P(
                   "x.plan:1:23: expected a number (a position has three); got ')'"},
         ErrorCase{"position(cyl1,(-68 240 530 1))",
                   "x.plan:1:28: expected ')' after three coordinates; got '1'"},
-        ErrorCase{"p((1,2))", "x.plan:1:7: expected ',' (a frame has three coordinates, or three "
-                              "and a quaternion qw,qx,qy,qz); got ')'"},
+        ErrorCase{"p((1,2))",
+                  "x.plan:1:7: expected ',' (a frame has three coordinates, or three "
+                  "and a quaternion qw,qx,qy,qz); got ')'"},
         ErrorCase{"p((5))", "x.plan:1:5: expected ','; got ')'"},
         ErrorCase{"p(?)", "x.plan:1:4: expected a variable name after '?'; got ')'"},
         ErrorCase{"p(a) & q(b)",
                   "x.plan:1:6: expected a name, a number, a variable or one of ( ) , ; : [ ] { } ^ "
                   "| v not; got '&'"},
         ErrorCase{"p(1e999)", "x.plan:1:3: expected a finite number; got '1e999'"},
-        ErrorCase{"p((1e10 0 0))", "x.plan:1:4: expected coordinates within ±1e9 mm; got "
-                                   "'10000000000'"},
-        ErrorCase{"v(a)", "x.plan:1:1: expected a literal (a predicate such as in(a,b), or not, "
-                          "true, false, '('); got 'v'"},
+        ErrorCase{"p((1e10 0 0))",
+                  "x.plan:1:4: expected coordinates within ±1e9 mm; got "
+                  "'10000000000'"},
+        ErrorCase{"v(a)",
+                  "x.plan:1:1: expected a literal (a predicate such as in(a,b), or not, "
+                  "true, false, '('); got 'v'"},
         ErrorCase{"(equal p(a) none)", "x.plan:1:13: expected 'nil'; got 'none'"},
         ErrorCase{"plan x {\n  pre: on(a,b)\n  bdy: grip(a)\n}",
                   "x.plan:3:3: expected 'pre:', 'post:', 'body:' or '}'; got 'bdy'"},
         ErrorCase{"plan x { body: grip(a) ; }", "x.plan:1:26: expected a step after ';'; got '}'"},
-        ErrorCase{"plan x { body: transfer((1,2,3)) }",
-                  "x.plan:1:32: expected ','; got ')'"},
+        ErrorCase{"plan x { body: transfer((1,2,3)) }", "x.plan:1:32: expected ','; got ')'"},
         ErrorCase{"plan x { body: transfer((1 2 3),(4,5,6)) }",
                   "x.plan:1:28: expected ','; got '2'"},
-        ErrorCase{"plan x { body: grip(a,b) }", "x.plan:1:23: expected at most one object; got 'b'"},
+        ErrorCase{"plan x { body: grip(a,b) }",
+                  "x.plan:1:23: expected at most one object; got 'b'"},
         ErrorCase{"plan x { body: while p(a) a }", "x.plan:1:27: expected 'do'; got 'a'"},
         ErrorCase{"plan grip { body: }", "x.plan:1:6: expected a plan name; got 'grip'"},
-        ErrorCase{"plan x { body: a }\nfoo", "x.plan:2:1: expected 'plan' or end of input; got "
-                                             "'foo'"},
+        ErrorCase{"plan x { body: a }\nfoo",
+                  "x.plan:2:1: expected 'plan' or end of input; got "
+                  "'foo'"},
         ErrorCase{"plan x { body: [pre: p(a)] }",
                   "x.plan:1:28: expected a step (a basic operation, a plan name, if, while or "
                   "repeat); got '}'"},
-        ErrorCase{"p((1,0,0,0,0.5,0,0))", "x.plan:1:4: expected a unit quaternion (qw,qx,qy,qz); "
-                                          "got one of norm 0.5"}));
+        ErrorCase{"p((1,0,0,0,0.5,0,0))",
+                  "x.plan:1:4: expected a unit quaternion (qw,qx,qy,qz); "
+                  "got one of norm 0.5"}));
 
 TEST(ParseErrorTest, DeepNestingIsAnErrorNotACrash) {
   std::string text(5000, '(');
@@ -232,8 +247,7 @@ TEST(ParseErrorTest, DeepNestingIsAnErrorNotACrash) {
     ParseCondition(text, "deep");
     FAIL();
   } catch (const rpd::ParseError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "deep:1:201: expected at most 200 levels of nesting; got '('");
+    EXPECT_EQ(std::string(e.what()), "deep:1:201: expected at most 200 levels of nesting; got '('");
   }
 }
 
@@ -258,27 +272,40 @@ TEST(JsonFormatTest, ErrorsNameThePath) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"basic","bo":{"bo":"grab"}}]}]})"),
-            "p.json: /plans/0/body/0/bo/bo: expected one of grip, ungrip, approach, depart, "
-            "transfer; got 'grab'");
-  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"p","args":[{"symbol":"a"}],"negatd":true}]]})"),
-            "p.json: /condition/0/0: expected one of the keys [args, negated, predicate]; got "
-            "'negatd'");
-  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"p","args":[{"position":[1,2]}]}]]})"),
-            "p.json: /condition/0/0/args/0/position: expected 3 numbers; got 2");
+  EXPECT_EQ(
+      message(
+          R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"basic","bo":{"bo":"grab"}}]}]})"),
+      "p.json: /plans/0/body/0/bo/bo: expected one of grip, ungrip, approach, depart, "
+      "transfer; got 'grab'");
+  EXPECT_EQ(
+      message(
+          R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"p","args":[{"symbol":"a"}],"negatd":true}]]})"),
+      "p.json: /condition/0/0: expected one of the keys [args, negated, predicate]; got "
+      "'negatd'");
+  EXPECT_EQ(
+      message(
+          R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"p","args":[{"position":[1,2]}]}]]})"),
+      "p.json: /condition/0/0/args/0/position: expected 3 numbers; got 2");
   // only what the text format can print is accepted
-  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"not","args":[]}]]})"),
-            "p.json: /condition/0/0/predicate: expected a name ([A-Za-z_][A-Za-z0-9_-]*, not a "
-            "reserved word); got 'not'");
-  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"plan","name":"y","body":[]}]}]})"),
-            "p.json: /plans/0/body/0/kind: expected a step (basic, if, while, repeat, call); got "
-            "'plan' (plans are defined at the top level and used by a call)");
-  EXPECT_EQ(message(R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"basic","bo":{"bo":"grip"}}]}]})"),
-            "p.json: /plans/0/body/0/bo: expected at least one of 'object', 'frame', "
-            "'width_counts'; got none");
-  EXPECT_EQ(message("{"), "p.json: invalid JSON at byte 2: [json.exception.parse_error.101] parse "
-                          "error at line 1, column 2: syntax error while parsing object key - "
-                          "unexpected end of input; expected string literal");
+  EXPECT_EQ(
+      message(
+          R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"not","args":[]}]]})"),
+      "p.json: /condition/0/0/predicate: expected a name ([A-Za-z_][A-Za-z0-9_-]*, not a "
+      "reserved word); got 'not'");
+  EXPECT_EQ(
+      message(
+          R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"plan","name":"y","body":[]}]}]})"),
+      "p.json: /plans/0/body/0/kind: expected a step (basic, if, while, repeat, call); got "
+      "'plan' (plans are defined at the top level and used by a call)");
+  EXPECT_EQ(
+      message(
+          R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"basic","bo":{"bo":"grip"}}]}]})"),
+      "p.json: /plans/0/body/0/bo: expected at least one of 'object', 'frame', "
+      "'width_counts'; got none");
+  EXPECT_EQ(message("{"),
+            "p.json: invalid JSON at byte 2: [json.exception.parse_error.101] parse "
+            "error at line 1, column 2: syntax error while parsing object key - "
+            "unexpected end of input; expected string literal");
 }
 
 }  // namespace
