@@ -10,7 +10,7 @@ endif()
 # cmake --install + find_package(rpd) from another project
 add_test(NAME integration_install_consumer
          COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DSANITIZE=${RPD_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.cmake)
 set_tests_properties(integration_install_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 

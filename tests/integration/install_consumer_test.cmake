@@ -11,9 +11,15 @@ foreach(path bin/rpd lib/cmake/rpd/rpdConfig.cmake include/rpd/framework/core/ra
     message(FATAL_ERROR "not installed: ${path}")
   endif()
 endforeach()
+# a sanitized rpd needs a sanitized consumer (the runtime comes with the link flags)
+set(extra "")
+if(SANITIZE)
+  set(extra "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/integration/consumer"
                         -B "${WORK_DIR}/build" -G Ninja "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix"
-                        -DCMAKE_BUILD_TYPE=Release
+                        -DCMAKE_BUILD_TYPE=Release ${extra}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configuring the consumer failed:\n${out}\n${err}")
