@@ -279,7 +279,8 @@ class Run {
     auto reachable = [&](double z) {
       const world::Pose X = world::Pose::ToolDown(Eigen::Vector3d(p.x(), p.y(), z));
       const robot::IkResult r = robot::SolveIk(model_, ToIsometry(X), seed);
-      return r.ok() && (r.q - seed).cwiseAbs().maxCoeff() < 1.0;
+      // (the waist and the flange may turn freely; shoulder, elbow and wrist must stay close)
+      return r.ok() && (r.q - seed).segment(1, 4).cwiseAbs().maxCoeff() < 1.5;
     };
     const double z_top = z_max + config_.workspace_margin;
     if (reachable(z_top)) return z_max;
@@ -376,7 +377,9 @@ class Run {
         object_positions_.push_back(geometry_.pick_tcp);
         p.aim = geometry_.pick_tcp +
                 Eigen::Vector3d(AimNoise(), AimNoise(), Jitter(params_.approach_height, 0.2));
-        p.aim.z() = std::min(p.aim.z(), ReachableZ(p.aim, p.aim.z()));
+        // never so low that the approach would have to go up
+        p.aim.z() = std::max(std::min(p.aim.z(), ReachableZ(p.aim, p.aim.z())),
+                             geometry_.pick_tcp.z() + 0.5 * params_.approach_height);
         p.speed = Jitter(v, 0.15);
         p.one_axis = core::Bernoulli(behaviour_, params_.one_axis_probability);
         break;
@@ -410,7 +413,9 @@ class Run {
         const double wanted = std::max({top + config_.travel_clearance + offset,
                                         geometry_.place_tcp.z() + a_h, here.z() + a_h});
         p.aim = Eigen::Vector3d(here.x(), here.y(), std::min(wanted, ReachableZ(here, wanted)));
-        travel_z_ = std::min(wanted, ReachableZ(geometry_.place_tcp, wanted));
+        travel_z_ = std::max(std::min(wanted, ReachableZ(geometry_.place_tcp, wanted)),
+                             geometry_.place_tcp.z() + config_.release_gap + 2.0 * tol +
+                                 0.5 * params_.approach_height);
         p.speed = Jitter(v_vertical, 0.15);
         break;
       }
@@ -522,7 +527,11 @@ class Run {
     const Eigen::Vector3d seen_velocity = (seen - PositionAt(t - tau - 0.1)) / 0.1;
     const Eigen::Vector3d seen_error = phase_.aim - seen;
     bool arrived = seen_error.norm() < tol && seen_velocity.norm() < config_.still_speed;
-    for (int a = 0; a < 3; ++a) arrived = arrived && std::abs(seen_error[a]) < axis_tolerance_[a];
+    // ... and stays there: what the operator sees is tau old, so the drift since must be small
+    for (int a = 0; a < 3; ++a) {
+      arrived = arrived && std::abs(seen_error[a]) < axis_tolerance_[a] &&
+                std::abs(seen_velocity[a]) * tau < 0.5 * axis_tolerance_[a];
+    }
     if (arrived) return NextPhase(t);
     // the arm does not go further (workspace or joint limit): after a departure or transfer has
     // made no progress for a while, the operator accepts where it is

@@ -1,0 +1,127 @@
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "framework/core/error.h"
+#include "framework/core/random.h"
+#include "framework/core/yaml_archive.h"
+#include "framework/demo/demonstrator.h"
+#include "framework/demo/operator_model.h"
+#include "framework/demo/operator_profile.h"
+
+namespace rpd::demo {
+namespace {
+
+std::uint64_t TestSeed() {
+  const char* env = std::getenv("RPD_TEST_SEED");
+  const std::uint64_t seed = env ? std::stoull(env) : 20260412;
+  std::printf("RPD_TEST_SEED=%llu\n", static_cast<unsigned long long>(seed));
+  return seed;
+}
+
+TEST(OperatorProfileTest, BuiltinProfilesRoundTripThroughYaml) {
+  for (const std::string& name : BuiltinProfileNames()) {
+    const OperatorProfile p = BuiltinProfile(name);
+    const std::string text = core::SaveYamlString(p);
+    const OperatorProfile q = core::LoadYamlString<OperatorProfile>(text, name + ".yaml");
+    EXPECT_EQ(core::SaveYamlString(q), text);
+    EXPECT_EQ(q.name, name);
+    EXPECT_EQ(q.reaction_time, p.reaction_time);
+    EXPECT_EQ(q.one_axis_probability, p.one_axis_probability);
+  }
+}
+
+TEST(OperatorProfileTest, RejectsADistributionOutsideTheParameterRange) {
+  try {
+    core::LoadYamlString<OperatorProfile>(
+        "name: x\nprediction: !Gaussian {mean: 0.5, stddev: 0.1}\n", "p.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "p.yaml:2:13: prediction: expected a distribution within [0, 1]; got !Gaussian "
+                 "{mean: 0.5, stddev: 0.1}");
+  }
+}
+
+TEST(OperatorProfileTest, RejectsAnUnknownProfileName) {
+  try {
+    LoadOperatorProfile("wizard");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "profile: expected one of [expert, novice] or an existing YAML file; got 'wizard'");
+  }
+}
+
+TEST(OperatorProfileTest, SamplingIsDeterministicAndExpertsAreFaster) {
+  const std::uint64_t seed = TestSeed();
+  core::RandomGenerator a(seed), b(seed);
+  const OperatorProfile novice = BuiltinProfile("novice");
+  const OperatorParameters pa = SampleOperatorParameters(novice, a);
+  const OperatorParameters pb = SampleOperatorParameters(novice, b);
+  EXPECT_EQ(pa.Items(), pb.Items());
+  const OperatorProfile expert = BuiltinProfile("expert");
+  double expert_speed = 0, novice_speed = 0, expert_delay = 0, novice_delay = 0;
+  for (int i = 0; i < 200; ++i) {
+    const OperatorParameters e = SampleOperatorParameters(expert, a);
+    const OperatorParameters n = SampleOperatorParameters(novice, a);
+    expert_speed += e.preferred_speed;
+    novice_speed += n.preferred_speed;
+    expert_delay += e.perception_delay;
+    novice_delay += n.perception_delay;
+    for (const auto& [name, value] : n.Items()) EXPECT_TRUE(std::isfinite(value)) << name;
+    EXPECT_GE(n.pause_probability, 0.0);
+    EXPECT_LE(n.one_axis_probability, 1.0);
+  }
+  EXPECT_GT(expert_speed, 1.3 * novice_speed);
+  EXPECT_LT(expert_delay, novice_delay);
+}
+
+TEST(OperatorDynamicsTest, StepResponseOvershootsAndSettles) {
+  OperatorParameters p;
+  p.tremor_amplitude = 0.0;
+  p.neuromuscular_frequency = 2.0;
+  p.neuromuscular_damping = 0.5;
+  const double h = 0.01;
+  OperatorDynamics dynamics(p, h, OdeSolverConfig{});
+  double peak = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_TRUE(dynamics.Advance(Eigen::Vector3d(0.5, 0.0, -0.2), {}).ok);
+    peak = std::max(peak, dynamics.Deflection()[0]);
+  }
+  // second-order step: overshoot exp(-zeta pi / sqrt(1 - zeta^2)) = 16.3 % for zeta = 0.5
+  EXPECT_NEAR(peak, 0.5 * (1.0 + std::exp(-0.5 * M_PI / std::sqrt(0.75))), 1e-3);
+  EXPECT_NEAR(dynamics.Deflection()[0], 0.5, 1e-4);
+  EXPECT_NEAR(dynamics.Deflection()[2], -0.2, 1e-4);
+  EXPECT_NEAR(dynamics.time(), 3.0, 1e-9);
+  // pushing along x tilts the knob about y (crosstalk)
+  EXPECT_NEAR(dynamics.Deflection()[4], p.crosstalk * 0.5, 1e-4);
+}
+
+TEST(OperatorDynamicsTest, TremorHasAboutTheRequestedAmplitude) {
+  OperatorParameters p;
+  p.tremor_amplitude = 0.01;
+  const double h = 0.01;
+  OperatorDynamics dynamics(p, h, DefaultOperatorOde());
+  core::RandomGenerator rng(TestSeed());
+  double sum2 = 0.0;
+  int n = 0;
+  for (int k = 0; k < 3000; ++k) {
+    std::array<double, 6> w{};
+    for (double& x : w) x = core::Normal(rng, 0.0, 1.0);
+    ASSERT_TRUE(dynamics.Advance(Eigen::Vector3d::Zero(), w).ok);
+    if (k >= 500) {
+      sum2 += dynamics.Deflection()[1] * dynamics.Deflection()[1];
+      ++n;
+    }
+  }
+  const double rms = std::sqrt(sum2 / n);
+  EXPECT_GT(rms, 0.5 * p.tremor_amplitude);
+  EXPECT_LT(rms, 2.0 * p.tremor_amplitude);
+}
+
+}  // namespace
+}  // namespace rpd::demo
