@@ -238,30 +238,30 @@ bool HasSphericalWristStructure(const KinematicChain& chain) {
   return AnalyzeStructure(chain).has_value();
 }
 
-std::vector<Eigen::VectorXd> SolveClosedFormIkAll(const KinematicChain& chain,
-                                                  const Eigen::Isometry3d& X_WT,
-                                                  const Eigen::VectorXd& q_seed) {
-  const std::optional<SphericalWrist> s = AnalyzeStructure(chain);
-  RPD_DEMAND(s.has_value(), "SolveClosedFormIkAll: the chain has no spherical-wrist structure");
-  RPD_DEMAND(q_seed.size() == 6, "SolveClosedFormIkAll: the seed must have size 6");
-  std::string why;
+namespace {
+
+// the raw solutions verified by FK, moved to the turns nearest the seed, inside the limits, sorted
+std::vector<Eigen::VectorXd> FilterSolutions(const KinematicChain& chain,
+                                             const Eigen::Isometry3d& X_WT,
+                                             const Eigen::VectorXd& q_seed,
+                                             const std::vector<Eigen::Matrix<double, 6, 1>>& raw) {
   std::vector<Eigen::VectorXd> out;
-  for (const auto& raw : GeometricSolutions(*s, X_WT, &why)) {
-    // verify (rejects numerically degenerate branches)
-    const Eigen::Isometry3d X = chain.CalcToolPose(raw);
+  for (const auto& r : raw) {
+    const Eigen::Isometry3d X = chain.CalcToolPose(r);
     if ((X.translation() - X_WT.translation()).norm() > 1e-8 ||
         RotationError(X.linear(), X_WT.linear()).norm() > 1e-8) {
-      continue;
+      continue;  // numerically degenerate branch
     }
     Eigen::VectorXd q(6);
     bool inside = true;
     for (int i = 0; i < 6 && inside; ++i) {
       const ChainJoint& j = chain.joint(i);
-      const std::optional<double> v = NearestTurn(raw[i], q_seed[i], j.lower, j.upper);
-      if (!v)
+      const std::optional<double> v = NearestTurn(r[i], q_seed[i], j.lower, j.upper);
+      if (!v) {
         inside = false;
-      else
+      } else {
         q[i] = *v;
+      }
     }
     if (!inside) continue;
     bool duplicate = false;
@@ -272,6 +272,18 @@ std::vector<Eigen::VectorXd> SolveClosedFormIkAll(const KinematicChain& chain,
     return (x - q_seed).squaredNorm() < (y - q_seed).squaredNorm();
   });
   return out;
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> SolveClosedFormIkAll(const KinematicChain& chain,
+                                                  const Eigen::Isometry3d& X_WT,
+                                                  const Eigen::VectorXd& q_seed) {
+  const std::optional<SphericalWrist> s = AnalyzeStructure(chain);
+  RPD_DEMAND(s.has_value(), "SolveClosedFormIkAll: the chain has no spherical-wrist structure");
+  RPD_DEMAND(q_seed.size() == 6, "SolveClosedFormIkAll: the seed must have size 6");
+  std::string why;
+  return FilterSolutions(chain, X_WT, q_seed, GeometricSolutions(*s, X_WT, &why));
 }
 
 IkResult SolveClosedFormIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WT,
@@ -293,7 +305,7 @@ IkResult SolveClosedFormIk(const KinematicChain& chain, const Eigen::Isometry3d&
     r.reason = why;
     return r;
   }
-  const auto solutions = SolveClosedFormIkAll(chain, X_WT, q_seed);
+  const auto solutions = FilterSolutions(chain, X_WT, q_seed, raw);
   if (solutions.empty()) {
     r.status = IkStatus::kOutsideJointLimits;
     // name the joints that rule out the geometric solutions
