@@ -18,14 +18,14 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct Run {
+struct RunResult {
   int status = 0;
   std::string out;
 };
 
-Run Rpd(const std::string& args) {
+RunResult Rpd(const std::string& args) {
   const std::string cmd = std::string(RPD_BINARY_DIR) + "/framework/cli/rpd " + args + " 2>&1";
-  Run r;
+  RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   char buf[4096];
   size_t n;
@@ -45,7 +45,7 @@ const std::string kScenario =
 
 TEST(InduceCliTest, PerfectOraclePrintsFigures12And13AndWritesFiles) {
   const std::string d = Dir();
-  const Run r = Rpd("induce" + kScenario + " --oracle perfect -o " + d + "/plan.txt --transcript " +
+  const RunResult r = Rpd("induce" + kScenario + " --oracle perfect -o " + d + "/plan.txt --transcript " +
                     d + "/t.yaml --kb " + d + "/kb");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("plan (Figure 12):\n  OG1 ; if not space(cylinder,(-70 180 530)) "
@@ -61,7 +61,7 @@ TEST(InduceCliTest, PerfectOraclePrintsFigures12And13AndWritesFiles) {
 
 TEST(InduceCliTest, ScriptedAndConsoleThroughAPipeGiveTheSamePlan) {
   const std::string d = Dir();
-  const Run s = Rpd("induce" + kScenario + " --oracle scripted --answers " + RPD_SOURCE_DIR +
+  const RunResult s = Rpd("induce" + kScenario + " --oracle scripted --answers " + RPD_SOURCE_DIR +
                     "/tests/data/induction/paper_case_answers.yaml -o " + d + "/plan.txt");
   ASSERT_EQ(s.status, 0) << s.out;
   EXPECT_THAT(s.out, HasSubstr("OG1 ; if not space(cylinder,(-70 180 530)) then OG2 ; OG4"));
@@ -70,7 +70,7 @@ TEST(InduceCliTest, ScriptedAndConsoleThroughAPipeGiveTheSamePlan) {
   // rpd reads the keystrokes from a pipe
   const std::string cmd = std::string(RPD_BINARY_DIR) + "/framework/cli/rpd induce" + kScenario +
                           " --oracle console -o " + d + "/plan2.txt";
-  Run c;
+  RunResult c;
   {
     FILE* p = popen(("cat " + d + "/keys.txt | " + cmd + " 2>&1").c_str(), "r");
     char buf[4096];
@@ -80,7 +80,7 @@ TEST(InduceCliTest, ScriptedAndConsoleThroughAPipeGiveTheSamePlan) {
   }
   ASSERT_EQ(c.status, 0) << c.out;
   EXPECT_THAT(c.out, HasSubstr("OG1 ; if not space(cylinder,(-70 180 530)) then OG2 ; OG4"));
-  const Run eof = Rpd("induce" + kScenario + " --oracle console -o " + d + "/p3.txt < /dev/null");
+  const RunResult eof = Rpd("induce" + kScenario + " --oracle console -o " + d + "/p3.txt < /dev/null");
   EXPECT_EQ(eof.status, 2);
   EXPECT_THAT(eof.out, HasSubstr("console oracle: end of input while waiting for the intention "
                                  "of OG1"));
@@ -88,10 +88,10 @@ TEST(InduceCliTest, ScriptedAndConsoleThroughAPipeGiveTheSamePlan) {
 }
 
 TEST(InduceCliTest, UserErrorsExitTwoWithAMessage) {
-  const Run r = Rpd("induce" + kScenario + " --oracle scripted -o /tmp/x.txt");
+  const RunResult r = Rpd("induce" + kScenario + " --oracle scripted -o /tmp/x.txt");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("--oracle scripted needs --answers FILE"));
-  const Run bad = Rpd("induce" + kScenario + " --oracle oracle9 -o /tmp/x.txt");
+  const RunResult bad = Rpd("induce" + kScenario + " --oracle oracle9 -o /tmp/x.txt");
   EXPECT_NE(bad.status, 0);
 }
 
