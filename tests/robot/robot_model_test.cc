@@ -192,6 +192,16 @@ TEST(RobotModelTest, DescribeRobotListsJointsMassesToolPoseAndReach) {
   EXPECT_THAT(arm, HasSubstr("gripper: none"));
 }
 
+TEST(RobotModelTest, FileErrorsNameTheFile) {
+  const std::string path = std::string(RPD_SOURCE_DIR) + "/tests/data/robot/missing_limit.urdf";
+  try {
+    LoadRobotModel(path);
+    FAIL() << "expected a ParseError";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":14:3: joint 'j3': missing <limit>");
+  }
+}
+
 TEST(RobotModelTest, UnreadableFileIsAnIoError) {
   EXPECT_THROW(LoadRobotModel("/nonexistent/arm.urdf"), IoError);
 }
