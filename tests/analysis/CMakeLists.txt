@@ -4,3 +4,6 @@ rpd_add_test(analysis_bo_sequence_test SOURCES bo_sequence_test.cc DEPS rpd::ana
 rpd_add_test(analysis_metrics_test SOURCES metrics_test.cc DEPS rpd::analysis)
 rpd_add_test(analysis_synthetic_traces_test SOURCES synthetic_traces_test.cc DEPS rpd::analysis)
 rpd_add_test(analysis_segmenter_test SOURCES segmenter_test.cc DEPS rpd::analysis nlohmann_json::nlohmann_json)
+rpd_add_test(analysis_cli_test SOURCES cli_test.cc DEPS rpd::core)
+# runs the rpd executable
+add_dependencies(analysis_cli_test rpd)
