@@ -1,0 +1,196 @@
+// rpd execute --plan PLAN (--world WORLD | --worlds DIR) (--goal TEXT | --scenario FILE)
+//             [--select greedy|cost] [--instantiate random|first|cheapest] [--simulate]
+//             [--seed N] [--robot URDF] [--valii OUT.v2]
+//   PLAN: a knowledge-base folder (every plan is a candidate) or one of its NAME.plan files.
+//   Prints one line per world (outcome class, plan, reason, path length, time) and the aggregate;
+//   --valii writes the VAL II program of the (last) world's executed program.
+// rpd worlds --scenario FILE --count N --seed K --out DIR
+//   Draws N test worlds (DIR/world_0001.yaml, ...) and DIR/labels.yaml, which says for each world
+//   whether the scenario's goal can be reached in it (execution::GoalFeasible, checked on the
+//   world's geometry).
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "framework/cli/command_registry.h"
+#include "framework/core/atomic_file.h"
+#include "framework/core/error.h"
+#include "framework/core/random.h"
+#include "framework/core/yaml_archive.h"
+#include "framework/execution/execution.h"
+#include "framework/language/text_format.h"
+#include "framework/world/scenario.h"
+#include "framework/world/test_world.h"
+#include "framework/world/world_file.h"
+
+namespace rpd::cli {
+namespace {
+
+struct WorldLabel {
+  std::string file;
+  bool feasible = true;
+  std::string reason;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("file", &file, core::Required{});
+    a->Visit("feasible", &feasible);
+    a->Visit("reason", &reason);
+  }
+};
+struct WorldLabels {
+  std::string scenario;
+  std::vector<WorldLabel> worlds;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("scenario", &scenario);
+    a->Visit("worlds", &worlds);
+  }
+};
+
+language::Condition ScenarioGoal(const world::Scenario& s) {
+  std::string text;
+  for (const auto& g : s.intention().goal) text += (text.empty() ? "" : " ^ ") + g;
+  return language::ParseCondition(text, s.name() + ": intention.goal");
+}
+
+std::vector<std::string> Blockers(const world::Scenario& s) {
+  std::vector<std::string> out;
+  for (const auto& m : s.script()) {
+    if (m.role == "enabling") out.push_back(m.object);
+  }
+  return out;
+}
+
+void AddExecuteCommands(CLI::App& app) {
+  auto* cmd = app.add_subcommand("execute", "select, instantiate and execute plans in test worlds");
+  static std::string plan_path, world_path, worlds_dir, goal_text, scenario_path, valii_path;
+  static std::string select = "greedy", instantiate = "random";
+  static std::string robot_path = "robots/puma260/puma260.urdf";
+  static bool simulate = false;
+  static std::uint64_t seed = 0;
+  cmd->add_option("--plan", plan_path, "knowledge-base folder or one of its .plan files")
+      ->required();
+  auto* w1 = cmd->add_option("--world", world_path, "one world file");
+  auto* w2 = cmd->add_option("--worlds", worlds_dir, "a folder of world files (rpd worlds)");
+  w1->excludes(w2);
+  cmd->add_option("--goal", goal_text, "goal condition (planning-language text, mm)");
+  cmd->add_option("--scenario", scenario_path, "take the goal from this scenario's intention");
+  cmd->add_option("--select", select, "greedy | cost");
+  cmd->add_option("--instantiate", instantiate, "random | first | cheapest");
+  cmd->add_flag("--simulate", simulate, "run on the Simbody PUMA (default: world model only)");
+  cmd->add_option("--seed", seed, "seed of the random instantiation");
+  cmd->add_option("--robot", robot_path, "robot URDF");
+  cmd->add_option("--valii", valii_path, "write the VAL II program here");
+  cmd->callback([] {
+    if (world_path.empty() && worlds_dir.empty()) {
+      throw ConfigError("execute: expected --world or --worlds; got neither");
+    }
+    if (goal_text.empty() == scenario_path.empty()) {
+      throw ConfigError("execute: expected exactly one of --goal and --scenario");
+    }
+    const language::Condition goal = goal_text.empty()
+                                         ? ScenarioGoal(world::LoadScenario(scenario_path))
+                                         : language::ParseCondition(goal_text, "--goal");
+    std::vector<execution::ExecutablePlan> plans;
+    namespace fs = std::filesystem;
+    if (fs::is_directory(plan_path)) {
+      plans = execution::LoadPlans(induction::KnowledgeBase(plan_path));
+    } else {
+      const fs::path p(plan_path);
+      const induction::KnowledgeBase kb(p.parent_path().string());
+      const std::string name = p.stem().string();
+      const induction::KnowledgeEntry* e = kb.Find(name);
+      if (e == nullptr) {
+        throw ConfigError(fmt::format("--plan: no plan named '{}' in the index of {}", name,
+                                      p.parent_path().string()));
+      }
+      plans.push_back(execution::ExecutablePlan{kb.Load(name), *e});
+    }
+    std::vector<execution::LabelledWorld> worlds;
+    if (!world_path.empty()) {
+      worlds.push_back({fs::path(world_path).stem().string(), world::LoadWorldFile(world_path),
+                        std::nullopt});
+    } else {
+      const std::string labels_path = worlds_dir + "/labels.yaml";
+      WorldLabels labels;
+      if (fs::exists(labels_path)) labels = core::LoadYamlFile<WorldLabels>(labels_path);
+      std::vector<std::string> files;
+      for (const auto& entry : fs::directory_iterator(worlds_dir)) {
+        const std::string f = entry.path().filename().string();
+        if (entry.path().extension() == ".yaml" && f != "labels.yaml") files.push_back(f);
+      }
+      std::sort(files.begin(), files.end());
+      for (const std::string& f : files) {
+        execution::LabelledWorld lw{fs::path(f).stem().string(),
+                                    world::LoadWorldFile(worlds_dir + "/" + f), std::nullopt};
+        for (const auto& l : labels.worlds) {
+          if (l.file == f) lw.feasible = l.feasible;
+        }
+        worlds.push_back(std::move(lw));
+      }
+    }
+    const robot::RobotModel robot = robot::LoadRobotModel(robot_path);
+    execution::ExecutionOptions o;
+    o.selection = execution::ParseSelectionPolicy(select);
+    o.instantiation = execution::ParseInstantiationPolicy(instantiate);
+    o.simulate = simulate;
+    o.robot = &robot;
+    o.seed = seed;
+    std::vector<execution::ExecutionOutcome> outcomes;
+    const execution::AggregateMetrics m = execution::EvaluatePlans(plans, worlds, goal, o, &outcomes);
+    for (size_t i = 0; i < outcomes.size(); ++i) {
+      const auto& r = outcomes[i];
+      std::printf("%s: %s plan=%s groups=%zu needless=%d path=%.3f m time=%.2f s%s%s\n",
+                  worlds[i].name.c_str(), std::string(OutcomeClassName(r.outcome)).c_str(),
+                  r.plan.empty() ? "-" : r.plan.c_str(), r.sequenced.groups.size(),
+                  r.needless_manipulations, r.path_length, r.execution_time,
+                  r.reason.empty() ? "" : " : ", r.reason.c_str());
+    }
+    std::printf("aggregate: worlds=%d applicable=%d succeeded=%d refused=%d correctly_refused=%d "
+                "needless=%d mean_path=%.3f m mean_time=%.2f s\n",
+                m.worlds, m.applicable, m.succeeded, m.refused, m.correctly_refused,
+                m.needless_manipulations, m.mean_path_length, m.mean_execution_time);
+    if (!valii_path.empty() && !outcomes.empty()) {
+      core::WriteFileAtomically(
+          valii_path, execution::ValIIProgram(outcomes.back().sequenced.program, "rpd_program"));
+    }
+  });
+
+  auto* worlds_cmd = app.add_subcommand("worlds", "draw labelled test worlds from a scenario");
+  static std::string w_scenario, w_out;
+  static int w_count = 10;
+  static std::uint64_t w_seed = 0;
+  worlds_cmd->add_option("--scenario", w_scenario, "scenario file")->required();
+  worlds_cmd->add_option("--count", w_count, "number of worlds")->required();
+  worlds_cmd->add_option("--seed", w_seed, "seed")->required();
+  worlds_cmd->add_option("--out", w_out, "output folder")->required();
+  worlds_cmd->callback([] {
+    const world::Scenario s = world::LoadScenario(w_scenario);
+    const language::Condition goal = ScenarioGoal(s);
+    std::filesystem::create_directories(w_out);
+    WorldLabels labels;
+    labels.scenario = s.name();
+    for (int i = 1; i <= w_count; ++i) {
+      const std::string name = fmt::format("world_{:04d}", i);
+      core::RandomGenerator rng = core::DeriveStream(w_seed, name, "test_world");
+      const world::World w = world::SampleTestWorld(s, rng);
+      WorldLabel l;
+      l.file = name + ".yaml";
+      l.feasible = execution::GoalFeasible(w, goal, Blockers(s), {}, &l.reason);
+      world::SaveWorldFile(w, w_out + "/" + l.file);
+      labels.worlds.push_back(l);
+    }
+    core::SaveYamlFile(labels, w_out + "/labels.yaml");
+    int feasible = 0;
+    for (const auto& l : labels.worlds) feasible += l.feasible ? 1 : 0;
+    std::printf("%d worlds in %s (%d feasible)\n", w_count, w_out.c_str(), feasible);
+  });
+}
+
+RPD_REGISTER_COMMANDS(AddExecuteCommands);
+
+}  // namespace
+}  // namespace rpd::cli
