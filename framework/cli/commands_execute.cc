@@ -155,7 +155,7 @@ void AddExecuteCommands(CLI::App& app) {
                 m.needless_manipulations, m.mean_path_length, m.mean_execution_time);
     if (!valii_path.empty() && !outcomes.empty()) {
       core::WriteFileAtomically(
-          valii_path, execution::ValIIProgram(outcomes.back().sequenced.program, "rpd_program"));
+          valii_path, execution::ValIIProgram(outcomes.back().sequenced.program, "rpdprogram"));
     }
   });
 
