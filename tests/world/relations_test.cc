@@ -31,7 +31,7 @@ World PaperWorld() { return LoadScenario(kPaperCase).world; }
 
 Eigen::Vector3d Mm(double x, double y, double z) { return Eigen::Vector3d(x, y, z) / 1000.0; }
 
-TEST(RelationsTest, PaperCaseInitialWorldGivesExactlyTheExpectedAtoms) {
+TEST(WorldRelationsTest, PaperCaseInitialWorldGivesExactlyTheExpectedAtoms) {
   const World world = PaperWorld();
   const std::vector<std::string> expected = {
       "type(tray,tray)",
@@ -57,7 +57,7 @@ TEST(RelationsTest, PaperCaseInitialWorldGivesExactlyTheExpectedAtoms) {
   EXPECT_THAT(Texts(ExtractRelations(world)), ElementsAreArray(expected));
 }
 
-TEST(RelationsTest, ShelfTenHasSpaceForACylinderOnlyAfterCubeOneLeaves) {
+TEST(WorldRelationsTest, ShelfTenHasSpaceForACylinderOnlyAfterCubeOneLeaves) {
   World world = PaperWorld();
   const Eigen::Vector3d shelf9 = world.GetCompartment("shelf9").PlacePose().position;
   const Eigen::Vector3d shelf10 = world.GetCompartment("shelf10").PlacePose().position;
@@ -79,7 +79,7 @@ TEST(RelationsTest, ShelfTenHasSpaceForACylinderOnlyAfterCubeOneLeaves) {
   EXPECT_THAT(texts, Not(Contains("in(cub1,shelf10)")));
 }
 
-TEST(RelationsTest, CubeOneTrayTargetIsFreeAndApartFromCylinderOnesStart) {
+TEST(WorldRelationsTest, CubeOneTrayTargetIsFreeAndApartFromCylinderOnesStart) {
   const World world = PaperWorld();
   // the decision that reproduces seed Figure 13 (datasets/scenarios/paper_case.yaml)
   EXPECT_TRUE(HasSpace(world, "cube", Mm(225, 205, 460)));
@@ -92,7 +92,7 @@ TEST(RelationsTest, CubeOneTrayTargetIsFreeAndApartFromCylinderOnesStart) {
   EXPECT_THROW(SpaceRegionsOverlap(world, "sphere", Mm(0, 0, 0), "cube", Mm(0, 0, 0)), DataError);
 }
 
-TEST(RelationsTest, GripSequenceGivesEnclosedHoldsAndRemovesOn) {
+TEST(WorldRelationsTest, GripSequenceGivesEnclosedHoldsAndRemovesOn) {
   World world = PaperWorld();
   const auto cyl1 = world.GetObject("cyl1").X_WO.position;
   // approach with open jaws: the tool between the jaws at half the cylinder's height
@@ -128,7 +128,7 @@ TEST(RelationsTest, GripSequenceGivesEnclosedHoldsAndRemovesOn) {
   EXPECT_THAT(texts, Not(Contains("enclosed(cyl1,manipulator)")));
 }
 
-TEST(RelationsTest, JawsNarrowerThanTheObjectEncloseNothing) {
+TEST(WorldRelationsTest, JawsNarrowerThanTheObjectEncloseNothing) {
   World world = PaperWorld();
   const auto cub2 = world.GetObject("cub2").X_WO.position;
   world.SetToolPose(Pose::ToolDown(cub2 + Eigen::Vector3d(0, 0, 0.01)));
@@ -151,7 +151,7 @@ TEST(RelationsTest, JawsNarrowerThanTheObjectEncloseNothing) {
   EXPECT_EQ(FindObjectAtTool(world), std::nullopt);
 }
 
-TEST(RelationsTest, FindObjectAtToolFallsBackToTheNearestWithinTolerance) {
+TEST(WorldRelationsTest, FindObjectAtToolFallsBackToTheNearestWithinTolerance) {
   World world = PaperWorld();
   const auto cub2 = world.GetObject("cub2").X_WO.position;
   world.SetOpening(0.0);  // closed: nothing is enclosed
@@ -161,7 +161,7 @@ TEST(RelationsTest, FindObjectAtToolFallsBackToTheNearestWithinTolerance) {
   EXPECT_EQ(FindObjectAtTool(world), std::nullopt);
 }
 
-TEST(RelationsTest, StackedCubesAreOnEachOtherNotOnTheTray) {
+TEST(WorldRelationsTest, StackedCubesAreOnEachOtherNotOnTheTray) {
   World world = PaperWorld();
   const auto cub2 = world.GetObject("cub2").X_WO.position;
   auto place = FindRestingPlace(world, "cub1", Pose(cub2 + Eigen::Vector3d(0.004, 0.003, 0.05)));
@@ -179,7 +179,7 @@ TEST(RelationsTest, StackedCubesAreOnEachOtherNotOnTheTray) {
   EXPECT_TRUE(HasSpace(world, "cube", place->X_WO.position + Eigen::Vector3d(0, 0, 0.02)));
 }
 
-TEST(RelationsTest, RestingPlaceInCompartmentOnTrayOrNowhere) {
+TEST(WorldRelationsTest, RestingPlaceInCompartmentOnTrayOrNowhere) {
   const World world = PaperWorld();
   auto place = FindRestingPlace(world, "cyl2", Pose(Mm(-68, 240, 560)));
   ASSERT_TRUE(place);
@@ -204,7 +204,7 @@ TEST(RelationsTest, RestingPlaceInCompartmentOnTrayOrNowhere) {
   EXPECT_THROW(FindRestingPlace(world, "tray", Pose(Mm(0, 0, 0))), DataError);
 }
 
-TEST(RelationsTest, CaseWallsAndTraySlabAreObstacles) {
+TEST(WorldRelationsTest, CaseWallsAndTraySlabAreObstacles) {
   const World world = PaperWorld();
   // a cylinder across the wall between shelf9 and shelf10
   EXPECT_FALSE(HasSpace(world, "cylinder", Mm(-70, 208, 530)));
@@ -216,7 +216,7 @@ TEST(RelationsTest, CaseWallsAndTraySlabAreObstacles) {
   EXPECT_THROW(HasSpace(world, "sphere", Mm(150, 100, 460)), DataError);
 }
 
-TEST(RelationsTest, PalletSlotsAreContainersOnTopOfTheSlab) {
+TEST(WorldRelationsTest, PalletSlotsAreContainersOnTopOfTheSlab) {
   World world;
   Object pallet;
   pallet.name = "pal";
@@ -253,7 +253,7 @@ TEST(RelationsTest, PalletSlotsAreContainersOnTopOfTheSlab) {
   EXPECT_TRUE(place->in_compartment);
 }
 
-TEST(RelationsTest, ExtraPlacesAndKnownPlacesAreCandidates) {
+TEST(WorldRelationsTest, ExtraPlacesAndKnownPlacesAreCandidates) {
   World world = PaperWorld();
   RelationOptions options;
   options.extra_places = {Mm(225, 205, 460), Mm(225, 205, 460.5)};
@@ -266,7 +266,7 @@ TEST(RelationsTest, ExtraPlacesAndKnownPlacesAreCandidates) {
   EXPECT_THAT(Texts(ExtractRelations(world)), Contains("space(cube,(250 250 460))"));
 }
 
-TEST(RelationsTest, MutationsRejectMisuse) {
+TEST(WorldRelationsTest, MutationsRejectMisuse) {
   World world = PaperWorld();
   EXPECT_THROW(world.MoveObject("tray", Pose()), DataError);
   EXPECT_THROW(world.MoveObject("nothing", Pose()), DataError);

@@ -46,14 +46,14 @@ World ApplyScript(const Scenario& scenario) {
   return world;
 }
 
-TEST(ScenarioTest, TheFourRequiredScenariosExist) {
+TEST(WorldScenarioTest, TheFourRequiredScenariosExist) {
   const auto files = ScenarioFiles();
   for (const char* name : {"paper_case", "sorting", "pallet", "stacking"}) {
     EXPECT_THAT(files, Contains(kScenarios + "/" + name + ".yaml"));
   }
 }
 
-TEST(ScenarioTest, EveryScenarioLoadsAndItsScriptReachesItsTargets) {
+TEST(WorldScenarioTest, EveryScenarioLoadsAndItsScriptReachesItsTargets) {
   for (const std::string& file : ScenarioFiles()) {
     SCOPED_TRACE(file);
     const Scenario scenario = LoadScenario(file);
@@ -75,7 +75,7 @@ TEST(ScenarioTest, EveryScenarioLoadsAndItsScriptReachesItsTargets) {
   }
 }
 
-TEST(ScenarioTest, EveryScenarioRoundTripsThroughYaml) {
+TEST(WorldScenarioTest, EveryScenarioRoundTripsThroughYaml) {
   for (const std::string& file : ScenarioFiles()) {
     SCOPED_TRACE(file);
     const Scenario scenario = LoadScenario(file);
@@ -87,7 +87,7 @@ TEST(ScenarioTest, EveryScenarioRoundTripsThroughYaml) {
 }
 
 // the seed's PUMA 260 works with the tool pointing down within these bounds
-TEST(ScenarioTest, PositionsArePlausibleForThePuma) {
+TEST(WorldScenarioTest, PositionsArePlausibleForThePuma) {
   for (const std::string& file : ScenarioFiles()) {
     SCOPED_TRACE(file);
     const Scenario scenario = LoadScenario(file);
@@ -110,7 +110,7 @@ TEST(ScenarioTest, PositionsArePlausibleForThePuma) {
   }
 }
 
-TEST(ScenarioTest, PaperCaseScriptYieldsTheSeedsFinalRelations) {
+TEST(WorldScenarioTest, PaperCaseScriptYieldsTheSeedsFinalRelations) {
   const Scenario scenario = LoadScenario(kScenarios + "/paper_case.yaml");
   ASSERT_EQ(scenario.script().size(), 4u);
   EXPECT_EQ(scenario.script()[1].role, "enabling");
@@ -136,7 +136,7 @@ TEST(ScenarioTest, PaperCaseScriptYieldsTheSeedsFinalRelations) {
 
 // what each manipulation adds to and removes from the symbolic state: the lasting changes the
 // forward trace fuses into the groups' postconditions (seed Figure 10)
-TEST(ScenarioTest, PaperCaseGroupsChangeTheRelationsAsInFigureTen) {
+TEST(WorldScenarioTest, PaperCaseGroupsChangeTheRelationsAsInFigureTen) {
   const Scenario scenario = LoadScenario(kScenarios + "/paper_case.yaml");
   World world = scenario.world;
   std::vector<std::vector<std::string>> added;
@@ -178,7 +178,7 @@ TEST(ScenarioTest, PaperCaseGroupsChangeTheRelationsAsInFigureTen) {
                                         "space(cylinder,(-70 180 530))"}));
 }
 
-TEST(ScenarioTest, PaperCaseIntentionIsTheSeedsFigureEleven) {
+TEST(WorldScenarioTest, PaperCaseIntentionIsTheSeedsFigureEleven) {
   const Scenario scenario = LoadScenario(kScenarios + "/paper_case.yaml");
   const std::vector<std::string> expected = {
       "position(cyl1,(-68 240 530))", "in(cyl1,shelf9)",  "type(cyl1,cylinder)",
@@ -238,9 +238,9 @@ std::string ErrorOf(const std::string& from, const std::string& to) {
 // the error with the second manipulation replaced by `line`
 std::string ErrorOf(const std::string& line) { return ErrorOf(kLine, line); }
 
-TEST(ScenarioTest, BaseIsValid) { EXPECT_EQ(ErrorOf(kLine), "no error"); }
+TEST(WorldScenarioTest, BaseIsValid) { EXPECT_EQ(ErrorOf(kLine), "no error"); }
 
-TEST(ScenarioTest, MalformedScenariosGiveLocatedMessages) {
+TEST(WorldScenarioTest, MalformedScenariosGiveLocatedMessages) {
   EXPECT_EQ(ErrorOf("{object: cub3, to_place: shelf9}"),
             "s.yaml:16:14: script[1].object: expected a movable object (one of [cub1, cub2]); got "
             "'cub3'");

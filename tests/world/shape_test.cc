@@ -78,7 +78,7 @@ GridResult SampleGrid(const Shape& a, const Pose& X_A, const Shape& b, const Pos
   return r;
 }
 
-TEST(ShapeTest, UprightOverlapMatchesPointSampling) {
+TEST(WorldShapeTest, UprightOverlapMatchesPointSampling) {
   core::RandomGenerator rng(TestSeed());
   constexpr double kShrink = 0.002;
   // a ball of radius kShrink holds a point of any grid with spacing < 2 kShrink / sqrt(3)
@@ -121,7 +121,7 @@ TEST(ShapeTest, UprightOverlapMatchesPointSampling) {
               separate, deep, shrunk);
 }
 
-TEST(ShapeTest, TiltedFallbackNeverMissesAnOverlap) {
+TEST(WorldShapeTest, TiltedFallbackNeverMissesAnOverlap) {
   core::RandomGenerator rng(TestSeed() + 1);
   const double spacing = 0.002;
   int overlapping = 0;
@@ -139,7 +139,7 @@ TEST(ShapeTest, TiltedFallbackNeverMissesAnOverlap) {
   EXPECT_GT(overlapping, 30);
 }
 
-TEST(ShapeTest, AabbBoundsEverySampledPoint) {
+TEST(WorldShapeTest, AabbBoundsEverySampledPoint) {
   core::RandomGenerator rng(TestSeed() + 2);
   for (int trial = 0; trial < 100; ++trial) {
     const Shape s = RandomShape(rng);
@@ -165,7 +165,7 @@ TEST(ShapeTest, AabbBoundsEverySampledPoint) {
   }
 }
 
-TEST(ShapeTest, TouchingIsNotOverlapping) {
+TEST(WorldShapeTest, TouchingIsNotOverlapping) {
   const Shape cube = Shape::Box(0.02, 0.02, 0.02);
   const Shape cylinder = Shape::Cylinder(0.01, 0.04);
   // side by side, faces touching
@@ -188,7 +188,7 @@ TEST(ShapeTest, TouchingIsNotOverlapping) {
                             Pose(Eigen::Vector3d(0.0235, 0, 0))));
 }
 
-TEST(ShapeTest, ValidateRejectsNonPositiveSizes) {
+TEST(WorldShapeTest, ValidateRejectsNonPositiveSizes) {
   EXPECT_EQ(Shape::Box(0.02, 0.02, 0.02).Validate(), "");
   EXPECT_EQ(Shape::Box(0.02, 0.0, 0.02).Validate(),
             "expected positive sizes; got box [0.02, 0, 0.02]");
@@ -197,7 +197,7 @@ TEST(ShapeTest, ValidateRejectsNonPositiveSizes) {
   EXPECT_NE(Shape::Cylinder(0.01, NAN).Validate(), "");
 }
 
-TEST(ShapeTest, FootprintHelpers) {
+TEST(WorldShapeTest, FootprintHelpers) {
   const Shape cube = Shape::Box(0.02, 0.04, 0.02);
   const Pose X = Pose::FromYaw(Eigen::Vector3d(0.1, 0.2, 0.3), std::numbers::pi / 2);
   // turned by 90 degrees: 0.04 along world x
@@ -212,7 +212,7 @@ TEST(ShapeTest, FootprintHelpers) {
   EXPECT_FALSE(PointOverFootprint(cube, X, Eigen::Vector3d(0.1, 0.212, 9), 0.0));
 }
 
-TEST(ShapeTest, PoseAlgebra) {
+TEST(WorldShapeTest, PoseAlgebra) {
   const Pose X_AB = Pose::FromYaw(Eigen::Vector3d(1, 2, 3), 0.7);
   const Pose X_BC = Pose::ToolDown(Eigen::Vector3d(-0.5, 0.25, 0.1), -0.3);
   const Eigen::Vector3d p_C(0.3, -0.2, 0.9);

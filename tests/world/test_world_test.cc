@@ -43,7 +43,7 @@ int CountType(const World& world, const std::string& type) {
   return n;
 }
 
-TEST(TestWorldTest, SameGeneratorStateGivesTheSameWorld) {
+TEST(WorldTestWorldTest, SameGeneratorStateGivesTheSameWorld) {
   const Scenario scenario = LoadScenario(kScenarios + "paper_case.yaml");
   const std::uint64_t seed = TestSeed();
   core::RandomGenerator a(seed);
@@ -52,7 +52,7 @@ TEST(TestWorldTest, SameGeneratorStateGivesTheSameWorld) {
             SaveWorldString(SampleTestWorld(scenario, b)));
 }
 
-TEST(TestWorldTest, PaperCaseWorldsFollowTheVariationRanges) {
+TEST(WorldTestWorldTest, PaperCaseWorldsFollowTheVariationRanges) {
   const Scenario scenario = LoadScenario(kScenarios + "paper_case.yaml");
   core::RandomGenerator rng(TestSeed());
   int shelf10_blocked = 0;
@@ -82,7 +82,7 @@ TEST(TestWorldTest, PaperCaseWorldsFollowTheVariationRanges) {
   EXPECT_NEAR(shelf9_blocked, 0.1 * kWorlds, 5 * std::sqrt(0.09 * kWorlds));
 }
 
-TEST(TestWorldTest, PalletWorldsVarySlotsAndCubes) {
+TEST(WorldTestWorldTest, PalletWorldsVarySlotsAndCubes) {
   const Scenario scenario = LoadScenario(kScenarios + "pallet.yaml");
   core::RandomGenerator rng(TestSeed() + 1);
   int min_slots = 1000, max_slots = 0, min_cubes = 1000, max_cubes = 0;
@@ -110,7 +110,7 @@ TEST(TestWorldTest, PalletWorldsVarySlotsAndCubes) {
   EXPECT_LT(min_cubes, max_cubes);
 }
 
-TEST(TestWorldTest, EveryScenarioSamples) {
+TEST(WorldTestWorldTest, EveryScenarioSamples) {
   for (const char* name : {"sorting", "stacking"}) {
     const Scenario scenario = LoadScenario(kScenarios + name + ".yaml");
     core::RandomGenerator rng(TestSeed() + 2);
@@ -118,7 +118,7 @@ TEST(TestWorldTest, EveryScenarioSamples) {
   }
 }
 
-TEST(TestWorldTest, ImpossiblePlacementThrows) {
+TEST(WorldTestWorldTest, ImpossiblePlacementThrows) {
   Scenario scenario = LoadScenario(kScenarios + "paper_case.yaml");
   // a region off the tray: nothing to rest on
   PlacementVariation p;
