@@ -14,7 +14,13 @@ set_property(GLOBAL APPEND PROPERTY RPD_LIBRARY_TARGETS rpd_demo_ode)
 # rpd::demo: the demonstrator (operator model, teach bowl, co-simulation with the Simbody PUMA).
 rpd_add_library(demo
   SOURCES demonstrator.cc generate.cc operator_model.cc operator_profile.cc teach_bowl.cc
+          trace_plot.cc
   PUBLIC_DEPS rpd::core rpd::world rpd::trace rpd::robot rpd::demo_ode)
 # scenario names and the robot description resolve against the source tree (generate.h)
 set_source_files_properties(generate.cc PROPERTIES
   COMPILE_DEFINITIONS RPD_DEMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# trace plots (trace_plot.h) with PLplot when it is available
+if(TARGET PkgConfig::PLPLOT)
+  target_link_libraries(rpd_demo PRIVATE PkgConfig::PLPLOT)
+  target_compile_definitions(rpd_demo PRIVATE RPD_HAVE_PLPLOT=1)
+endif()
