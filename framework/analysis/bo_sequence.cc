@@ -71,9 +71,9 @@ std::vector<BoOperation> MakeOperations(const FilteredTrace& filtered,
   std::vector<BoOperation> ops;
   for (size_t k = 0; k < segments.size(); ++k) {
     const BoSegment& s = segments[k];
-    RPD_DEMAND(s.first >= 0 && s.last < static_cast<int>(filtered.vectors.size()) &&
-                   s.first <= s.last,
-               "segment outside the filtered trace");
+    RPD_DEMAND(
+        s.first >= 0 && s.last < static_cast<int>(filtered.vectors.size()) && s.first <= s.last,
+        "segment outside the filtered trace");
     const FilteredVector& first = filtered.vectors[s.first];
     const FilteredVector& last = filtered.vectors[s.last];
     BoOperation op;
@@ -102,8 +102,8 @@ std::string FormatOperation(const BoOperation& op) {
 std::string FormatOperations(const std::vector<BoOperation>& ops) {
   std::string out;
   for (const BoOperation& op : ops) {
-    out += fmt::format("({} {}) {}\n", trace::BoIndex(op.kind), op.first_vector,
-                       FormatOperation(op));
+    out +=
+        fmt::format("({} {}) {}\n", trace::BoIndex(op.kind), op.first_vector, FormatOperation(op));
   }
   return out;
 }

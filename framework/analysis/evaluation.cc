@@ -46,8 +46,8 @@ Evaluation EvaluateSegmenter(const SegmenterModel& model, const std::vector<Name
   for (const NamedTrace& t : traces) {
     const FilteredTrace filtered = FilterTrace(t.trace, model.config.filter);
     if (!filtered.HasLabels()) {
-      throw DataError(fmt::format("{}: the trace has no ground-truth labels to evaluate against",
-                                  t.path));
+      throw DataError(
+          fmt::format("{}: the trace has no ground-truth labels to evaluate against", t.path));
     }
     const std::vector<trace::BoKind> truth = filtered.Labels();
     std::vector<int> samples;

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
 #include <cholmod.h>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "framework/core/error.h"
 

@@ -3,7 +3,8 @@
 // Filtering of a recorded trace (seed section 3.1, Figure 7): standstills ("zero movements") and
 // redundant vectors are removed, samples that carry a gripper event are always kept, and every
 // kept vector remembers the index of the sample it came from. Optional smoothing of the TCP path
-// by penalized least squares (a Whittaker smoother solved with SuiteSparse CHOLMOD), off by default.
+// by penalized least squares (a Whittaker smoother solved with SuiteSparse CHOLMOD), off by
+// default.
 //
 // Rules, applied in time order to the raw samples i = 0..n-1 (after optional smoothing):
 //   - sample 0 and sample n-1 are kept;

@@ -66,7 +66,8 @@ int EditDistance(const std::vector<BoKind>& a, const std::vector<BoKind>& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = static_cast<int>(i);
     for (size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
     }
     std::swap(prev, cur);
   }
@@ -94,8 +95,9 @@ SegmentationCounts CountSegmentation(const std::vector<BoKind>& predicted,
   const std::vector<BoSegment> ts = SegmentsFromLabels(truth);
   const std::vector<BoKind> pk = KindsOf(ps), tk = KindsOf(ts);
   const size_t longest = std::max(pk.size(), tk.size());
-  c.edit_sum = longest == 0 ? 100.0 : 100.0 * (1.0 - static_cast<double>(EditDistance(pk, tk)) /
-                                                         static_cast<double>(longest));
+  c.edit_sum = longest == 0 ? 100.0
+                            : 100.0 * (1.0 - static_cast<double>(EditDistance(pk, tk)) /
+                                                 static_cast<double>(longest));
   c.exact = pk == tk ? 1 : 0;
 
   for (int t = 0; t < 3; ++t) {
@@ -166,7 +168,8 @@ SegmentationMetrics ComputeMetrics(const SegmentationCounts& c) {
   }
   m.edit_score = Ratio(c.edit_sum, c.traces);
   m.exact_match = Ratio(c.exact, c.traces);
-  m.boundary_error = c.boundaries > 0 ? c.boundary_error_sum / static_cast<double>(c.boundaries) : 0;
+  m.boundary_error =
+      c.boundaries > 0 ? c.boundary_error_sum / static_cast<double>(c.boundaries) : 0;
   return m;
 }
 

@@ -5,7 +5,8 @@
 //   frame accuracy   correct vectors / vectors; per BO: correct / vectors whose true label is it
 //   edit score       100 * (1 - Levenshtein(predicted BO sequence, true BO sequence) /
 //                    max(lengths)) (Lea et al. 2016); 100 when both are empty; overall only
-//   F1@tau           segmental F1 (Lea et al. 2017): a predicted segment is a true positive when its
+//   F1@tau           segmental F1 (Lea et al. 2017): a predicted segment is a true positive when
+//   its
 //                    IoU with a true segment of the same BO is >= tau and that true segment is not
 //                    matched yet (predicted segments in order, each against its best-IoU unmatched
 //                    true segment); tau in {0.10, 0.25, 0.50}; per BO: segments of that BO only
@@ -54,13 +55,13 @@ SegmentationCounts CountSegmentation(const std::vector<trace::BoKind>& predicted
 
 /// Metric values from counts. A per-BO value without any frames / segments / boundaries is NaN.
 struct SegmentationMetrics {
-  double frame_accuracy = 0;                                 // fraction in [0, 1]
+  double frame_accuracy = 0;  // fraction in [0, 1]
   std::array<double, trace::kNumBoKinds> frame_accuracy_per_bo{};
-  double edit_score = 0;                                     // 0..100
-  std::array<double, 3> f1{};                                // fraction, per threshold
+  double edit_score = 0;       // 0..100
+  std::array<double, 3> f1{};  // fraction, per threshold
   std::array<std::array<double, trace::kNumBoKinds>, 3> f1_per_bo{};
-  double exact_match = 0;                                    // fraction of traces
-  double boundary_error = 0;                                 // raw samples
+  double exact_match = 0;     // fraction of traces
+  double boundary_error = 0;  // raw samples
   std::array<double, trace::kNumBoKinds> boundary_error_per_bo{};
   int traces = 0;
 };
@@ -70,9 +71,10 @@ SegmentationMetrics ComputeMetrics(const SegmentationCounts& counts);
 /// Levenshtein distance between two BO sequences.
 int EditDistance(const std::vector<trace::BoKind>& a, const std::vector<trace::BoKind>& b);
 
-/// A Markdown table: one row per (name, metrics), columns frame acc %, edit, F1@10/25/50 %, exact %,
-/// boundary error (samples).
-std::string FormatMetricsTable(const std::vector<std::pair<std::string, SegmentationMetrics>>& rows);
+/// A Markdown table: one row per (name, metrics), columns frame acc %, edit, F1@10/25/50 %, exact
+/// %, boundary error (samples).
+std::string FormatMetricsTable(
+    const std::vector<std::pair<std::string, SegmentationMetrics>>& rows);
 
 /// A Markdown table of the per-BO values of `m` (frame accuracy %, F1@10/25/50 %, boundary error).
 std::string FormatPerBoTable(const SegmentationMetrics& m);

@@ -50,8 +50,8 @@ std::vector<core::FieldDescription> OptionsOf(const std::set<std::string>& names
 
 const std::vector<SegmenterInfo>& SegmenterRegistry() {
   static const std::vector<SegmenterInfo> kRegistry = [] {
-    const std::set<std::string> train = {"filter", "epochs_scale", "optimizer", "learning_rate",
-                                         "momentum", "seed"};
+    const std::set<std::string> train = {"filter",        "epochs_scale", "optimizer",
+                                         "learning_rate", "momentum",     "seed"};
     auto with = [](std::set<std::string> a, std::initializer_list<std::string> b) {
       a.insert(b.begin(), b.end());
       return a;
@@ -61,8 +61,8 @@ const std::vector<SegmenterInfo>& SegmenterRegistry() {
          OptionsOf(with(train, {"min_run"}))},
         {"tdnn_viterbi", "the same bank, decoding constrained by the BO graph (Viterbi)", true,
          OptionsOf(with(train, {"switch_penalty"}))},
-        {"tdnn_multiclass", "one TDNN with five softmax outputs, argmax + BO-graph heuristics", true,
-         OptionsOf(with(train, {"hidden", "delays", "epochs", "min_run"}))},
+        {"tdnn_multiclass", "one TDNN with five softmax outputs, argmax + BO-graph heuristics",
+         true, OptionsOf(with(train, {"hidden", "delays", "epochs", "min_run"}))},
         {"foa", "Etar's focus of attention around the initial world's objects", false,
          OptionsOf({"filter", "vicinity_m", "min_run"})},
         {"rules", "gripper events and vertical velocity", false,
@@ -109,12 +109,13 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
                               const TrainProgress& progress) {
   SegmenterModel model;
   model.config = config;
-  const std::set<std::string> kinds = {"tdnn", "tdnn_viterbi", "tdnn_multiclass", "foa", "rules",
-                                       "ground_truth"};
+  const std::set<std::string> kinds = {"tdnn", "tdnn_viterbi", "tdnn_multiclass",
+                                       "foa",  "rules",        "ground_truth"};
   if (!kinds.contains(config.kind)) {
-    throw ConfigError(fmt::format("unknown segmenter '{}'; expected one of tdnn, tdnn_viterbi, "
-                                  "tdnn_multiclass, foa, rules, ground_truth",
-                                  config.kind));
+    throw ConfigError(
+        fmt::format("unknown segmenter '{}'; expected one of tdnn, tdnn_viterbi, "
+                    "tdnn_multiclass, foa, rules, ground_truth",
+                    config.kind));
   }
   if (!IsTrained(config.kind)) return model;
 
@@ -136,11 +137,13 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
   if (IsBank(config.kind)) {
     for (BoKind k : trace::kAllBoKinds) {
       shapes.push_back(BankShape(k));
-      epochs.push_back(std::max(1, static_cast<int>(std::lround(BankEpochs(k) * config.epochs_scale))));
+      epochs.push_back(
+          std::max(1, static_cast<int>(std::lround(BankEpochs(k) * config.epochs_scale))));
     }
   } else {
     shapes.push_back({config.delays, config.hidden, trace::kNumBoKinds, TdnnOutput::kSoftmax});
-    epochs.push_back(std::max(1, static_cast<int>(std::lround(config.epochs * config.epochs_scale))));
+    epochs.push_back(
+        std::max(1, static_cast<int>(std::lround(config.epochs * config.epochs_scale))));
   }
   long total = 0;
   for (int e : epochs) total += e;
@@ -175,7 +178,8 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
     options.epochs = epochs[n];
     options.learning_rate = config.learning_rate;
     options.momentum = config.momentum;
-    options.optimizer = config.optimizer == "lbfgs" ? TdnnOptimizer::kLbfgs : TdnnOptimizer::kBackprop;
+    options.optimizer =
+        config.optimizer == "lbfgs" ? TdnnOptimizer::kLbfgs : TdnnOptimizer::kBackprop;
     if (progress) {
       options.progress = [&, done_before](int done) { progress(done_before + done, total); };
     }
@@ -294,8 +298,8 @@ SegmentationResult Segment(const SegmenterModel& model, const FilteredTrace& fil
       result.reason = "foa needs the object positions of the initial world";
       return result;
     }
-    result.segments = PostProcessLabels(
-        FoaLabels(filtered, context.object_positions, c.vicinity_m), events, c.min_run);
+    result.segments = PostProcessLabels(FoaLabels(filtered, context.object_positions, c.vicinity_m),
+                                        events, c.min_run);
   } else if (c.kind == "rules") {
     result.segments = PostProcessLabels(RuleLabels(filtered, c.vertical_ratio), events, c.min_run);
   } else {
@@ -309,8 +313,7 @@ SegmentationResult Segment(const SegmenterModel& model, const FilteredTrace& fil
       result.segments = PostProcessLabels(ArgmaxLabels(result.activations), events, c.min_run);
     }
   }
-  result.labels =
-      LabelsFromSegments(result.segments, static_cast<int>(filtered.vectors.size()));
+  result.labels = LabelsFromSegments(result.segments, static_cast<int>(filtered.vectors.size()));
   result.ok = true;
   return result;
 }
@@ -404,8 +407,8 @@ SegmenterModel ParseSegmenterModel(const std::string& text, const std::string& f
     throw ModelError(file, fmt::format("not a segmenter model (invalid JSON: {})", e.what()));
   }
   if (!j.is_object() || !j.contains("format") || j["format"] != kModelFormat) {
-    throw ModelError(file, fmt::format("not a segmenter model: field 'format' is not \"{}\"",
-                                       kModelFormat));
+    throw ModelError(
+        file, fmt::format("not a segmenter model: field 'format' is not \"{}\"", kModelFormat));
   }
   const nlohmann::json& version = Field(j, "format_version", file, "");
   if (!version.is_number_integer() || version.get<int>() != kModelVersion) {
@@ -454,15 +457,17 @@ SegmenterModel ParseSegmenterModel(const std::string& text, const std::string& f
       s.output = TdnnOutput::kSoftmax;
     } else {
       throw ModelError(file, fmt::format("{}field 'output': expected \"sigmoid\" or \"softmax\"; "
-                                         "got {}", where, output.dump()));
+                                         "got {}",
+                                         where, output.dump()));
     }
     const bool bank = IsBank(model.config.kind);
     if (bank && s != BankShape(trace::BoFromIndex(static_cast<int>(n)))) {
       const TdnnShape e = BankShape(trace::BoFromIndex(static_cast<int>(n)));
-      throw ModelError(file, fmt::format("{}net '{}' has delays {}, hidden {}, outputs {}; the "
-                                         "bank (Table 1) needs delays {}, hidden {}, outputs 1",
-                                         where, trace::BoName(trace::BoFromIndex(static_cast<int>(n))),
-                                         s.delays, s.hidden, s.outputs, e.delays, e.hidden));
+      throw ModelError(
+          file, fmt::format("{}net '{}' has delays {}, hidden {}, outputs {}; the "
+                            "bank (Table 1) needs delays {}, hidden {}, outputs 1",
+                            where, trace::BoName(trace::BoFromIndex(static_cast<int>(n))), s.delays,
+                            s.hidden, s.outputs, e.delays, e.hidden));
     }
     if (!bank && (s.output != TdnnOutput::kSoftmax || s.outputs != trace::kNumBoKinds)) {
       throw ModelError(file, where + "the multi-class net needs 5 softmax outputs");

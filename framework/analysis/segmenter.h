@@ -16,7 +16,8 @@
 //                    event approach, the gripper-event vectors grip (closing) / ungrip (opening),
 //                    after them depart (without an event: approach down to the lowest point, then
 //                    depart); then PostProcessLabels
-//   rules            per vector: gripper event -> grip / ungrip; else dz < -vertical_ratio * dist ->
+//   rules            per vector: gripper event -> grip / ungrip; else dz < -vertical_ratio * dist
+//   ->
 //                    approach, dz > vertical_ratio * dist -> depart, else transfer (a vector that
 //                    does not move keeps the previous label); then PostProcessLabels
 //   ground_truth     the trace's own labels (the upper bound); fails on a trace without labels
@@ -154,7 +155,8 @@ Eigen::MatrixXd ComputeActivations(const SegmenterModel& model, const FeatureMat
 
 /// The per-vector labels of the foa and rules heuristics, before post-processing.
 std::vector<trace::BoKind> FoaLabels(const FilteredTrace& filtered,
-                                     const std::vector<Eigen::Vector3d>& objects, double vicinity_m);
+                                     const std::vector<Eigen::Vector3d>& objects,
+                                     double vicinity_m);
 std::vector<trace::BoKind> RuleLabels(const FilteredTrace& filtered, double vertical_ratio);
 
 /// Model files: JSON {"format": "rpd-segmenter-model", "format_version": 1, "config": YAML text,

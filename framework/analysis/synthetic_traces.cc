@@ -82,7 +82,8 @@ void CheckOptions(const SyntheticTraceOptions& o) {
   auto fail = [](const std::string& what) {
     throw ConfigError("synthetic trace options: " + what);
   };
-  if (o.manipulations < 1) fail(fmt::format("manipulations: expected >= 1; got {}", o.manipulations));
+  if (o.manipulations < 1)
+    fail(fmt::format("manipulations: expected >= 1; got {}", o.manipulations));
   if (!(o.rate_hz > 0)) fail(fmt::format("rate_hz: expected > 0; got {}", o.rate_hz));
   if (!(o.speed_min_mps > 0) || !(o.speed_min_mps <= o.speed_max_mps)) {
     fail(fmt::format("speed range: expected 0 < min <= max; got [{}, {}]", o.speed_min_mps,

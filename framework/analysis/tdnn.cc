@@ -235,8 +235,8 @@ TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& ta
     throw ConfigError(fmt::format("TDNN training: epochs: expected >= 1; got {}", options.epochs));
   }
   if (!(options.learning_rate > 0)) {
-    throw ConfigError(fmt::format("TDNN training: learning_rate: expected > 0; got {}",
-                                  options.learning_rate));
+    throw ConfigError(
+        fmt::format("TDNN training: learning_rate: expected > 0; got {}", options.learning_rate));
   }
   if (!(options.momentum >= 0 && options.momentum < 1)) {
     throw ConfigError(
@@ -294,7 +294,8 @@ TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& ta
     }
     ++c->evaluations;
     const int every_eval = std::max(1, c->options->progress_every);
-    if (c->options->progress && c->evaluations % every_eval == 0) c->options->progress(c->evaluations);
+    if (c->options->progress && c->evaluations % every_eval == 0)
+      c->options->progress(c->evaluations);
     return loss;
   };
   const unsigned n = static_cast<unsigned>(shape_.parameter_count());

@@ -123,8 +123,8 @@ void AddTrainCommand(CLI::App& app) {
         });
     if (bar) bar->Finish();
     analysis::SaveSegmenterModel(model, output);
-    std::fprintf(stderr, "rpd train: %s on %zu traces -> %s\n", config.kind.c_str(),
-                 traces.size(), output.c_str());
+    std::fprintf(stderr, "rpd train: %s on %zu traces -> %s\n", config.kind.c_str(), traces.size(),
+                 output.c_str());
   });
 }
 
@@ -169,7 +169,8 @@ void AddEvaluateCommand(CLI::App& app) {
       std::fputs("\n", stdout);
       std::fputs(analysis::FormatPerBoTable(m).c_str(), stdout);
     }
-    for (const std::string& f : e.failures) std::fprintf(stderr, "not segmentable: %s\n", f.c_str());
+    for (const std::string& f : e.failures)
+      std::fprintf(stderr, "not segmentable: %s\n", f.c_str());
   });
 }
 

@@ -48,12 +48,12 @@ bool Trace::operator==(const Trace& other) const {
 
 const std::vector<std::string>& TraceColumns(TraceForm form) {
   static const std::vector<std::string> kFull = {
-      "t",     "bowl_x", "bowl_y", "bowl_z", "bowl_rx", "bowl_ry",    "bowl_rz",
-      "bowl_grip", "tcp_x", "tcp_y", "tcp_z", "tcp_qw", "tcp_qx",     "tcp_qy",
-      "tcp_qz", "grip_width", "grip_counts", "label", "group"};
-  static const std::vector<std::string> kMinimal = {
-      "t",     "bowl_x", "bowl_y", "bowl_z", "bowl_rx",    "bowl_ry",
-      "bowl_rz", "tcp_x", "tcp_y", "tcp_z", "grip_counts"};
+      "t",         "bowl_x",     "bowl_y",      "bowl_z", "bowl_rx", "bowl_ry", "bowl_rz",
+      "bowl_grip", "tcp_x",      "tcp_y",       "tcp_z",  "tcp_qw",  "tcp_qx",  "tcp_qy",
+      "tcp_qz",    "grip_width", "grip_counts", "label",  "group"};
+  static const std::vector<std::string> kMinimal = {"t",       "bowl_x",  "bowl_y",     "bowl_z",
+                                                    "bowl_rx", "bowl_ry", "bowl_rz",    "tcp_x",
+                                                    "tcp_y",   "tcp_z",   "grip_counts"};
   return form == TraceForm::kFull ? kFull : kMinimal;
 }
 

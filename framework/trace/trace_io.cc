@@ -70,8 +70,8 @@ double ParseNumber(std::string_view field, const std::string& file, int line,
                                 column, field));
   }
   if (std::isnan(value)) {
-    throw DataError(
-        fmt::format("{}: column '{}': NaN is not allowed; got '{}'", Where(file, line), column, field));
+    throw DataError(fmt::format("{}: column '{}': NaN is not allowed; got '{}'", Where(file, line),
+                                column, field));
   }
   if (std::isinf(value)) {
     throw DataError(fmt::format("{}: column '{}': expected a finite number; got '{}'",
@@ -114,8 +114,8 @@ TraceForm ParseHeader(const std::vector<std::string_view>& names, const std::str
   for (std::string_view name_view : names) {
     const std::string name(name_view);
     if (!full_set.contains(name)) {
-      throw ParseError(fmt::format("{}: unknown column '{}'; expected the columns {}", Where(file, 1),
-                                   name, fmt::join(full, ",")));
+      throw ParseError(fmt::format("{}: unknown column '{}'; expected the columns {}",
+                                   Where(file, 1), name, fmt::join(full, ",")));
     }
     if (!seen.insert(name).second) {
       throw ParseError(fmt::format("{}: duplicate column '{}'", Where(file, 1), name));
@@ -148,9 +148,9 @@ void CheckFinite(double value, size_t sample, const char* column) {
 }
 
 const std::set<std::string>& ReservedSidecarKeys() {
-  static const std::set<std::string> kKeys = {
-      "format", "format_version", "scenario", "seed", "profile", "robot", "sample_rate_hz",
-      "setpoint_rate_hz", "versions"};
+  static const std::set<std::string> kKeys = {"format",         "format_version",   "scenario",
+                                              "seed",           "profile",          "robot",
+                                              "sample_rate_hz", "setpoint_rate_hz", "versions"};
   return kKeys;
 }
 
@@ -298,9 +298,9 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
       s.grip_counts = number(10);
     }
     if (!trace.samples.empty() && !(s.t > trace.samples.back().t)) {
-      throw DataError(fmt::format(
-          "{}: column 't': time not increasing: {} after {}", Where(file_name, line_number),
-          fields[0], FormatNumber(trace.samples.back().t)));
+      throw DataError(fmt::format("{}: column 't': time not increasing: {} after {}",
+                                  Where(file_name, line_number), fields[0],
+                                  FormatNumber(trace.samples.back().t)));
     }
     trace.samples.push_back(s);
   }
@@ -322,13 +322,14 @@ TraceMetadata ParseTraceSidecar(std::string_view text, const std::string& file_n
   }
   if (!j.contains("format") || j["format"] != kFormatName) {
     throw ParseError(fmt::format("{}: field 'format': expected \"{}\"; got {}", file_name,
-                                 kFormatName, j.contains("format") ? j["format"].dump() : "nothing"));
+                                 kFormatName,
+                                 j.contains("format") ? j["format"].dump() : "nothing"));
   }
   if (!j.contains("format_version") || !j["format_version"].is_number_integer() ||
       j["format_version"].get<int>() != kFormatVersion) {
-    throw ParseError(fmt::format("{}: field 'format_version': expected {}; got {}", file_name,
-                                 kFormatVersion,
-                                 j.contains("format_version") ? j["format_version"].dump() : "nothing"));
+    throw ParseError(
+        fmt::format("{}: field 'format_version': expected {}; got {}", file_name, kFormatVersion,
+                    j.contains("format_version") ? j["format_version"].dump() : "nothing"));
   }
   TraceMetadata m;
   auto field_error = [&](const char* key, const char* expected) {

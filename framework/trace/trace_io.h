@@ -30,7 +30,8 @@ namespace rpd::trace {
 std::string SidecarPath(const std::string& csv_path);
 
 /// The CSV text of `trace` (header + one line per sample, in trace.form's columns).
-/// Throws DataError when a value that the form writes is NaN or infinite (naming sample and column).
+/// Throws DataError when a value that the form writes is NaN or infinite (naming sample and
+/// column).
 std::string FormatTraceCsv(const Trace& trace);
 
 /// The sidecar JSON text of `metadata` (ends with '\n'). Throws DataError when `extra` is not an

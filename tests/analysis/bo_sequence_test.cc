@@ -51,7 +51,8 @@ TEST(BoSequenceTest, MissingGripWithoutEventTakesTheApproachsLastVector) {
 }
 
 TEST(BoSequenceTest, GripWhileHoldingBecomesUngrip) {
-  EXPECT_EQ(Decode({T, T, A, A, G, D, D, T, T, A, A, G, D, D}, {0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, -1, 0, 0}),
+  EXPECT_EQ(Decode({T, T, A, A, G, D, D, T, T, A, A, G, D, D},
+                   {0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, -1, 0, 0}),
             (std::vector<BoKind>{T, T, A, A, G, D, D, T, T, A, A, U, D, D}));
 }
 
@@ -82,7 +83,7 @@ TEST(BoSequenceTest, ViterbiFollowsAGraphConsistentSequence) {
 TEST(BoSequenceTest, ViterbiRepairsImpossibleLabels) {
   const std::vector<BoKind> truth = {T, T, T, A, A, G, G, D, D, T, T, A, A, A, U, U, D, D};
   std::vector<BoKind> noisy = truth;
-  noisy[1] = U;  // ungrip in the middle of the first transfer
+  noisy[1] = U;   // ungrip in the middle of the first transfer
   noisy[12] = G;  // grip instead of approach while holding
   const std::vector<BoKind> decoded =
       LabelsFromSegments(ViterbiDecode(ScoresFor(noisy), 0), static_cast<int>(truth.size()));

@@ -37,7 +37,9 @@ class AnalysisCliTest : public ::testing::Test {
   void SetUp() override {
     // one folder per test: ctest runs the tests of this file in parallel
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir_ = (std::filesystem::temp_directory_path() / ("rpd_analysis_cli_test_" + name + "_" + std::to_string(getpid()))).string();
+    dir_ = (std::filesystem::temp_directory_path() /
+            ("rpd_analysis_cli_test_" + name + "_" + std::to_string(getpid())))
+               .string();
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
@@ -48,9 +50,10 @@ TEST_F(AnalysisCliTest, SynthesizeTrainSegmentEvaluate) {
   ASSERT_EQ(Rpd("synthesize-traces --count 3 --seed 1 --out " + dir_ + "/train").status, 0);
   ASSERT_EQ(Rpd("synthesize-traces --count 2 --seed 2 --out " + dir_ + "/test").status, 0);
   const RpdRun train = Rpd("train --data " + dir_ + "/train --segmenter tdnn_viterbi -o " + dir_ +
-                        "/m.json --epochs-scale 0.02 --set min_run=3");
+                           "/m.json --epochs-scale 0.02 --set min_run=3");
   ASSERT_EQ(train.status, 0) << train.output;
-  const RpdRun segment = Rpd("segment --model " + dir_ + "/m.json " + dir_ + "/test/synthetic_000.csv");
+  const RpdRun segment =
+      Rpd("segment --model " + dir_ + "/m.json " + dir_ + "/test/synthetic_000.csv");
   ASSERT_EQ(segment.status, 0) << segment.output;
   EXPECT_THAT(segment.output, ::testing::StartsWith("(0 0) transfer(("));
   EXPECT_THAT(segment.output, ::testing::ContainsRegex("\\(3 [0-9]+\\) grip\\(\\(-?[0-9]+,-?[0-9]+,"
@@ -87,8 +90,7 @@ TEST_F(AnalysisCliTest, ErrorsAreReported) {
   EXPECT_EQ(missing.status, 2);
   EXPECT_THAT(missing.output, HasSubstr("rpd: "));
   EXPECT_THAT(missing.output, HasSubstr("none.json"));
-  const RpdRun bad_option =
-      Rpd("train --data " + dir_ + " --segmenter tdn -o " + dir_ + "/m.json");
+  const RpdRun bad_option = Rpd("train --data " + dir_ + " --segmenter tdn -o " + dir_ + "/m.json");
   EXPECT_EQ(bad_option.status, 2);
   EXPECT_THAT(bad_option.output, HasSubstr("kind: expected one of"));
 }

@@ -34,10 +34,10 @@ trace::Trace HandMadeTrace() {
     tr.samples.push_back(Sample(0.1 * k, x, y, z, counts, label));
     ++k;
   };
-  add(0.459, 4939, BoKind::kApproach);  // 0
-  add(0.449, 4939, BoKind::kApproach);  // 1
-  add(0.439, 4939, BoKind::kApproach);  // 2
-  add(0.429, 4939, BoKind::kApproach);  // 3
+  add(0.459, 4939, BoKind::kApproach);   // 0
+  add(0.449, 4939, BoKind::kApproach);   // 1
+  add(0.439, 4939, BoKind::kApproach);   // 2
+  add(0.429, 4939, BoKind::kApproach);   // 3
   add(0.4291, 4939, BoKind::kApproach);  // 4 standstill (0.1 mm)
   add(0.4290, 3800, BoKind::kGrip);      // 5 standstill, gripper closing: event
   add(0.4291, 2692, BoKind::kGrip);      // 6 standstill, gripper closing: event

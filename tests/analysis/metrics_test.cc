@@ -96,7 +96,8 @@ TEST(MetricsTest, TableFormats) {
   const std::string table = FormatMetricsTable({{"tdnn", m}});
   EXPECT_THAT(table, ::testing::HasSubstr("| tdnn | 1 | 100.0 | 100.0 | 100.0 | 100.0 | 100.0 | "
                                           "100.0 | 0.00 |"));
-  EXPECT_THAT(FormatPerBoTable(m), ::testing::HasSubstr("| ungrip | n/a | n/a | n/a | n/a | n/a |"));
+  EXPECT_THAT(FormatPerBoTable(m),
+              ::testing::HasSubstr("| ungrip | n/a | n/a | n/a | n/a | n/a |"));
 }
 
 }  // namespace

@@ -93,7 +93,8 @@ TEST(SegmenterTest, SaveLoadRoundTripGivesTheSameActivations) {
 }
 
 TEST(SegmenterTest, CorruptOrMismatchedModelFilesAreClearErrors) {
-  EXPECT_THAT(ModelErrorOf("{\"format\": "), HasSubstr("m.json: not a segmenter model (invalid JSON"));
+  EXPECT_THAT(ModelErrorOf("{\"format\": "),
+              HasSubstr("m.json: not a segmenter model (invalid JSON"));
   EXPECT_EQ(ModelErrorOf(R"({"format": "rpd-trace"})"),
             "m.json: not a segmenter model: field 'format' is not \"rpd-segmenter-model\"");
   nlohmann::json j = nlohmann::json::parse(FormatSegmenterModel(ShortBank()));
@@ -130,7 +131,8 @@ TEST(SegmenterTest, CorruptOrMismatchedModelFilesAreClearErrors) {
   {
     nlohmann::json k = j;
     k["nets"][2]["b2"][0] = "x";
-    EXPECT_EQ(ModelErrorOf(k.dump()), "m.json: nets[2]: field 'b2'[0]: expected a number; got \"x\"");
+    EXPECT_EQ(ModelErrorOf(k.dump()),
+              "m.json: nets[2]: field 'b2'[0]: expected a number; got \"x\"");
   }
   {
     nlohmann::json k = j;

@@ -87,8 +87,9 @@ TEST(SyntheticTracesTest, ObjectPositionsErrors) {
     ObjectPositionsFromMetadata(m);
     FAIL();
   } catch (const DataError& e) {
-    EXPECT_STREQ(e.what(),
-                 "trace sidecar field 'object_positions'[0]: expected [x, y, z] in metres; got [1,2]");
+    EXPECT_STREQ(
+        e.what(),
+        "trace sidecar field 'object_positions'[0]: expected [x, y, z] in metres; got [1,2]");
   }
 }
 

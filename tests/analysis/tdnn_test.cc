@@ -54,9 +54,10 @@ void CheckGradient(const TdnnShape& shape, std::uint64_t seed) {
     fm[i] -= h;
     plus.Unflatten(fp);
     minus.Unflatten(fm);
-    const double numeric = (TdnnLossAndGradient<double>(plus, shape.output, p.x, p.targets, nullptr) -
-                            TdnnLossAndGradient<double>(minus, shape.output, p.x, p.targets, nullptr)) /
-                           (2 * h);
+    const double numeric =
+        (TdnnLossAndGradient<double>(plus, shape.output, p.x, p.targets, nullptr) -
+         TdnnLossAndGradient<double>(minus, shape.output, p.x, p.targets, nullptr)) /
+        (2 * h);
     worst = std::max(worst, std::abs(numeric - analytic[i]) / std::max(1e-3, std::abs(numeric)));
   }
   EXPECT_LT(worst, 1e-5) << "relative gradient error";
@@ -96,8 +97,8 @@ TEST(TdnnTest, WindowsAreCentredAndPaddedWithTheScaledZeroVector) {
   ASSERT_EQ(x.rows(), 3);
   ASSERT_EQ(x.cols(), 20);
   // row 1: frames -1 (pad), 0, 1, 2
-  EXPECT_FLOAT_EQ(x(1, 0), -2.0f);               // pad: (0 - 1) * 2
-  EXPECT_FLOAT_EQ(x(1, 5), (1 - 1) * 2.0f);      // frame 0, feature 0
+  EXPECT_FLOAT_EQ(x(1, 0), -2.0f);                 // pad: (0 - 1) * 2
+  EXPECT_FLOAT_EQ(x(1, 5), (1 - 1) * 2.0f);        // frame 0, feature 0
   EXPECT_FLOAT_EQ(x(1, 10 + 4), (10 - 1) * 2.0f);  // frame 1, feature 4
   EXPECT_FLOAT_EQ(x(1, 15 + 2), (13 - 1) * 2.0f);  // frame 2, feature 2
   // row 2: frames 0, 1, 2, 3 (pad)

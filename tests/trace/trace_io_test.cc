@@ -21,7 +21,8 @@ using ::testing::HasSubstr;
 const char* kFullHeader =
     "t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,bowl_grip,tcp_x,tcp_y,tcp_z,tcp_qw,tcp_qx,"
     "tcp_qy,tcp_qz,grip_width,grip_counts,label,group\n";
-const char* kMinimalHeader = "t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,tcp_x,tcp_y,tcp_z,grip_counts\n";
+const char* kMinimalHeader =
+    "t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,tcp_x,tcp_y,tcp_z,grip_counts\n";
 
 // three samples of a grip: the gripper closes while the tool stands still, then it departs
 Trace MakeGripTrace() {
@@ -54,8 +55,8 @@ Trace MakeGripTrace() {
 }
 
 std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("rpd_trace_io_test_" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("rpd_trace_io_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
@@ -161,8 +162,9 @@ TEST(TraceIoTest, RejectsDuplicateColumn) {
 }
 
 TEST(TraceIoTest, RejectsMissingColumn) {
-  EXPECT_EQ(ParseErrorOf("t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,tcp_x,tcp_y,grip_counts\n"),
-            "f.csv:1: missing column 'tcp_z' (minimal trace)");
+  EXPECT_EQ(
+      ParseErrorOf("t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,tcp_x,tcp_y,grip_counts\n"),
+      "f.csv:1: missing column 'tcp_z' (minimal trace)");
   std::string full_without_group(kFullHeader);
   full_without_group.replace(full_without_group.find(",group"), 6, "");
   EXPECT_EQ(ParseErrorOf(full_without_group), "f.csv:1: missing column 'group' (full trace)");
@@ -170,7 +172,8 @@ TEST(TraceIoTest, RejectsMissingColumn) {
 
 TEST(TraceIoTest, RejectsColumnsOutOfOrder) {
   EXPECT_THAT(
-      ParseErrorOf("bowl_x,t,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,tcp_x,tcp_y,tcp_z,grip_counts\n"),
+      ParseErrorOf(
+          "bowl_x,t,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,tcp_x,tcp_y,tcp_z,grip_counts\n"),
       HasSubstr("f.csv:1: column 1 is 'bowl_x'; expected 't' (columns in the order t,bowl_x,"));
 }
 
