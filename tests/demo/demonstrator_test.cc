@@ -1,6 +1,5 @@
 // Generated demonstrations of the seed's example (paper_case): reproducibility, the world they
-// leave behind, and ground-truth labels that agree with the signals. A few demonstrations are
-// generated once for the whole suite (each takes a few seconds of simulation).
+// leave behind, and ground-truth labels that agree with the signals.
 
 #include <cstdlib>
 #include <memory>
@@ -18,29 +17,25 @@ namespace {
 
 using trace::BoKind;
 
-struct Fixture {
-  world::Scenario scenario;
-  robot::RobotModel robot;
-  std::uint64_t seed = 0;
-  Demonstration a, a_again, b;
-};
+std::uint64_t TestSeed() {
+  const char* env = std::getenv("RPD_TEST_SEED");
+  const std::uint64_t seed = env ? std::stoull(env) : 11;
+  std::printf("RPD_TEST_SEED=%llu\n", static_cast<unsigned long long>(seed));
+  return seed;
+}
 
-const Fixture& Demos() {
-  static const std::unique_ptr<Fixture> f = [] {
-    auto f = std::make_unique<Fixture>();
-    const char* env = std::getenv("RPD_TEST_SEED");
-    f->seed = env ? std::stoull(env) : 11;
-    std::printf("RPD_TEST_SEED=%llu\n", static_cast<unsigned long long>(f->seed));
-    f->scenario = world::LoadScenario(RPD_SOURCE_DIR "/datasets/scenarios/paper_case.yaml");
-    f->robot = robot::LoadRobotModel(RPD_SOURCE_DIR "/robots/puma260/puma260.urdf");
-    const OperatorProfile novice = BuiltinProfile("novice");
-    const OperatorProfile expert = BuiltinProfile("expert");
-    f->a = GenerateDemonstration(f->scenario, f->robot, expert, f->seed);
-    f->a_again = GenerateDemonstration(f->scenario, f->robot, expert, f->seed);
-    f->b = GenerateDemonstration(f->scenario, f->robot, novice, f->seed + 1);
-    return f;
-  }();
-  return *f;
+const world::Scenario& PaperCase() {
+  static const world::Scenario s =
+      world::LoadScenario(RPD_SOURCE_DIR "/datasets/scenarios/paper_case.yaml");
+  return s;
+}
+const robot::RobotModel& Puma() {
+  static const robot::RobotModel r =
+      robot::LoadRobotModel(RPD_SOURCE_DIR "/robots/puma260/puma260.urdf");
+  return r;
+}
+Demonstration Generate(const char* profile, std::uint64_t seed) {
+  return GenerateDemonstration(PaperCase(), Puma(), BuiltinProfile(profile), seed);
 }
 
 // maximal runs of equal (label, group)
@@ -62,149 +57,159 @@ std::vector<Span> Spans(const trace::Trace& t) {
   return spans;
 }
 
-std::vector<const Demonstration*> Both() { return {&Demos().a, &Demos().b}; }
+// Each ctest entry is its own process: the demonstrations are generated inside the two tests that
+// use them (an expert and a novice demonstration, checked against the same properties).
 
-TEST(DemonstratorTest, DemonstrationsSucceed) {
-  for (const Demonstration* d : Both()) {
-    ASSERT_TRUE(d->ok) << d->reason;
-    EXPECT_TRUE(d->trace.HasLabels());
-    EXPECT_GT(d->simulated_time, 10.0);
-    EXPECT_EQ(d->trace.metadata.scenario, "paper_case");
-    EXPECT_EQ(d->trace.metadata.robot, "puma260");
-    EXPECT_EQ(d->trace.metadata.sample_rate_hz, 10.0);
-    EXPECT_EQ(d->trace.metadata.setpoint_rate_hz, 100.0);
-    EXPECT_TRUE(d->trace.metadata.versions.count("simbody"));
-    EXPECT_TRUE(d->trace.metadata.versions.count("sundials"));
-    // 10 Hz: samples 0.1 s apart
-    for (size_t i = 1; i < d->trace.samples.size(); ++i) {
-      ASSERT_NEAR(d->trace.samples[i].t - d->trace.samples[i - 1].t, 0.1, 1e-9);
-    }
-  }
-  EXPECT_EQ(Demos().a.trace.metadata.profile, "expert");
-  EXPECT_EQ(Demos().b.trace.metadata.profile, "novice");
-}
-
-TEST(DemonstratorTest, SameSeedGivesByteIdenticalTraces) {
-  const Fixture& f = Demos();
-  ASSERT_TRUE(f.a.ok && f.a_again.ok);
-  EXPECT_EQ(trace::FormatTraceCsv(f.a.trace), trace::FormatTraceCsv(f.a_again.trace));
-  EXPECT_EQ(trace::FormatTraceSidecar(f.a.trace.metadata),
-            trace::FormatTraceSidecar(f.a_again.trace.metadata));
-}
-
-TEST(DemonstratorTest, DifferentSeedsGiveDifferentTraces) {
-  const Fixture& f = Demos();
-  const Demonstration c =
-      GenerateDemonstration(f.scenario, f.robot, BuiltinProfile("expert"), f.seed + 2);
-  ASSERT_TRUE(c.ok) << c.reason;
-  EXPECT_NE(trace::FormatTraceCsv(f.a.trace), trace::FormatTraceCsv(c.trace));
-  EXPECT_NE(f.a.operator_parameters.Items(), c.operator_parameters.Items());
-}
-
-TEST(DemonstratorTest, FinalWorldHasTheScriptedRelations) {
-  const Fixture& f = Demos();
-  for (const Demonstration* d : Both()) {
-    ASSERT_TRUE(d->ok) << d->reason;
-    std::map<std::string, double> drops;
-    const world::World w = FinalWorld(f.scenario, *d, &drops);
-    EXPECT_TRUE(world::IsIn(w, "cyl1", "shelf9"));
-    EXPECT_TRUE(world::IsIn(w, "cyl2", "shelf10"));
-    EXPECT_FALSE(world::IsIn(w, "cub1", "shelf10"));
-    EXPECT_TRUE(world::IsOn(w, "cub1", "tray"));
-    EXPECT_TRUE(world::IsOn(w, "cub2", "tray"));
-    const std::vector<std::string> problems = CheckScriptOutcome(f.scenario, w);
-    EXPECT_TRUE(problems.empty()) << problems.front();
-    // every part was set down, not dropped from a height
-    ASSERT_EQ(drops.size(), 4u);
-    for (const auto& [name, height] : drops) {
-      EXPECT_GE(height, 0.0) << name;
-      EXPECT_LT(height, 0.015) << name;
-    }
+void ExpectSucceeded(const Demonstration& d, const char* profile) {
+  ASSERT_TRUE(d.ok) << d.reason;
+  EXPECT_TRUE(d.trace.HasLabels());
+  EXPECT_GT(d.simulated_time, 10.0);
+  EXPECT_EQ(d.trace.metadata.scenario, "paper_case");
+  EXPECT_EQ(d.trace.metadata.profile, profile);
+  EXPECT_EQ(d.trace.metadata.robot, "puma260");
+  EXPECT_EQ(d.trace.metadata.sample_rate_hz, 10.0);
+  EXPECT_EQ(d.trace.metadata.setpoint_rate_hz, 100.0);
+  EXPECT_TRUE(d.trace.metadata.versions.count("simbody"));
+  EXPECT_TRUE(d.trace.metadata.versions.count("sundials"));
+  // 10 Hz: samples 0.1 s apart
+  for (size_t i = 1; i < d.trace.samples.size(); ++i) {
+    ASSERT_NEAR(d.trace.samples[i].t - d.trace.samples[i - 1].t, 0.1, 1e-9);
   }
 }
 
-TEST(DemonstratorTest, LabelsFollowTheBoGraph) {
+void ExpectScriptedFinalWorld(const Demonstration& d) {
+  std::map<std::string, double> drops;
+  const world::World w = FinalWorld(PaperCase(), d, &drops);
+  EXPECT_TRUE(world::IsIn(w, "cyl1", "shelf9"));
+  EXPECT_TRUE(world::IsIn(w, "cyl2", "shelf10"));
+  EXPECT_FALSE(world::IsIn(w, "cub1", "shelf10"));
+  EXPECT_TRUE(world::IsOn(w, "cub1", "tray"));
+  EXPECT_TRUE(world::IsOn(w, "cub2", "tray"));
+  const std::vector<std::string> problems = CheckScriptOutcome(PaperCase(), w);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  // every part was set down, not dropped from a height
+  ASSERT_EQ(drops.size(), 4u);
+  for (const auto& [name, height] : drops) {
+    EXPECT_GE(height, 0.0) << name;
+    EXPECT_LT(height, 0.015) << name;
+  }
+}
+
+void ExpectLabelsFollowTheBoGraph(const Demonstration& d) {
   const BoKind graph[8] = {BoKind::kTransfer, BoKind::kApproach, BoKind::kGrip,   BoKind::kDepart,
                            BoKind::kTransfer, BoKind::kApproach, BoKind::kUngrip, BoKind::kDepart};
-  for (const Demonstration* d : Both()) {
-    const std::vector<Span> spans = Spans(d->trace);
-    ASSERT_EQ(spans.size(), 32u);
-    for (size_t i = 0; i < spans.size(); ++i) {
-      EXPECT_EQ(spans[i].bo, graph[i % 8]) << "span " << i;
-      EXPECT_EQ(spans[i].group, static_cast<int>(i / 8)) << "span " << i;
+  const std::vector<Span> spans = Spans(d.trace);
+  ASSERT_EQ(spans.size(), 32u);
+  for (size_t i = 0; i < spans.size(); ++i) {
+    EXPECT_EQ(spans[i].bo, graph[i % 8]) << "span " << i;
+    EXPECT_EQ(spans[i].group, static_cast<int>(i / 8)) << "span " << i;
+  }
+}
+
+void ExpectGripLabelsMatchTheEncoder(const Demonstration& d) {
+  const auto& s = d.trace.samples;
+  // the encoder changes only inside grip and ungrip spans
+  for (size_t i = 1; i < s.size(); ++i) {
+    if (s[i].grip_counts != s[i - 1].grip_counts) {
+      EXPECT_TRUE(*s[i].label == BoKind::kGrip || *s[i].label == BoKind::kUngrip)
+          << "t = " << s[i].t << " label " << trace::BoName(*s[i].label);
+    }
+  }
+  for (const Span& span : Spans(d.trace)) {
+    if (span.bo != BoKind::kGrip && span.bo != BoKind::kUngrip) continue;
+    ASSERT_GT(span.first, 0u);
+    const double before = s[span.first - 1].grip_counts, after = s[span.last].grip_counts;
+    if (span.bo == BoKind::kGrip) {
+      EXPECT_GT(before - after, 1000.0) << "grip of group " << span.group;  // the drop
+      EXPECT_EQ(s[span.first].bowl_grip, 1.0);
+    } else {
+      EXPECT_GT(after - before, 1000.0) << "ungrip of group " << span.group;
+      EXPECT_EQ(s[span.first].bowl_grip, 0.0);
     }
   }
 }
 
-TEST(DemonstratorTest, GripSamplesCoincideWithTheEncoderChanges) {
-  for (const Demonstration* d : Both()) {
-    const auto& s = d->trace.samples;
-    // the encoder changes only inside grip and ungrip spans
-    for (size_t i = 1; i < s.size(); ++i) {
-      if (s[i].grip_counts != s[i - 1].grip_counts) {
-        EXPECT_TRUE(*s[i].label == BoKind::kGrip || *s[i].label == BoKind::kUngrip)
-            << "t = " << s[i].t << " label " << trace::BoName(*s[i].label);
-      }
+void ExpectMotionsMatchTheirLabels(const Demonstration& d) {
+  const auto& s = d.trace.samples;
+  double longest_vertical_move = 0.0, shortest_transfer = 1e9;
+  for (const Span& span : Spans(d.trace)) {
+    const Eigen::Vector3d delta = s[span.last].p_WT - s[span.first].p_WT;
+    const double horizontal = delta.head<2>().norm();
+    switch (span.bo) {
+      case BoKind::kApproach:
+        EXPECT_LT(delta.z(), -0.01) << "approach of group " << span.group;
+        EXPECT_GT(-delta.z(), horizontal) << "approach of group " << span.group;
+        longest_vertical_move = std::max(longest_vertical_move, horizontal);
+        break;
+      case BoKind::kDepart:
+        EXPECT_GT(delta.z(), 0.005) << "depart of group " << span.group;
+        EXPECT_GT(delta.z(), horizontal) << "depart of group " << span.group;
+        longest_vertical_move = std::max(longest_vertical_move, horizontal);
+        break;
+      case BoKind::kTransfer:
+        EXPECT_GT(horizontal, std::abs(delta.z())) << "transfer of group " << span.group;
+        shortest_transfer = std::min(shortest_transfer, horizontal);
+        break;
+      default:
+        break;
     }
-    for (const Span& span : Spans(d->trace)) {
-      if (span.bo != BoKind::kGrip && span.bo != BoKind::kUngrip) continue;
-      ASSERT_GT(span.first, 0u);
-      const double before = s[span.first - 1].grip_counts, after = s[span.last].grip_counts;
-      if (span.bo == BoKind::kGrip) {
-        EXPECT_GT(before - after, 1000.0) << "grip of group " << span.group;  // the drop
-        EXPECT_EQ(s[span.first].bowl_grip, 1.0);
-      } else if (span.bo == BoKind::kUngrip) {
-        EXPECT_GT(after - before, 1000.0) << "ungrip of group " << span.group;
-        EXPECT_EQ(s[span.first].bowl_grip, 0.0);
-      }
-    }
+  }
+  EXPECT_GT(shortest_transfer, 3.0 * longest_vertical_move);
+}
+
+void ExpectConsistent(const Demonstration& d, const char* profile) {
+  ExpectSucceeded(d, profile);
+  if (!d.ok) return;
+  {
+    SCOPED_TRACE("the world at the end has the relations the script says");
+    ExpectScriptedFinalWorld(d);
+  }
+  {
+    SCOPED_TRACE("labels follow the BO graph, one group per manipulation");
+    ExpectLabelsFollowTheBoGraph(d);
+  }
+  {
+    SCOPED_TRACE("grip samples coincide with the encoder's drop");
+    ExpectGripLabelsMatchTheEncoder(d);
+  }
+  {
+    SCOPED_TRACE("approaches move down, departs up, transfers are the long moves");
+    ExpectMotionsMatchTheirLabels(d);
+  }
+  {
+    SCOPED_TRACE("the trace file reads back equal");
+    const std::string path = ::testing::TempDir() + "/demo_round_trip_" + profile + ".csv";
+    trace::WriteTrace(d.trace, path);
+    EXPECT_EQ(trace::ReadTrace(path), d.trace);
   }
 }
 
-TEST(DemonstratorTest, ApproachesMoveDownDepartsUpTransfersAreTheLongMoves) {
-  for (const Demonstration* d : Both()) {
-    const auto& s = d->trace.samples;
-    double longest_vertical_move = 0.0, shortest_transfer = 1e9;
-    for (const Span& span : Spans(d->trace)) {
-      const Eigen::Vector3d delta = s[span.last].p_WT - s[span.first].p_WT;
-      const double horizontal = delta.head<2>().norm();
-      switch (span.bo) {
-        case BoKind::kApproach:
-          EXPECT_LT(delta.z(), -0.01) << "approach of group " << span.group;
-          EXPECT_GT(-delta.z(), horizontal) << "approach of group " << span.group;
-          longest_vertical_move = std::max(longest_vertical_move, horizontal);
-          break;
-        case BoKind::kDepart:
-          EXPECT_GT(delta.z(), 0.005) << "depart of group " << span.group;
-          EXPECT_GT(delta.z(), horizontal) << "depart of group " << span.group;
-          longest_vertical_move = std::max(longest_vertical_move, horizontal);
-          break;
-        case BoKind::kTransfer:
-          EXPECT_GT(horizontal, std::abs(delta.z())) << "transfer of group " << span.group;
-          shortest_transfer = std::min(shortest_transfer, horizontal);
-          break;
-        default:
-          break;
-      }
-    }
-    EXPECT_GT(shortest_transfer, 3.0 * longest_vertical_move);
-  }
+TEST(DemonstratorTest, ExpertDemonstrationIsConsistentWithItsScriptAndLabels) {
+  ExpectConsistent(Generate("expert", TestSeed()), "expert");
 }
 
-TEST(DemonstratorTest, TraceFilesRoundTrip) {
-  const Demonstration& d = Demos().a;
-  const std::string path = ::testing::TempDir() + "/demo_round_trip.csv";
-  trace::WriteTrace(d.trace, path);
-  const trace::Trace back = trace::ReadTrace(path);
-  EXPECT_EQ(back, d.trace);
+TEST(DemonstratorTest, NoviceDemonstrationIsConsistentWithItsScriptAndLabels) {
+  ExpectConsistent(Generate("novice", TestSeed() + 1), "novice");
+}
+
+TEST(DemonstratorTest, SameSeedGivesByteIdenticalTracesDifferentSeedsDifferentOnes) {
+  const std::uint64_t seed = TestSeed();
+  const Demonstration a = Generate("expert", seed);
+  const Demonstration again = Generate("expert", seed);
+  const Demonstration other = Generate("expert", seed + 2);
+  ASSERT_TRUE(a.ok && again.ok && other.ok) << a.reason << again.reason << other.reason;
+  EXPECT_EQ(trace::FormatTraceCsv(a.trace), trace::FormatTraceCsv(again.trace));
+  EXPECT_EQ(trace::FormatTraceSidecar(a.trace.metadata),
+            trace::FormatTraceSidecar(again.trace.metadata));
+  EXPECT_NE(trace::FormatTraceCsv(a.trace), trace::FormatTraceCsv(other.trace));
+  EXPECT_NE(a.operator_parameters.Items(), other.operator_parameters.Items());
 }
 
 TEST(DemonstratorTest, RejectsASampleRateAboveTheSetpointRate) {
-  const Fixture& f = Demos();
   DemonstratorConfig c;
   c.sample_rate_hz = 200.0;
   try {
-    GenerateDemonstration(f.scenario, f.robot, BuiltinProfile("expert"), 1, c);
+    GenerateDemonstration(PaperCase(), Puma(), BuiltinProfile("expert"), 1, c);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
