@@ -414,3 +414,42 @@ TEST(ExecutionMetricsTest, AggregateCountsOutcomes) {
 
 }  // namespace
 }  // namespace rpd::execution
+
+namespace rpd::execution {
+namespace {
+
+// Test worlds drawn from paper_case's variation ranges, labelled by GoalFeasible: no infeasible
+// world is ever reported a success, refusals of infeasible worlds are counted as correct.
+TEST(ExecutionTestWorldsTest, LabelledDrawsAreRefusedOrExecuted) {
+  std::uint64_t seed = 11;
+  if (const char* env = std::getenv("RPD_TEST_SEED")) seed = std::strtoull(env, nullptr, 10);
+  std::printf("RPD_TEST_SEED=%llu\n", static_cast<unsigned long long>(seed));
+  const auto& p = Paper();
+  std::vector<LabelledWorld> worlds;
+  for (int i = 0; i < 40; ++i) {
+    const std::string name = "world" + std::to_string(i);
+    core::RandomGenerator rng = core::DeriveStream(seed, name, "test_world");
+    LabelledWorld lw{name, world::SampleTestWorld(p.s, rng), std::nullopt};
+    lw.feasible = GoalFeasible(lw.world, p.goal, {"cub1"});
+    worlds.push_back(std::move(lw));
+  }
+  std::vector<ExecutionOutcome> outcomes;
+  const AggregateMetrics m = EvaluatePlans({p.plan}, worlds, p.goal, Options(false), &outcomes);
+  int feasible = 0, refused_infeasible = 0;
+  for (size_t i = 0; i < worlds.size(); ++i) {
+    feasible += *worlds[i].feasible ? 1 : 0;
+    if (*worlds[i].feasible) continue;
+    EXPECT_FALSE(outcomes[i].succeeded) << worlds[i].name;
+    refused_infeasible += outcomes[i].outcome == OutcomeClass::kNotApplicable ? 1 : 0;
+  }
+  std::printf("%d feasible of %d; succeeded %d, refused %d (correctly %d)\n", feasible, m.worlds,
+              m.succeeded, m.refused, m.correctly_refused);
+  EXPECT_EQ(m.correctly_refused, refused_infeasible);
+  EXPECT_LT(feasible, m.worlds);  // the variations do make some goals impossible
+  for (const auto& [name, count] : m.outcomes) std::printf("  %s: %d\n", name.c_str(), count);
+  // (the scenario's placement ranges reach beyond the PUMA's workspace: ik_unreachable is real)
+  EXPECT_GT(m.succeeded, 0);
+}
+
+}  // namespace
+}  // namespace rpd::execution
