@@ -1,15 +1,26 @@
-// rpd table RESULTS_DIR [--format md|csv|latex]   and   rpd merge RESULTS_DIR
+// rpd run CONFIG, rpd table RESULTS, rpd plot RESULTS, rpd merge RESULTS, rpd list ...
+//
+// rpd run exit codes: 0 every trial ran (failed outcomes are results); 3 some trial crashed
+// unexpectedly (recorded with its error); 2 a bad config or usage (nothing written).
 
 #include <cstdio>
 #include <filesystem>
 
 #include <fmt/format.h>
 
+#include "framework/analysis/segmenter.h"
 #include "framework/cli/command_registry.h"
+#include "framework/cli/library_versions.h"
+#include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
+#include "framework/core/logging.h"
+#include "framework/experiment/mpi_transport.h"
+#include "framework/experiment/pipeline.h"
+#include "framework/experiment/plot.h"
 #include "framework/experiment/report.h"
 #include "framework/experiment/results_db.h"
 #include "framework/experiment/runner.h"
+#include "oracles/registry.h"
 
 namespace rpd::cli {
 namespace {
@@ -23,7 +34,85 @@ std::string DatabaseIn(const std::string& results_dir) {
   return path;
 }
 
+// `rpd plot` is shared with `rpd plot trace` (commands_generate.cc)
+CLI::App* PlotCommand(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == "plot") return sub;
+  }
+  return app.add_subcommand("plot", "draw figures");
+}
+
+// results/NAME/results.sqlite -> the table on stdout, results/NAME/table.{md,csv,tex}, plots
+void WriteReports(const std::string& results_dir, const std::string& title, bool print) {
+  const experiment::ResultsDb db(DatabaseIn(results_dir), true);
+  const experiment::Table table = experiment::BuildTable(db);
+  for (const auto& [format, ext] :
+       {std::pair<std::string, std::string>{"md", "md"}, {"csv", "csv"}, {"latex", "tex"}}) {
+    const std::string text = experiment::FormatTable(table, format);
+    core::WriteFileAtomically(
+        (std::filesystem::path(results_dir) / fmt::format("table.{}", ext)).string(), text);
+    if (print && format == "md") std::fputs(text.c_str(), stdout);
+  }
+  if (experiment::PlottingAvailable() && !table.rows.empty() && !table.metrics.empty()) {
+    experiment::PlotTable(table, (std::filesystem::path(results_dir) / "plots").string(), title);
+  }
+}
+
 void AddExperimentCommands(CLI::App& app) {
+  struct RunArgs {
+    std::string config;
+    int jobs = 0;
+    std::string shard;
+    bool fresh = false;
+    std::string results_root = "results";
+  };
+  auto run_args = std::make_shared<RunArgs>();
+  auto* run = app.add_subcommand(
+      "run", "run an experiment: every cell and trial of the config, results in results/NAME/");
+  run->add_option("config", run_args->config, "experiment config (experiments/NAME.yaml)")
+      ->required();
+  run->add_option("--jobs", run_args->jobs, "trials run in parallel (default: the machine's cores)")
+      ->check(CLI::Range(0, 4096));
+  run->add_option("--shard", run_args->shard,
+                  "I/N: run every N-th trial (0-based I) into results/NAME/shard-I-of-N.sqlite");
+  run->add_flag("--fresh", run_args->fresh, "delete stored results first (a changed config)");
+  run->add_option("--results", run_args->results_root, "results root folder (default: results)");
+  run->callback([run_args] {
+    const experiment::Experiment e = experiment::LoadExperiment(run_args->config);
+    experiment::RunOptions options;
+    options.results_dir = (std::filesystem::path(run_args->results_root) / e.base.name).string();
+    options.jobs = run_args->jobs;
+    options.fresh = run_args->fresh;
+    options.provenance = FullProvenance();
+    if (!run_args->shard.empty()) {
+      const auto slash = run_args->shard.find('/');
+      try {
+        if (slash == std::string::npos) throw std::invalid_argument("no slash");
+        std::size_t used = 0;
+        options.shard_index = std::stoi(run_args->shard.substr(0, slash), &used);
+        if (used != slash) throw std::invalid_argument("trailing");
+        const std::string count = run_args->shard.substr(slash + 1);
+        options.shard_count = std::stoi(count, &used);
+        if (used != count.size()) throw std::invalid_argument("trailing");
+      } catch (const std::exception&) {
+        throw ConfigError(
+            fmt::format("--shard: expected I/N such as 0/4; got '{}'", run_args->shard));
+      }
+    }
+    experiment::PipelineCache cache;
+    const experiment::RunSummary summary = experiment::RunExperiment(
+        e,
+        [&cache](const experiment::Cell& cell, int trial, std::uint64_t seed) {
+          return experiment::RunPipelineTrial(cell, trial, seed, cache);
+        },
+        options);
+    if (experiment::MpiContext::Get().rank != 0) return;
+    std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed: %s\n", summary.ran,
+                 summary.skipped, summary.crashed, summary.database.c_str());
+    if (options.shard_count == 1) WriteReports(options.results_dir, e.base.name, true);
+    if (summary.crashed > 0) throw ExitCode{3};
+  });
+
   struct TableArgs {
     std::string dir;
     std::string format = "md";
@@ -44,6 +133,46 @@ void AddExperimentCommands(CLI::App& app) {
                                        args->format)
                    .c_str(),
                stdout);
+  });
+
+  auto plot_dir = std::make_shared<std::string>();
+  auto* plot = PlotCommand(app);
+  plot->require_subcommand(0, 1);
+  plot->add_option("results", *plot_dir,
+                   "results folder: writes results/NAME/plots/METRIC.{png,svg} (or: plot trace)");
+  plot->callback([plot, plot_dir] {
+    if (!plot->get_subcommands().empty()) return;  // `rpd plot trace ...`
+    if (plot_dir->empty()) throw ConfigError("rpd plot: expected RESULTS_DIR or `trace TRACE.csv`");
+    const experiment::ResultsDb db(DatabaseIn(*plot_dir), true);
+    const auto files = experiment::PlotTable(experiment::BuildTable(db),
+                                             (std::filesystem::path(*plot_dir) / "plots").string(),
+                                             db.Meta("experiment"));
+    for (const auto& f : files) std::printf("%s\n", f.c_str());
+  });
+
+  auto* list = app.add_subcommand("list", "list what a config can name, with typed options");
+  list->require_subcommand(1);
+  list->add_subcommand("config", "every experiment config path: type, default, constraint, help")
+      ->callback([] {
+        for (const auto& f : core::DescribeConfig<experiment::ExperimentConfig>()) {
+          if (f.type == "map") continue;
+          fmt::print("{} ({}{}) default {}{}{}{}{}\n", f.path, f.type,
+                     f.required ? ", required" : "", f.default_value,
+                     f.constraint.empty() ? "" : ", ", f.constraint, f.doc.empty() ? "" : ": ",
+                     f.doc);
+        }
+      });
+  list->add_subcommand("segmenters", "segmenter kinds and their options")->callback([] {
+    std::fputs(analysis::FormatSegmenterList().c_str(), stdout);
+  });
+  list->add_subcommand("oracles", "oracle kinds and their options")->callback([] {
+    for (const auto& info : oracles::OracleRegistry()) {
+      std::printf("%s: %s\n", info.name.c_str(), info.help.c_str());
+      for (const auto& f : info.options) {
+        std::printf("  %s (%s) default %s%s%s\n", f.path.c_str(), f.type.c_str(),
+                    f.default_value.c_str(), f.doc.empty() ? "" : ": ", f.doc.c_str());
+      }
+    }
   });
 
   auto merge_dir = std::make_shared<std::string>();

@@ -496,12 +496,20 @@ void SaveYamlFile(const T& value, const std::string& path) {
 
 /// Every field of T (recursively) with type, default, doc and constraint.
 template <typename T>
-std::vector<FieldDescription> DescribeConfig(const T& defaults = T{}) {
+std::vector<FieldDescription> DescribeConfig(const T& defaults) {
   std::vector<FieldDescription> out;
   internal::DescribeArchive archive("", &out);
   T copy = defaults;
   copy.Serialize(&archive);
   return out;
+}
+
+/// DescribeConfig of a default-constructed T (a named object, not a temporary: GCC 12 warns
+/// falsely about temporaries of large aggregates here).
+template <typename T>
+std::vector<FieldDescription> DescribeConfig() {
+  T defaults;
+  return DescribeConfig(defaults);
 }
 
 }  // namespace rpd::core

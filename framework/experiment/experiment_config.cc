@@ -42,7 +42,8 @@ void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value) 
 
 std::vector<std::string> SweepablePaths() {
   std::vector<std::string> paths;
-  for (const auto& field : core::DescribeConfig<ExperimentConfig>()) {
+  const ExperimentConfig defaults;
+  for (const auto& field : core::DescribeConfig(defaults)) {
     if (field.type != "map") paths.push_back(field.path);
   }
   return paths;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "framework/analysis/segmenter.h"
 #include "framework/core/yaml_archive.h"
 
 namespace rpd::experiment {
@@ -31,22 +32,13 @@ struct DemonstrationSettings {
   }
 };
 
-struct SegmenterSettings {
-  std::string kind = "ground_truth";
-  double epochs_scale = 1.0;
-  std::map<std::string, double> options;  // the segmenter's own typed options, checked by it
-
-  template <class A>
-  void Serialize(A* a) {
-    a->Visit(
-        "kind", &kind,
-        core::OneOf{{"tdnn", "tdnn_viterbi", "tdnn_multiclass", "foa", "rules", "ground_truth"}},
-        core::Doc{"segmenter variant"});
-    a->Visit("epochs_scale", &epochs_scale, core::Range{1e-4, 10.0},
-             core::Doc{"scales the seed's Table 1 training epochs"});
-    a->Visit("options", &options, core::Doc{"segmenter options by name (rpd list segmenters)"});
-  }
-};
+/// The analysis segmenter config with the experiment's default: ground truth (the upper bound, and
+/// cheap); every option of `rpd list segmenters` is available under `segmenter.`.
+inline analysis::SegmenterConfig DefaultExperimentSegmenter() {
+  analysis::SegmenterConfig c;
+  c.kind = "ground_truth";
+  return c;
+}
 
 struct OracleSettings {
   std::string kind = "perfect";
@@ -114,7 +106,7 @@ struct ExperimentConfig {
   std::uint64_t seed = 1;
   int trials = 1;
   DemonstrationSettings demonstrations;
-  SegmenterSettings segmenter;
+  analysis::SegmenterConfig segmenter = DefaultExperimentSegmenter();
   OracleSettings oracle;
   DialogSettings dialog;
   EvaluationSettings evaluation;

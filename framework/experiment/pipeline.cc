@@ -1,0 +1,283 @@
+#include "framework/experiment/pipeline.h"
+
+#include <future>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "framework/analysis/bo_sequence.h"
+#include "framework/analysis/evaluation.h"
+#include "framework/analysis/filter.h"
+#include "framework/analysis/metrics.h"
+#include "framework/analysis/segmenter.h"
+#include "framework/core/logging.h"
+#include "framework/core/random.h"
+#include "framework/demo/demonstrator.h"
+#include "framework/demo/generate.h"
+#include "framework/demo/operator_profile.h"
+#include "framework/dialog/session.h"
+#include "framework/induction/bo_sequence.h"
+#include "framework/induction/induce.h"
+#include "framework/induction/plan_check.h"
+#include "framework/language/operator.h"
+#include "framework/robot/robot_model.h"
+#include "framework/world/scenario.h"
+#include "oracles/registry.h"
+
+namespace rpd::experiment {
+
+struct PipelineCache::Impl {
+  std::mutex mutex;
+  std::map<std::string, std::shared_ptr<const world::Scenario>> scenarios;
+  std::map<std::string, std::shared_ptr<const robot::RobotModel>> robots;
+  std::map<std::string, std::shared_ptr<const demo::OperatorProfile>> profiles;
+  std::map<std::string, std::shared_future<std::shared_ptr<const analysis::SegmenterModel>>> models;
+
+  template <typename T, typename Load>
+  std::shared_ptr<const T> Get(std::map<std::string, std::shared_ptr<const T>>& map,
+                               const std::string& key, Load load) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      const auto it = map.find(key);
+      if (it != map.end()) return it->second;
+    }
+    auto value = std::make_shared<const T>(load());
+    std::lock_guard<std::mutex> lock(mutex);
+    return map.emplace(key, value).first->second;
+  }
+};
+
+PipelineCache::PipelineCache() : impl_(std::make_unique<Impl>()) {}
+PipelineCache::~PipelineCache() = default;
+
+namespace {
+
+bool IsTrained(const std::string& kind) {
+  return kind == "tdnn" || kind == "tdnn_viterbi" || kind == "tdnn_multiclass";
+}
+
+std::vector<dialog::ReviewItem> ReviewItems(const induction::BoSequence& bos) {
+  std::vector<dialog::ReviewItem> out;
+  for (const auto& bo : bos) {
+    out.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
+  }
+  return out;
+}
+
+// the segmenter's output as the induction's BO sequence (frames from the filtered vectors)
+induction::BoSequence BosFromSegmentation(const analysis::FilteredTrace& filtered,
+                                          const analysis::SegmentationResult& seg) {
+  induction::BoSequence bos;
+  for (const auto& op : analysis::MakeOperations(filtered, seg.segments)) {
+    induction::DemoBo bo;
+    bo.kind = *language::BoKindFromName(trace::BoName(op.kind));
+    bo.p_start_W = op.source;
+    bo.p_end_W = op.destination;
+    bo.grip_counts = op.grip_counts;
+    bo.first_sample = op.first_sample;
+    bo.last_sample = op.last_sample;
+    bos.push_back(bo);
+  }
+  return bos;
+}
+
+// trains (or, for the untrained kinds, just wraps) the cell's segmenter on its training
+// demonstrations; one model per (segmenter, scenario, demonstrations, experiment seed)
+std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& config,
+                                                      const world::Scenario& scenario,
+                                                      const robot::RobotModel& robot,
+                                                      const demo::OperatorProfile& profile,
+                                                      PipelineCache::Impl& cache) {
+  const bool trained = IsTrained(config.segmenter.kind);
+  const std::string key =
+      fmt::format("{}|{}|{}|{}|{}|{}", core::SaveYamlString(config.segmenter), config.scenario,
+                  config.demonstrations.profile, trained ? config.demonstrations.training : 0,
+                  config.demonstrations.rate_hz, config.seed);
+  std::promise<std::shared_ptr<const analysis::SegmenterModel>> promise;
+  std::shared_future<std::shared_ptr<const analysis::SegmenterModel>> future;
+  bool owner = false;
+  {
+    std::lock_guard<std::mutex> lock(cache.mutex);
+    const auto it = cache.models.find(key);
+    if (it != cache.models.end()) {
+      future = it->second;
+    } else {
+      future = promise.get_future().share();
+      cache.models.emplace(key, future);
+      owner = true;
+    }
+  }
+  if (!owner) return future.get();
+  try {
+    std::vector<analysis::FilteredTrace> training;
+    if (trained) {
+      demo::DemonstratorConfig demo_config;
+      demo_config.sample_rate_hz = config.demonstrations.rate_hz;
+      for (int i = 0; i < config.demonstrations.training; ++i) {
+        const std::uint64_t seed = core::DeriveSeed(
+            config.seed,
+            fmt::format("training/{}/{}/{}", config.scenario, config.demonstrations.profile, i),
+            "demo");
+        const demo::Demonstration d =
+            demo::GenerateDemonstration(scenario, robot, profile, seed, demo_config);
+        if (d.ok) training.push_back(analysis::FilterTrace(d.trace, config.segmenter.filter));
+      }
+      if (training.empty()) {
+        throw DataError(fmt::format("no training demonstration of {} succeeded", config.scenario));
+      }
+    }
+    auto model = std::make_shared<const analysis::SegmenterModel>(
+        analysis::TrainSegmenter(config.segmenter, training));
+    promise.set_value(model);
+    return model;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+}
+
+struct Induced {
+  bool ok = false;
+  std::string reason;
+  induction::InducedPlan plan;
+  DialogCost cost;
+};
+
+Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& config,
+                   const world::Scenario& scenario, const induction::BoSequence& bos,
+                   const std::vector<dialog::ReviewItem>& truth, const trace::Trace* segmented,
+                   std::uint64_t seed) {
+  oracles::OracleConfig oracle;
+  oracle.kind = oracle_kind;
+  oracle.noisy.error_rate = config.oracle.error_rate;
+  oracle.noisy.seed = core::DeriveSeed(seed, "", "oracle");
+  oracle.noisy.key = "induction";
+  oracle.scripted.answers =
+      config.oracle.answers.empty() ? std::string() : demo::ResolveDataPath(config.oracle.answers);
+  oracles::OracleContext context;
+  context.scenario = &scenario;
+  context.ground_truth = truth;
+  std::istringstream no_input;  // a console oracle in a batch run ends at once, with an error
+  context.in = &no_input;
+  context.out = &std::cerr;
+  auto o = oracles::MakeOracle(oracle, context);
+  dialog::Session session(*o);
+  induction::InductionOptions options;
+  options.review_segmentation = segmented != nullptr && config.dialog.segmentation_review;
+  options.detect_loops = config.dialog.loops;
+  const induction::InductionResult r =
+      induction::Induce(scenario.world, bos, session, options, segmented);
+  Induced out;
+  out.ok = r.ok;
+  out.reason = r.reason;
+  out.plan = r.plan;
+  const auto& c = session.transcript().cost;
+  out.cost = {c.questions, c.items_answered, c.corrections};
+  return out;
+}
+
+// metrics of an induced plan that need no robot
+void AddPlanMetrics(const Induced& induced, const world::World& initial, SystemResult* result) {
+  result->metrics["induced"] = induced.ok ? 1.0 : 0.0;
+  if (!induced.ok) {
+    result->failures.push_back({"", "not_induced", induced.reason});
+    return;
+  }
+  const auto& plan = induced.plan;
+  int kept = 0, conditioned = 0, dropped = 0;
+  for (const auto role : plan.roles) {
+    kept += role != induction::GroupRole::kSuperfluous;
+    conditioned += role == induction::GroupRole::kConditioned;
+    dropped += role == induction::GroupRole::kSuperfluous;
+  }
+  result->metrics["groups"] = static_cast<double>(plan.roles.size());
+  result->metrics["groups_kept"] = kept;
+  result->metrics["groups_conditioned"] = conditioned;
+  result->metrics["groups_dropped"] = dropped;
+  result->metrics["loops"] = static_cast<double>(plan.loops.size());
+  result->metrics["precondition_disjuncts"] = static_cast<double>(plan.precondition.size());
+  const induction::PlanCheck check = induction::CheckPlan(plan, initial);
+  result->metrics["reproduces_demonstration"] = check.ok ? 1.0 : 0.0;
+  if (!check.ok) result->failures.push_back({"demonstration", "plan_check", check.reason});
+}
+
+}  // namespace
+
+TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
+                             PipelineCache& cache_handle) {
+  (void)trial;
+  PipelineCache::Impl& cache = cache_handle.impl();
+  const ExperimentConfig& config = cell.config;
+  const std::string scenario_path = demo::ResolveScenarioPath(config.scenario);
+  const auto scenario =
+      cache.Get(cache.scenarios, scenario_path, [&] { return world::LoadScenario(scenario_path); });
+  const std::string robot_path = demo::ResolveDataPath(config.robot);
+  const auto robot =
+      cache.Get(cache.robots, robot_path, [&] { return robot::LoadRobotModel(robot_path); });
+  const auto profile = cache.Get(cache.profiles, config.demonstrations.profile, [&] {
+    return demo::LoadOperatorProfile(config.demonstrations.profile);
+  });
+  const auto model = Model(config, *scenario, *robot, *profile, cache);
+
+  TrialResult result;
+  std::vector<SystemResult> systems;
+  for (const auto& name : config.baselines) systems.push_back(SystemResult{name, {}, {}, {}});
+  const auto fail_all = [&](const std::string& kind, const std::string& reason) {
+    for (auto& s : systems) {
+      s.metrics["demonstrated"] = kind == "demonstration_failed" ? 0.0 : 1.0;
+      s.failures.push_back({"", kind, reason});
+    }
+    result.systems = systems;
+    return result;
+  };
+
+  // the test demonstration
+  demo::DemonstratorConfig demo_config;
+  demo_config.sample_rate_hz = config.demonstrations.rate_hz;
+  const demo::Demonstration demonstration = demo::GenerateDemonstration(
+      *scenario, *robot, *profile, core::DeriveSeed(seed, "", "demo"), demo_config);
+  if (!demonstration.ok) return fail_all("demonstration_failed", demonstration.reason);
+  const induction::BoSequence truth_bos = induction::GroundTruthFromTrace(demonstration.trace);
+  const std::vector<dialog::ReviewItem> truth = ReviewItems(truth_bos);
+
+  // segmentation (ground truth: the labels themselves, no review)
+  induction::BoSequence bos;
+  const trace::Trace* segmented = nullptr;
+  std::map<std::string, double> segmentation_metrics;
+  if (config.segmenter.kind == "ground_truth") {
+    bos = truth_bos;
+  } else {
+    const analysis::FilteredTrace filtered =
+        analysis::FilterTrace(demonstration.trace, model->config.filter);
+    const analysis::SegmentationResult seg =
+        analysis::Segment(*model, filtered, analysis::ContextOf(demonstration.trace));
+    if (!seg.ok) return fail_all("not_segmentable", seg.reason);
+    std::vector<trace::BoKind> truth_labels;
+    std::vector<int> samples;
+    for (const auto& v : filtered.vectors) {
+      truth_labels.push_back(*v.label);
+      samples.push_back(v.sample);
+    }
+    const analysis::SegmentationMetrics m =
+        analysis::ComputeMetrics(analysis::CountSegmentation(seg.labels, truth_labels, samples));
+    segmentation_metrics["segmentation_frame_accuracy"] = m.frame_accuracy;
+    segmentation_metrics["segmentation_exact"] = m.exact_match;
+    segmentation_metrics["segmentation_edit_score"] = m.edit_score;
+    bos = BosFromSegmentation(filtered, seg);
+    segmented = &demonstration.trace;
+  }
+
+  for (auto& s : systems) {
+    s.metrics["demonstrated"] = 1.0;
+    for (const auto& [k, v] : segmentation_metrics) s.metrics[k] = v;
+    if (s.system == "direct_repetition") continue;
+    const std::string oracle_kind = s.system == "no_dialog" ? "accept_all" : config.oracle.kind;
+    const Induced induced = InduceWith(oracle_kind, config, *scenario, bos, truth, segmented, seed);
+    s.dialog_cost = induced.cost;
+    AddPlanMetrics(induced, scenario->world, &s);
+  }
+  result.systems = systems;
+  return result;
+}
+
+}  // namespace rpd::experiment
