@@ -16,12 +16,16 @@
 #include "framework/demo/generate.h"
 #include "framework/demo/operator_profile.h"
 #include "framework/dialog/session.h"
+#include "framework/execution/execution.h"
 #include "framework/induction/bo_sequence.h"
 #include "framework/induction/induce.h"
+#include "framework/induction/knowledge_base.h"
 #include "framework/induction/plan_check.h"
 #include "framework/language/operator.h"
+#include "framework/language/text_format.h"
 #include "framework/robot/robot_model.h"
 #include "framework/world/scenario.h"
+#include "framework/world/test_world.h"
 #include "oracles/registry.h"
 
 namespace rpd::experiment {
@@ -201,6 +205,86 @@ void AddPlanMetrics(const Induced& induced, const world::World& initial, SystemR
   if (!check.ok) result->failures.push_back({"demonstration", "plan_check", check.reason});
 }
 
+// the task posed in the test worlds: the scenario's true intention, without the millimetre
+// position of an object whose placement the goal already states by in/on: a demonstrated
+// placement differs from the script's by a few millimetres (more than the language's 1 mm
+// tolerance), and the container is what the user asked for
+language::Condition Goal(const world::Scenario& scenario) {
+  const auto& atoms = scenario.intention().goal;
+  const auto object_of = [](const std::string& atom) {
+    const auto open = atom.find('('), comma = atom.find(',');
+    return open == std::string::npos || comma == std::string::npos
+               ? std::string()
+               : atom.substr(open + 1, comma - open - 1);
+  };
+  const auto placed = [&](const std::string& object) {
+    for (const auto& a : atoms) {
+      if ((a.rfind("in(", 0) == 0 || a.rfind("on(", 0) == 0) && object_of(a) == object) return true;
+    }
+    return false;
+  };
+  std::string text;
+  for (const auto& g : atoms) {
+    if (g.rfind("position(", 0) == 0 && placed(object_of(g))) continue;
+    if (!text.empty()) text += " ^ ";
+    text += g;
+  }
+  return language::ParseCondition(text);
+}
+
+// the trial's test worlds, drawn from the scenario's variation ranges, labelled feasible or not
+// by checking their geometry (objects the demonstration moved out of the way may be moved again)
+std::vector<execution::LabelledWorld> TestWorlds(const world::Scenario& scenario,
+                                                 const language::Condition& goal, int count,
+                                                 std::uint64_t seed) {
+  std::vector<std::string> blockers;
+  for (const auto& m : scenario.script()) {
+    if (m.role == "enabling") blockers.push_back(m.object);
+  }
+  std::vector<execution::LabelledWorld> worlds;
+  for (int i = 0; i < count; ++i) {
+    const std::string name = fmt::format("world{}", i);
+    core::RandomGenerator rng = core::DeriveStream(seed, name, "test_world");
+    execution::LabelledWorld w{name, world::SampleTestWorld(scenario, rng), std::nullopt};
+    w.feasible = execution::GoalFeasible(w.world, goal, blockers);
+    worlds.push_back(std::move(w));
+  }
+  return worlds;
+}
+
+// execution metrics of one system over the test worlds
+void AddExecutionMetrics(const std::vector<execution::ExecutionOutcome>& outcomes,
+                         const std::vector<execution::LabelledWorld>& worlds,
+                         SystemResult* result) {
+  const execution::AggregateMetrics m = execution::Aggregate(outcomes, worlds);
+  const double n = std::max(1, m.worlds);
+  int feasible = 0, infeasible = 0;
+  for (const auto& w : worlds) {
+    if (w.feasible.value_or(true)) {
+      ++feasible;
+    } else {
+      ++infeasible;
+    }
+  }
+  result->metrics["worlds"] = m.worlds;
+  result->metrics["applicable_rate"] = m.applicable / n;
+  result->metrics["success_rate"] = m.succeeded / n;
+  result->metrics["success_rate_feasible"] =
+      feasible ? static_cast<double>(m.succeeded) / feasible : 0.0;
+  result->metrics["correct_refusal_rate"] =
+      infeasible ? static_cast<double>(m.correctly_refused) / infeasible : 1.0;
+  result->metrics["needless_per_world"] = m.needless_manipulations / n;
+  result->metrics["path_length_m"] = m.mean_path_length;
+  result->metrics["execution_time_s"] = m.mean_execution_time;
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    if (!outcomes[i].succeeded) {
+      result->failures.push_back({worlds[i].name,
+                                  std::string(execution::OutcomeClassName(outcomes[i].outcome)),
+                                  outcomes[i].reason});
+    }
+  }
+}
+
 }  // namespace
 
 TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
@@ -267,14 +351,39 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     segmented = &demonstration.trace;
   }
 
+  // the varied test worlds and how plans run in them
+  const language::Condition goal = Goal(*scenario);
+  const auto worlds =
+      TestWorlds(*scenario, goal, config.evaluation.worlds, core::DeriveSeed(seed, "", "worlds"));
+  execution::ExecutionOptions exec;
+  exec.selection = execution::ParseSelectionPolicy(config.evaluation.select);
+  exec.instantiation = execution::ParseInstantiationPolicy(config.evaluation.instantiate);
+  exec.simulate = config.evaluation.simulate;
+  exec.robot = robot.get();
+  exec.seed = core::DeriveSeed(seed, "", "execution");
+
   for (auto& s : systems) {
     s.metrics["demonstrated"] = 1.0;
     for (const auto& [k, v] : segmentation_metrics) s.metrics[k] = v;
-    if (s.system == "direct_repetition") continue;
+    std::vector<execution::ExecutionOutcome> outcomes;
+    if (s.system == "direct_repetition") {
+      for (const auto& w : worlds) {
+        exec.key = w.name;
+        outcomes.push_back(execution::ExecuteDirectRepetition(bos, w.world, goal, exec));
+      }
+      AddExecutionMetrics(outcomes, worlds, &s);
+      continue;
+    }
     const std::string oracle_kind = s.system == "no_dialog" ? "accept_all" : config.oracle.kind;
     const Induced induced = InduceWith(oracle_kind, config, *scenario, bos, truth, segmented, seed);
     s.dialog_cost = induced.cost;
     AddPlanMetrics(induced, scenario->world, &s);
+    if (!induced.ok) continue;
+    const std::vector<execution::ExecutablePlan> plans = {
+        execution::FromStored(induction::MakeStoredPlan(induced.plan, scenario->world,
+                                                        scenario->name(), scenario->name()))};
+    execution::EvaluatePlans(plans, worlds, goal, exec, &outcomes);
+    AddExecutionMetrics(outcomes, worlds, &s);
   }
   result.systems = systems;
   return result;
