@@ -12,6 +12,12 @@
 #include "framework/demo/trace_plot.h"
 #include "framework/trace/trace_io.h"
 
+// PLplot's cairo driver loads fontconfig through libltdl, which keep caches for the life of the
+// process; LeakSanitizer (the asan configuration) reports them. Not ours: suppressed here.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\nleak:libltdl.so\nleak:libcairo.so\nleak:libpango\n";
+}
+
 namespace rpd::demo {
 namespace {
 
