@@ -43,9 +43,10 @@ CLI::App* PlotCommand(CLI::App& app) {
 }
 
 // results/NAME/results.sqlite -> the table on stdout, results/NAME/table.{md,csv,tex}, plots
-void WriteReports(const std::string& results_dir, const std::string& title, bool print) {
+void WriteReports(const std::string& results_dir, const std::string& title,
+                  const experiment::ReportSettings& report, bool print) {
   const experiment::ResultsDb db(DatabaseIn(results_dir), true);
-  const experiment::Table table = experiment::BuildTable(db);
+  const experiment::Table table = experiment::BuildTable(db, report.group_by, report.metrics);
   for (const auto& [format, ext] :
        {std::pair<std::string, std::string>{"md", "md"}, {"csv", "csv"}, {"latex", "tex"}}) {
     const std::string text = experiment::FormatTable(table, format);
@@ -109,7 +110,7 @@ void AddExperimentCommands(CLI::App& app) {
     if (experiment::MpiContext::Get().rank != 0) return;
     std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed: %s\n", summary.ran,
                  summary.skipped, summary.crashed, summary.database.c_str());
-    if (options.shard_count == 1) WriteReports(options.results_dir, e.base.name, true);
+    if (options.shard_count == 1) WriteReports(options.results_dir, e.base.name, e.base.report, true);
     if (summary.crashed > 0) throw ExitCode{3};
   });
 

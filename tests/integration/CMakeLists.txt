@@ -17,3 +17,10 @@ set_tests_properties(integration_install_consumer PROPERTIES TIMEOUT 600 RUN_SER
 # the rpd executable: --help, version names the six libraries of the design card, bad usage exits 2
 add_test(NAME integration_rpd_cli
          COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_cli_test.cmake)
+
+# rpd run on a tiny experiment, its table asserted; resume; a bad config writes nothing
+add_test(NAME integration_rpd_run
+         COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_run
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_test.cmake)
+set_tests_properties(integration_rpd_run PROPERTIES TIMEOUT 600 ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
