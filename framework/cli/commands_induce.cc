@@ -16,6 +16,7 @@
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/dialog/session.h"
+#include "framework/experiment/pipeline.h"
 #include "framework/induction/induce.h"
 #include "framework/induction/knowledge_base.h"
 #include "framework/language/text_format.h"
@@ -25,22 +26,13 @@
 namespace rpd::cli {
 namespace {
 
-std::vector<dialog::ReviewItem> ReviewItems(const induction::BoSequence& bos) {
-  std::vector<dialog::ReviewItem> out;
-  for (const auto& bo : bos) {
-    out.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
-  }
-  return out;
-}
-
 void AddInduceCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "induce",
       "induce a plan from a demonstration (seed section 3.2): object groups, forward trace, "
       "intention dialog, branches, object selection criteria, loops");
-  static std::string scenario_path, trace_path, model_path, truth_path, oracle_kind = "perfect",
-                                                                         answers, transcript_path,
-                                                                         output, kb_dir, kb_name;
+  static std::string scenario_path, trace_path, model_path, truth_path,
+      oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
   static double error_rate = 0.1;
   static std::uint64_t seed = 0;
   cmd->add_option("--scenario", scenario_path, "scenario file (world, script, true intention)")
@@ -53,7 +45,8 @@ void AddInduceCommand(CLI::App& app) {
   trace_opt->excludes(truth_opt);
   std::vector<std::string> kinds;
   for (const auto& info : oracles::OracleRegistry()) kinds.push_back(info.name);
-  cmd->add_option("--oracle", oracle_kind, "who answers: perfect, noisy, accept_all, scripted, console")
+  cmd->add_option("--oracle", oracle_kind,
+                  "who answers: perfect, noisy, accept_all, scripted, console")
       ->check(CLI::IsMember(kinds));
   cmd->add_option("--error-rate", error_rate, "noisy: probability of flipping an item")
       ->check(CLI::Range(0.0, 1.0));
@@ -81,17 +74,8 @@ void AddInduceCommand(CLI::App& app) {
                      seg.reason.c_str());
         throw ExitCode{1};
       }
-      for (const auto& op : analysis::MakeOperations(filtered, seg.segments)) {
-        induction::DemoBo bo;
-        bo.kind = *language::BoKindFromName(trace::BoName(op.kind));
-        bo.p_start_W = op.source;
-        bo.p_end_W = op.destination;
-        bo.grip_counts = op.grip_counts;
-        bo.first_sample = op.first_sample;
-        bo.last_sample = op.last_sample;
-        bos.push_back(bo);
-      }
-      if (t.HasLabels()) truth = ReviewItems(induction::GroundTruthFromTrace(t));
+      bos = experiment::BosFromSegmentation(filtered, seg);
+      if (t.HasLabels()) truth = experiment::ReviewItems(induction::GroundTruthFromTrace(t));
       segmented = t;
       options.review_segmentation = true;
     } else if (!truth_path.empty()) {
@@ -131,9 +115,9 @@ void AddInduceCommand(CLI::App& app) {
     std::printf("plan (Figure 12):\n  %s\n", induction::FormatPlanOutline(r.plan).c_str());
     std::string groups;
     for (size_t k = 0; k < r.plan.roles.size(); ++k) {
-      groups += fmt::format("{}{} {} ({})", k ? ", " : "", r.plan.forward.groups[k].name,
-                            induction::GroupRoleName(r.plan.roles[k]),
-                            r.plan.forward.groups[k].object);
+      groups +=
+          fmt::format("{}{} {} ({})", k ? ", " : "", r.plan.forward.groups[k].name,
+                      induction::GroupRoleName(r.plan.roles[k]), r.plan.forward.groups[k].object);
     }
     std::printf("groups: %s\n", groups.c_str());
     std::printf("precondition (Figure 13), %zu disjunct%s:\n  %s\n", r.plan.precondition.size(),
@@ -144,9 +128,8 @@ void AddInduceCommand(CLI::App& app) {
     core::WriteFileAtomically(output, language::FormatPlanFile(r.plan.plans));
     if (!kb_dir.empty()) {
       induction::KnowledgeBase kb(kb_dir);
-      kb.Store(induction::MakeStoredPlan(r.plan, scenario.world,
-                                         kb_name.empty() ? scenario.name() : kb_name,
-                                         scenario.name()));
+      kb.Store(induction::MakeStoredPlan(
+          r.plan, scenario.world, kb_name.empty() ? scenario.name() : kb_name, scenario.name()));
     }
   });
 }

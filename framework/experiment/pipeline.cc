@@ -60,31 +60,6 @@ bool IsTrained(const std::string& kind) {
   return kind == "tdnn" || kind == "tdnn_viterbi" || kind == "tdnn_multiclass";
 }
 
-std::vector<dialog::ReviewItem> ReviewItems(const induction::BoSequence& bos) {
-  std::vector<dialog::ReviewItem> out;
-  for (const auto& bo : bos) {
-    out.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
-  }
-  return out;
-}
-
-// the segmenter's output as the induction's BO sequence (frames from the filtered vectors)
-induction::BoSequence BosFromSegmentation(const analysis::FilteredTrace& filtered,
-                                          const analysis::SegmentationResult& seg) {
-  induction::BoSequence bos;
-  for (const auto& op : analysis::MakeOperations(filtered, seg.segments)) {
-    induction::DemoBo bo;
-    bo.kind = *language::BoKindFromName(trace::BoName(op.kind));
-    bo.p_start_W = op.source;
-    bo.p_end_W = op.destination;
-    bo.grip_counts = op.grip_counts;
-    bo.first_sample = op.first_sample;
-    bo.last_sample = op.last_sample;
-    bos.push_back(bo);
-  }
-  return bos;
-}
-
 // trains (or, for the untrained kinds, just wraps) the cell's segmenter on its training
 // demonstrations; one model per (segmenter, scenario, demonstrations, experiment seed)
 std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& config,
@@ -286,6 +261,30 @@ void AddExecutionMetrics(const std::vector<execution::ExecutionOutcome>& outcome
 }
 
 }  // namespace
+
+std::vector<dialog::ReviewItem> ReviewItems(const induction::BoSequence& bos) {
+  std::vector<dialog::ReviewItem> out;
+  for (const auto& bo : bos) {
+    out.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
+  }
+  return out;
+}
+
+induction::BoSequence BosFromSegmentation(const analysis::FilteredTrace& filtered,
+                                          const analysis::SegmentationResult& seg) {
+  induction::BoSequence bos;
+  for (const auto& op : analysis::MakeOperations(filtered, seg.segments)) {
+    induction::DemoBo bo;
+    bo.kind = *language::BoKindFromName(trace::BoName(op.kind));
+    bo.p_start_W = op.source;
+    bo.p_end_W = op.destination;
+    bo.grip_counts = op.grip_counts;
+    bo.first_sample = op.first_sample;
+    bo.last_sample = op.last_sample;
+    bos.push_back(bo);
+  }
+  return bos;
+}
 
 TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
                              PipelineCache& cache_handle) {
