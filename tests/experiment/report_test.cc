@@ -34,7 +34,9 @@ TEST(ReportTest, SummarizeByHand) {
 
 // a database with fixed contents: two cells, two systems, hand-chosen metrics
 std::string MakeDb() {
-  const std::string dir = testing::TempDir() + "/rpd_report_test";
+  // one folder per test: CTest runs the tests of this file in parallel processes
+  const std::string dir = testing::TempDir() + "/rpd_report_test_" +
+                          testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const Experiment e = ParseExperiment(
