@@ -28,7 +28,7 @@ set_tests_properties(integration_rpd_run PROPERTIES TIMEOUT 600 ENVIRONMENT "RPD
 # 1 vs 2 jobs, 1 vs 2 shards merged, 1 vs 2 MPI ranks: identical metrics
 add_test(NAME integration_rpd_run_determinism
          COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_run_determinism
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_run_determinism -DSANITIZE=${RPD_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_determinism_test.cmake)
 set_tests_properties(integration_rpd_run_determinism PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
                      ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")

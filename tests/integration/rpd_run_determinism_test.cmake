@@ -33,7 +33,9 @@ if(NOT merged STREQUAL reference)
   message(FATAL_ERROR "2 shards merged differ from 1 process:\n${reference}\n---\n${merged}")
 endif()
 find_program(MPIRUN mpirun)
-if(MPIRUN)
+# OpenMPI keeps allocations for the life of the process that LeakSanitizer reports: the MPI
+# comparison runs in the unsanitized builds only
+if(MPIRUN AND NOT SANITIZE)
   set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
   set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
   run_rpd(mpi "${MPIRUN}" --oversubscribe -n 2 "${RPD}" run "${config}" --results "${WORK_DIR}/mpi"
@@ -44,5 +46,5 @@ if(MPIRUN)
   endif()
   message(STATUS "1 job = 2 jobs = 2 shards = 2 MPI ranks")
 else()
-  message(STATUS "1 job = 2 jobs = 2 shards (no mpirun)")
+  message(STATUS "1 job = 2 jobs = 2 shards (MPI compared in unsanitized builds with mpirun)")
 endif()
