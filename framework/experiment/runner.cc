@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -225,22 +224,36 @@ RunSummary RunExperiment(const Experiment& experiment, const TrialFunction& run_
 }
 
 int MergeShards(const std::string& results_dir) {
-  const std::regex pattern(R"(shard-(\d+)-of-(\d+)\.sqlite)");
+  // shard-I-of-N.sqlite (parsed by hand: GCC 12 warns falsely inside std::regex under ASan)
+  const auto shard_count_of = [](const std::string& name) -> int {
+    const std::string prefix = "shard-", middle = "-of-", suffix = ".sqlite";
+    if (name.rfind(prefix, 0) != 0 || name.size() <= suffix.size() ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      return -1;
+    }
+    const std::string core =
+        name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    const auto at = core.find(middle);
+    if (at == std::string::npos || at == 0) return -1;
+    const std::string index = core.substr(0, at), count = core.substr(at + middle.size());
+    const auto digits = [](const std::string& t) {
+      return !t.empty() &&
+             std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    return digits(index) && digits(count) ? std::stoi(count) : -1;
+  };
   std::vector<std::string> shards;
   int count = -1;
   if (fs::is_directory(results_dir)) {
     for (const auto& entry : fs::directory_iterator(results_dir)) {
-      std::smatch m;
-      const std::string name = entry.path().filename().string();
-      if (std::regex_match(name, m, pattern)) {
-        const int n = std::stoi(m[2]);
-        if (count >= 0 && n != count) {
-          throw DataError(fmt::format("{}: shard files of different counts ({} and {})",
-                                      results_dir, count, n));
-        }
-        count = n;
-        shards.push_back(entry.path().string());
+      const int n = shard_count_of(entry.path().filename().string());
+      if (n < 0) continue;
+      if (count >= 0 && n != count) {
+        throw DataError(
+            fmt::format("{}: shard files of different counts ({} and {})", results_dir, count, n));
       }
+      count = n;
+      shards.push_back(entry.path().string());
     }
   }
   if (shards.empty()) {
