@@ -59,3 +59,20 @@ function(rpd_add_test name)
     PROPERTIES ${_props}
     DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# rpd_add_subfolders()
+#   add_subdirectory for every folder beside the calling CMakeLists.txt that has a CMakeLists.txt
+#   (tests/ and bench/ mirror framework/; RPD_ONLY_FOLDERS restricts them like framework/).
+function(rpd_add_subfolders)
+  file(GLOB _dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT _dirs)
+  foreach(dir IN LISTS _dirs)
+    get_filename_component(_name ${dir} NAME)
+    if(RPD_ONLY_FOLDERS AND NOT _name IN_LIST RPD_ONLY_FOLDERS AND NOT _name STREQUAL "integration")
+      continue()
+    endif()
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endfunction()
