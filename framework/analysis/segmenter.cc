@@ -403,7 +403,7 @@ SegmenterModel ParseSegmenterModel(const std::string& text, const std::string& f
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error and out_of_range (number overflow)
     throw ModelError(file, fmt::format("not a segmenter model (invalid JSON: {})", e.what()));
   }
   if (!j.is_object() || !j.contains("format") || j["format"] != kModelFormat) {

@@ -458,6 +458,9 @@ Document ParseJson(std::string_view text, std::string_view file_name) {
   } catch (const json::parse_error& e) {
     throw rpd::ParseError(
         fmt::format("{}: invalid JSON at byte {}: {}", file_name, e.byte, e.what()));
+  } catch (const json::exception& e) {
+    // out_of_range.406: a number literal that overflows a double ("1e400").
+    throw rpd::ParseError(fmt::format("{}: invalid JSON: {}", file_name, e.what()));
   }
   return DocumentFromJson(j, file_name);
 }

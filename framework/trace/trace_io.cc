@@ -314,7 +314,7 @@ TraceMetadata ParseTraceSidecar(std::string_view text, const std::string& file_n
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error and out_of_range (number overflow)
     throw ParseError(fmt::format("{}: invalid JSON: {}", file_name, e.what()));
   }
   if (!j.is_object()) {

@@ -95,6 +95,7 @@ TEST(SegmenterTest, SaveLoadRoundTripGivesTheSameActivations) {
 TEST(SegmenterTest, CorruptOrMismatchedModelFilesAreClearErrors) {
   EXPECT_THAT(ModelErrorOf("{\"format\": "),
               HasSubstr("m.json: not a segmenter model (invalid JSON"));
+  EXPECT_THAT(ModelErrorOf("[1e999]"), HasSubstr("m.json: not a segmenter model (invalid JSON"));
   EXPECT_EQ(ModelErrorOf(R"({"format": "rpd-trace"})"),
             "m.json: not a segmenter model: field 'format' is not \"rpd-segmenter-model\"");
   nlohmann::json j = nlohmann::json::parse(FormatSegmenterModel(ShortBank()));

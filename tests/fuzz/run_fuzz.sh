@@ -3,7 +3,10 @@
 # for a bounded time on tests/fuzz/corpus. Exits non-zero when the fuzzer finds a crash, a
 # sanitizer report, a non-ParseError exception or a round-trip violation.
 #
-#   tests/fuzz/run_fuzz.sh [SECONDS] [BUILD_DIR]      (defaults: 60, build-fuzz)
+#   tests/fuzz/run_fuzz.sh [SECONDS] [BUILD_DIR] [SEED]   (defaults: 60, build-fuzz, 1)
+#
+# The libFuzzer seed is fixed (and printed) so that a CI failure reproduces with the same command;
+# pass another seed to explore further.
 #
 # The main build uses gcc and cannot build libFuzzer targets, so this script compiles the few
 # sources it needs (rpd_core's error.cc, rpd_language) directly in one clang command line.
@@ -12,6 +15,7 @@ set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="${2:-${root}/build-fuzz}"
+seed="${3:-1}"
 mkdir -p "${out}/work-corpus" "${out}/artifacts"
 
 sources=(
@@ -35,9 +39,9 @@ clang++-14 -std=c++20 -O1 -g -fno-omit-frame-pointer \
 cp -f "${root}/tests/fuzz/corpus/"* "${root}/tests/data/language/"*.cond \
   "${root}/tests/data/language/"*.plan "${out}/work-corpus/"
 
-echo "run_fuzz: fuzzing for ${seconds} s" >&2
+echo "run_fuzz: fuzzing for ${seconds} s with -seed=${seed}" >&2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-"${out}/plan_parser_fuzz" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
+"${out}/plan_parser_fuzz" -seed="${seed}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
   -max_len=4096 -artifact_prefix="${out}/artifacts/" -print_final_stats=1 \
   "${out}/work-corpus"

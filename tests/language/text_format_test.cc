@@ -306,6 +306,11 @@ TEST(JsonFormatTest, ErrorsNameThePath) {
             "p.json: invalid JSON at byte 2: [json.exception.parse_error.101] parse "
             "error at line 1, column 2: syntax error while parsing object key - "
             "unexpected end of input; expected string literal");
+  // a number that overflows a double is nlohmann's out_of_range, not a parse_error (found by the
+  // fuzzer); it must still be a ParseError naming the file
+  EXPECT_EQ(message("1e400"),
+            "p.json: invalid JSON: [json.exception.out_of_range.406] number overflow parsing "
+            "'1e400'");
 }
 
 }  // namespace

@@ -246,6 +246,7 @@ TEST(TraceIoTest, SidecarErrorsNameTheField) {
     return "no error";
   };
   EXPECT_THAT(error_of("{"), HasSubstr("s.json: invalid JSON: "));
+  EXPECT_THAT(error_of(R"({"format": 1e400})"), HasSubstr("s.json: invalid JSON: "));
   EXPECT_EQ(error_of("[]"), "s.json: expected a JSON object; got array");
   EXPECT_EQ(error_of("{}"), "s.json: field 'format': expected \"rpd-trace\"; got nothing");
   EXPECT_EQ(error_of(R"({"format": "rpd-trace", "format_version": 2})"),
