@@ -45,7 +45,7 @@ file(STRINGS "${RPD_SUITESPARSE_INCLUDE_DIR}/SuiteSparse_config.h" _ss_version_l
 if(NOT TARGET rpd::sundials)
   add_library(rpd::sundials INTERFACE IMPORTED)
   set_target_properties(rpd::sundials PROPERTIES
-    INTERFACE_LINK_LIBRARIES "SUNDIALS::cvode_static;SUNDIALS::nvecserial_static;SUNDIALS::sunmatrixsparse_static;SUNDIALS::sunlinsolklu_static;SUNDIALS::sunmatrixdense_static;SUNDIALS::sunlinsoldense_static;rpd::suitesparse"
+    INTERFACE_LINK_LIBRARIES "SUNDIALS::cvode_static;SUNDIALS::nvecserial_static;SUNDIALS::sunmatrixsparse_static;SUNDIALS::sunlinsolklu_static;SUNDIALS::sunmatrixdense_static;SUNDIALS::sunlinsoldense_static;SUNDIALS::sunnonlinsolfixedpoint_static;rpd::suitesparse"
     INTERFACE_LINK_OPTIONS "LINKER:--exclude-libs,ALL")
 endif()
 

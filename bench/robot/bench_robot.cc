@@ -116,6 +116,8 @@ const std::vector<Variant>& Variants() {
       {"RKFeldberg_acc1e-3", "RungeKuttaFeldberg", 1e-3, false, 0.0},
       {"SemiExplicitEuler_fixed1ms", "SemiExplicitEuler", 1e-3, false, 1e-3},
       {"SemiExplicitEuler2_acc1e-3", "SemiExplicitEuler2", 1e-3, false, 0.0},
+      {"SemiExplicitEuler_fixed_tick", "SemiExplicitEuler", 1e-3, true, 0.0},
+      {"SemiExplicitEuler2_acc1e-2", "SemiExplicitEuler2", 1e-2, false, 0.0},
       {"Verlet_acc1e-3", "Verlet", 1e-3, false, 0.0},
   };
   return v;

@@ -650,8 +650,14 @@ class Run {
 OdeSolverConfig DefaultOperatorOde() {
   OdeSolverConfig c;
   c.method = "adams";
-  c.relative_tolerance = 1e-5;
-  c.absolute_tolerance = 1e-7;  // deflections: 1 count = 2e-3
+  // non-stiff (the fastest mode is the tremor, ~10 Hz) and restarted every period: functional
+  // iteration avoids a finite-difference Jacobian and an LU factorization per restart
+  c.nonlinear_solver = "fixed_point";
+  // deflections are fractions of full travel and the bowl reads them in counts of 2e-3: these
+  // keep the global error within a tenth of a count (tests/demo/operator_test.cc); 1e-5 / 1e-7
+  // cost 25 % more CVODE steps for nothing the trace can show
+  c.relative_tolerance = 1e-4;
+  c.absolute_tolerance = 1e-6;
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <fmt/format.h>
 
@@ -24,6 +25,7 @@ struct OdeSolver::Impl {
   N_Vector y = nullptr;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
+  SUNNonlinearSolver nonlinear = nullptr;
   void* cvode = nullptr;
   double t = 0.0;
   std::string callback_error;
@@ -32,6 +34,7 @@ struct OdeSolver::Impl {
   ~Impl() {
     if (cvode) CVodeFree(&cvode);
     if (solver) SUNLinSolFree(solver);
+    if (nonlinear) SUNNonlinSolFree(nonlinear);
     if (matrix) SUNMatDestroy(matrix);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
@@ -86,6 +89,11 @@ struct OdeSolver::Impl {
       throw ConfigError(
           fmt::format("ode.method: expected one of [bdf, adams]; got '{}'", config.method));
     }
+    if (config.nonlinear_solver != "newton" && config.nonlinear_solver != "fixed_point") {
+      throw ConfigError(
+          fmt::format("ode.nonlinear_solver: expected one of [newton, fixed_point]; got '{}'",
+                      config.nonlinear_solver));
+    }
     RPD_DEMAND(SUNContext_Create(nullptr, &ctx) == 0, "SUNContext_Create failed");
     y = N_VNew_Serial(n, ctx);
     RPD_DEMAND(y != nullptr, "N_VNew_Serial failed");
@@ -99,6 +107,13 @@ struct OdeSolver::Impl {
                "CVodeSStolerances failed");
     CVodeSetMaxNumSteps(cvode, config.max_steps);
     if (config.max_step > 0) CVodeSetMaxStep(cvode, config.max_step);
+    if (config.nonlinear_solver == "fixed_point") {
+      nonlinear = SUNNonlinSol_FixedPoint(y, 0, ctx);
+      RPD_DEMAND(nonlinear != nullptr, "SUNNonlinSol_FixedPoint returned NULL");
+      RPD_DEMAND(CVodeSetNonlinearSolver(cvode, nonlinear) == CV_SUCCESS,
+                 "CVodeSetNonlinearSolver failed");
+      return;  // functional iteration needs neither a matrix nor a linear solver
+    }
     if (config.linear_solver == "klu") {
       matrix = SUNSparseMatrix(n, n, pattern.nonZeros(), CSC_MAT, ctx);
       RPD_DEMAND(matrix != nullptr, "SUNSparseMatrix failed");
@@ -138,6 +153,11 @@ OdeSolver::OdeSolver(int size, OdeRhs rhs, OdeSparseJacobian jacobian,
   if (config.linear_solver != "klu") {
     throw ConfigError(fmt::format("ode.linear_solver: the sparse constructor needs 'klu'; got '{}'",
                                   config.linear_solver));
+  }
+  if (config.nonlinear_solver != "newton") {
+    throw ConfigError(fmt::format(
+        "ode.nonlinear_solver: the sparse constructor (a KLU Jacobian) needs 'newton'; got '{}'",
+        config.nonlinear_solver));
   }
   RPD_DEMAND(size > 0 && pattern.rows() == size && pattern.cols() == size,
              "OdeSolver: the Jacobian pattern must be size x size");
@@ -182,7 +202,9 @@ OdeStatistics OdeSolver::statistics() const {
   OdeStatistics s;
   CVodeGetNumSteps(impl_->cvode, &s.steps);
   CVodeGetNumRhsEvals(impl_->cvode, &s.rhs_evaluations);
-  CVodeGetNumJacEvals(impl_->cvode, &s.jacobian_evaluations);
+  if (impl_->solver != nullptr) {  // no linear solver with fixed-point iteration
+    CVodeGetNumJacEvals(impl_->cvode, &s.jacobian_evaluations);
+  }
   CVodeGetNumErrTestFails(impl_->cvode, &s.error_test_failures);
   return s;
 }

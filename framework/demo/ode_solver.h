@@ -23,6 +23,10 @@ namespace rpd::demo {
 struct OdeSolverConfig {
   std::string method = "bdf";           // bdf (stiff) or adams (non-stiff)
   std::string linear_solver = "dense";  // dense (finite-difference Jacobian) or klu (sparse)
+  /// newton (with the linear solver above) or fixed_point (functional iteration, no Jacobian and
+  /// no linear solver: the classical pairing with adams for non-stiff problems, much cheaper for
+  /// small systems that are restarted often)
+  std::string nonlinear_solver = "newton";
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-9;
   int max_steps = 100000;  // per AdvanceTo call
@@ -86,6 +90,7 @@ template <class Archive>
 void OdeSolverConfig::Serialize(Archive* a) {
   a->Visit("method", &method, core::OneOf{{"bdf", "adams"}});
   a->Visit("linear_solver", &linear_solver, core::OneOf{{"dense", "klu"}});
+  a->Visit("nonlinear_solver", &nonlinear_solver, core::OneOf{{"newton", "fixed_point"}});
   a->Visit("relative_tolerance", &relative_tolerance, core::Range{1e-14, 1.0});
   a->Visit("absolute_tolerance", &absolute_tolerance, core::Range{1e-16, 1.0});
   a->Visit("max_steps", &max_steps, core::Range{1, 1e9});

@@ -238,7 +238,8 @@ Eigen::Vector3d PoseRotationError(const Eigen::Isometry3d& X_a, const Eigen::Iso
 
 struct ObjectRecord {
   ObjectSpec spec;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // pose at the last rebuild
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // pose while it rests
+  Eigen::Isometry3d X_TO = Eigen::Isometry3d::Identity();  // pose in the tool frame while gripped
 };
 
 class SimulatedRobot::Impl {
@@ -252,9 +253,7 @@ class SimulatedRobot::Impl {
     const KinematicChain& chain = model_.chain;
     // tear down an earlier system in dependency order: handles and the integrator first
     integ_.reset();
-    welds_.clear();
-    handles_.clear();
-    object_bodies_.clear();
+    payload_body_.reset();
     arm_.clear();
     servo_ = nullptr;
     forces_.reset();
@@ -310,21 +309,15 @@ class SimulatedRobot::Impl {
                        Eigen::Vector3d(0, 0, -config_.gravity), config_.servo, computed_torque);
     servo_ = servo;
     SimTK::Force::Custom(*forces_, servo);  // the force subsystem owns it
-    // objects: ground -> free object body -> free handle body (welded to the tool when gripped)
-    for (const ObjectRecord& rec : objects_) {
+    // the gripped object, if any, is a body welded to the last link (a Weld mobilizer: no degrees
+    // of freedom and no constraint); resting objects are not in the multibody system at all
+    // (contact is not simulated, so they only need their pose)
+    if (gripped_) {
+      const ObjectRecord& rec = objects_[*gripped_];
       const SimTK::Body::Rigid body(ToMassProperties(ObjectInertial(rec.spec)));
-      SimTK::MobilizedBody::Free obj(matter_->Ground(), SimTK::Transform(), body,
-                                     SimTK::Transform());
-      const double hm = 1e-3 * rec.spec.mass;
-      const SimTK::Body::Rigid handle_body(
-          SimTK::MassProperties(hm, SimTK::Vec3(0), SimTK::Inertia(hm * 1e-4)));
-      SimTK::MobilizedBody::Free handle(obj, SimTK::Transform(), handle_body, SimTK::Transform());
-      SimTK::Constraint::Weld weld(arm_.back(), ToTransform(chain.X_LT()), handle,
-                                   SimTK::Transform());
-      weld.setDisabledByDefault(true);
-      object_bodies_.push_back(obj);
-      handles_.push_back(handle);
-      welds_.push_back(weld);
+      payload_body_ = std::make_unique<SimTK::MobilizedBody::Weld>(
+          arm_.back(), ToTransform(chain.X_LT() * rec.X_TO), body, SimTK::Transform());
+      servo->set_payload(TransformInertial(ObjectInertial(rec.spec), rec.X_TO));
     }
     SimTK::State state = system_->realizeTopology();
     system_->realizeModel(state);
@@ -333,16 +326,9 @@ class SimulatedRobot::Impl {
       arm_[i].setOneQ(state, SimTK::MobilizerQIndex(0), q[i]);
       arm_[i].setOneU(state, SimTK::MobilizerUIndex(0), u[i]);
     }
-    for (size_t k = 0; k < objects_.size(); ++k) {
-      object_bodies_[k].setQToFitTransform(state, ToTransform(objects_[k].X_WO));
-      object_bodies_[k].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-      object_bodies_[k].lock(state, SimTK::Motion::Position);
-      handles_[k].lock(state, SimTK::Motion::Position);
-    }
     WriteSetpoint(&state, t, q_sp_, qd_sp_);
     integ_ = MakeIntegrator();
     integ_->initialize(state);
-    if (gripped_) Attach(*gripped_);
   }
 
   std::unique_ptr<SimTK::Integrator> MakeIntegrator() const {
@@ -362,8 +348,6 @@ class SimulatedRobot::Impl {
       integ = std::make_unique<SimTK::VerletIntegrator>(*system_);
     RPD_DEMAND(integ != nullptr, "unknown integrator survived validation");
     integ->setAccuracy(config_.accuracy);
-    // weld (grasp) constraint violation kept to a micrometre whatever the accuracy
-    integ->setConstraintTolerance(std::min(config_.accuracy, 1e-6));
     if (config_.fixed_step > 0.0) integ->setFixedStepSize(config_.fixed_step);
     return integ;
   }
@@ -396,8 +380,8 @@ class SimulatedRobot::Impl {
   }
 
   Eigen::Isometry3d ObjectPoseNow(size_t k) const {
-    system_->realize(state(), SimTK::Stage::Position);
-    return FromTransform(object_bodies_[k].getBodyTransform(state()));
+    if (gripped_ && *gripped_ == k) return model_.chain.CalcToolPose(Q()) * objects_[k].X_TO;
+    return objects_[k].X_WO;
   }
 
   // ----- stepping -----------------------------------------------------------------------------
@@ -505,45 +489,30 @@ class SimulatedRobot::Impl {
     const auto between = ObjectBetweenJaws();
     const double stop = between ? std::max(g.min_width, between->second) : g.min_width;
     width_ = std::max(stop, width_ - step);
-    if (between && width_ <= stop + 1e-12) {
-      gripped_ = between->first;
-      Attach(between->first);
-    }
+    if (between && width_ <= stop + 1e-12) Attach(between->first);
   }
 
-  // weld object k to the tool where it is now
+  // rebuilds the system at the current state (called at a set-point boundary)
+  void Rebuild() {
+    const Eigen::VectorXd q = Q(), u = U();
+    Build(q, u, integ_->getTime());
+  }
+
+  // weld object k to the tool where it is now: the system is rebuilt with the object as a body
+  // welded to the last link, and the servo's gravity compensation takes it as payload
   void Attach(size_t k) {
-    SimTK::State s = integ_->getState();
-    system_->realize(s, SimTK::Stage::Position);
-    const SimTK::Transform X_WO = object_bodies_[k].getBodyTransform(s);
-    const SimTK::Transform X_WT =
-        arm_.back().getBodyTransform(s) * ToTransform(model_.chain.X_LT());
-    handles_[k].unlock(s);
-    handles_[k].setQToFitTransform(s, ~X_WO * X_WT);
-    handles_[k].lock(s, SimTK::Motion::Position);
-    object_bodies_[k].unlock(s);
-    welds_[k].enable(s);
-    system_->realize(s, SimTK::Stage::Position);
-    // the payload for gravity compensation, in the tool frame
-    Inertial payload = ObjectInertial(objects_[k].spec);
-    payload = TransformInertial(payload, FromTransform(~X_WT * X_WO));
-    servo_->set_payload(payload);
-    integ_->initialize(s);
+    objects_[k].X_TO = model_.chain.CalcToolPose(Q()).inverse() * objects_[k].X_WO;
+    gripped_ = k;
+    Rebuild();
   }
 
+  // the gripped object stays where it is now, at rest, and leaves the multibody system
   void Detach() {
     if (!gripped_) return;
     const size_t k = *gripped_;
-    SimTK::State s = integ_->getState();
-    welds_[k].disable(s);
-    system_->realize(s, SimTK::Stage::Position);
-    const SimTK::Transform X_WO = object_bodies_[k].getBodyTransform(s);
-    object_bodies_[k].setQToFitTransform(s, X_WO);
-    object_bodies_[k].setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    object_bodies_[k].lock(s, SimTK::Motion::Position);
-    servo_->set_payload(Inertial{});
+    objects_[k].X_WO = ObjectPoseNow(k);
     gripped_.reset();
-    integ_->initialize(s);
+    Rebuild();
   }
 
   // ----- motions ------------------------------------------------------------------------------
@@ -777,8 +746,7 @@ class SimulatedRobot::Impl {
   std::vector<SimTK::MobilizedBody> arm_;
   ServoForce* servo_ = nullptr;
   std::vector<ObjectRecord> objects_;
-  std::vector<SimTK::MobilizedBody::Free> object_bodies_, handles_;
-  std::vector<SimTK::Constraint::Weld> welds_;
+  std::unique_ptr<SimTK::MobilizedBody::Weld> payload_body_;  // the gripped object, if any
   std::unique_ptr<SimTK::Integrator> integ_;
   Eigen::VectorXd kp_, kd_;
   Eigen::VectorXd q_sp_, qd_sp_;
@@ -881,15 +849,11 @@ void SimulatedRobot::AddObject(const ObjectSpec& spec, const Eigen::Isometry3d& 
     throw DataError(
         fmt::format("AddObject: object '{}' needs a positive mass and sizes", spec.name));
   }
-  // keep every object where it is now, then rebuild with the new one
-  for (size_t k = 0; k < m.objects_.size(); ++k) m.objects_[k].X_WO = m.ObjectPoseNow(k);
+  // resting objects are not simulated bodies (Impl::Build), so adding one needs no rebuild
   ObjectRecord rec;
   rec.spec = spec;
   rec.X_WO = X_WO;
   m.objects_.push_back(rec);
-  const Eigen::VectorXd q = m.Q(), u = m.U();
-  const double t = m.integ_->getTime();
-  m.Build(q, u, t);
 }
 
 void SimulatedRobot::AddObject(const std::string& name, ObjectShape shape,

@@ -10,11 +10,12 @@
 // (q_sp + q̇_sp (t - t_k)) plus gravity compensation from the chain (including a gripped payload).
 // The set-points live in a discrete state variable of that force and change every
 // 1/setpoint_rate_hz seconds. The gains are scaled per joint to the diagonal of the mass matrix at
-// the start configuration (servo_bandwidth_hz, servo_damping_ratio). Objects: each object is a free
-// body that is locked (held in place) while it rests, and is carried by the gripper through a
-// Constraint::Weld while gripped; released, it is locked again where it is. Contact is not
-// simulated (README.md). The gripper's jaws are kinematic: the width moves at GripperParams::speed
-// toward its command and stops on an object between the jaws.
+// the start configuration (servo_bandwidth_hz, servo_damping_ratio). Objects: a resting object is
+// not part of the multibody system (only its pose is kept); the gripped object is a body welded
+// to the last link by a Weld mobilizer (no degrees of freedom, no constraint), added by
+// rebuilding the system at the grasp and removed at the release, where it stays at rest. Contact is
+// not simulated (README.md). The gripper's jaws are kinematic: the width moves at
+// GripperParams::speed toward its command and stops on an object between the jaws.
 //
 // Errors: invalid configs throw rpd::ConfigError; expected failures (unreachable targets, a
 // simulation that produced NaN) are returned in MotionResult with a reason. After a NaN the robot

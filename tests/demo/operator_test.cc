@@ -101,6 +101,52 @@ TEST(OperatorDynamicsTest, StepResponseOvershootsAndSettles) {
   EXPECT_NEAR(dynamics.Deflection()[4], p.crosstalk * 0.5, 1e-4);
 }
 
+// The demonstrations' ODE settings (Adams with fixed-point iteration, restarted every period)
+// against the closed-form step response of the neuromuscular lag, and against Newton iteration.
+TEST(OperatorDynamicsTest, DefaultOdeMatchesTheClosedFormStepResponse) {
+  OperatorParameters p;
+  p.tremor_amplitude = 0.0;
+  p.neuromuscular_frequency = 3.0;
+  p.neuromuscular_damping = 0.6;
+  p.crosstalk = 0.0;
+  const double h = 0.01, u = 0.4;
+  const OdeSolverConfig fixed_point = DefaultOperatorOde();
+  ASSERT_EQ(fixed_point.nonlinear_solver, "fixed_point");
+  OdeSolverConfig newton = fixed_point;
+  newton.nonlinear_solver = "newton";
+  OperatorDynamics a(p, h, fixed_point), b(p, h, newton);
+  const double w = 2.0 * M_PI * p.neuromuscular_frequency, z = p.neuromuscular_damping;
+  const double wd = w * std::sqrt(1.0 - z * z);
+  double worst = 0.0, worst_ab = 0.0;
+  for (int k = 1; k <= 200; ++k) {
+    ASSERT_TRUE(a.Advance(Eigen::Vector3d(u, 0.0, 0.0), {}).ok);
+    ASSERT_TRUE(b.Advance(Eigen::Vector3d(u, 0.0, 0.0), {}).ok);
+    const double t = k * h;
+    const double exact =
+        u * (1.0 - std::exp(-z * w * t) *
+                       (std::cos(wd * t) + z / std::sqrt(1.0 - z * z) * std::sin(wd * t)));
+    worst = std::max(worst, std::abs(a.Deflection()[0] - exact));
+    worst_ab = std::max(worst_ab, std::abs(a.Deflection()[0] - b.Deflection()[0]));
+  }
+  // one device count is 2e-3 of full travel: both stay within a tenth of a count (the default
+  // rtol 1e-4 gives ~1.2e-4 at the peak of the overshoot)
+  EXPECT_LT(worst, 2e-4);
+  EXPECT_LT(worst_ab, 2e-4);
+  EXPECT_EQ(a.statistics().jacobian_evaluations, 0);
+}
+
+TEST(OperatorDynamicsTest, RejectsAnUnknownNonlinearSolver) {
+  OdeSolverConfig c = DefaultOperatorOde();
+  c.nonlinear_solver = "anderson";
+  try {
+    OperatorDynamics d(OperatorParameters{}, 0.01, c);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "ode.nonlinear_solver: expected one of [newton, fixed_point]; got 'anderson'");
+  }
+}
+
 TEST(OperatorDynamicsTest, TremorHasAboutTheRequestedAmplitude) {
   OperatorParameters p;
   p.tremor_amplitude = 0.01;
