@@ -64,7 +64,12 @@ intention:
       variables: ["(307 65 460)"]
 variations:
   placements:
-    - {object: cyl1, x: !Uniform {min: 0.14, max: 0.32}, y: !Uniform {min: 0.22, max: 0.29}}
+    # cyl1 (demonstrated at (220, 225)) stays within the PUMA's reach at transfer height (the
+    # wrist centre within ~0.43 m of the shoulder; around x > 0.24 with y > 0.24 it is not) and
+    # clear of cub1's demonstrated place (225, 205), which the induced plan's precondition asks to
+    # be free: 300 draws, 0 unreachable (the earlier x 0.14-0.32, y 0.22-0.29 put 15 of 40 out of
+    # reach)
+    - {object: cyl1, x: !Uniform {min: 0.14, max: 0.225}, y: !Uniform {min: 0.225, max: 0.245}}
     - {object: cyl2, x: !Uniform {min: 0.26, max: 0.32}, y: !Uniform {min: 0.03, max: 0.12}}
     - {object: cub2, x: !Uniform {min: 0.12, max: 0.20}, y: !Uniform {min: 0.03, max: 0.16}}
   compartments:

@@ -20,6 +20,7 @@
 #include "framework/core/error.h"
 #include "framework/core/random.h"
 #include "framework/core/yaml_archive.h"
+#include "framework/demo/generate.h"
 #include "framework/execution/execution.h"
 #include "framework/language/text_format.h"
 #include "framework/world/scenario.h"
@@ -77,7 +78,8 @@ void AddExecuteCommands(CLI::App& app) {
   auto* w2 = cmd->add_option("--worlds", worlds_dir, "a folder of world files (rpd worlds)");
   w1->excludes(w2);
   cmd->add_option("--goal", goal_text, "goal condition (planning-language text, mm)");
-  cmd->add_option("--scenario", scenario_path, "take the goal from this scenario's intention");
+  cmd->add_option("--scenario", scenario_path,
+                  "take the goal from this scenario's intention (a name or a file)");
   cmd->add_option("--select", select, "greedy | cost");
   cmd->add_option("--instantiate", instantiate, "random | first | cheapest");
   cmd->add_flag("--simulate", simulate, "run on the Simbody PUMA (default: world model only)");
@@ -91,28 +93,38 @@ void AddExecuteCommands(CLI::App& app) {
     if (goal_text.empty() == scenario_path.empty()) {
       throw ConfigError("execute: expected exactly one of --goal and --scenario");
     }
-    const language::Condition goal = goal_text.empty()
-                                         ? ScenarioGoal(world::LoadScenario(scenario_path))
-                                         : language::ParseCondition(goal_text, "--goal");
+    const language::Condition goal =
+        goal_text.empty()
+            ? ScenarioGoal(world::LoadScenario(demo::ResolveScenarioPath(scenario_path)))
+            : language::ParseCondition(goal_text, "--goal");
     std::vector<execution::ExecutablePlan> plans;
     namespace fs = std::filesystem;
     if (fs::is_directory(plan_path)) {
       plans = execution::LoadPlans(induction::KnowledgeBase(plan_path));
     } else {
       const fs::path p(plan_path);
-      const induction::KnowledgeBase kb(p.parent_path().string());
+      const std::string dir = p.parent_path().empty() ? "." : p.parent_path().string();
+      if (!fs::exists(p)) throw ConfigError(fmt::format("--plan: no such file: {}", plan_path));
+      if (!fs::exists(fs::path(dir) / "index.yaml")) {
+        throw ConfigError(fmt::format(
+            "--plan: {} is not in a knowledge base (no index.yaml in {}); execution needs the "
+            "stored, objectified form: run `rpd induce ... --kb DIR` and pass DIR or "
+            "DIR/NAME.plan",
+            plan_path, dir));
+      }
+      const induction::KnowledgeBase kb(dir);
       const std::string name = p.stem().string();
       const induction::KnowledgeEntry* e = kb.Find(name);
       if (e == nullptr) {
         throw ConfigError(fmt::format("--plan: no plan named '{}' in the index of {}", name,
-                                      p.parent_path().string()));
+                                      dir + "/index.yaml"));
       }
       plans.push_back(execution::ExecutablePlan{kb.Load(name), *e});
     }
     std::vector<execution::LabelledWorld> worlds;
     if (!world_path.empty()) {
-      worlds.push_back({fs::path(world_path).stem().string(), world::LoadWorldFile(world_path),
-                        std::nullopt});
+      worlds.push_back(
+          {fs::path(world_path).stem().string(), world::LoadWorldFile(world_path), std::nullopt});
     } else {
       const std::string labels_path = worlds_dir + "/labels.yaml";
       WorldLabels labels;
@@ -132,7 +144,7 @@ void AddExecuteCommands(CLI::App& app) {
         worlds.push_back(std::move(lw));
       }
     }
-    const robot::RobotModel robot = robot::LoadRobotModel(robot_path);
+    const robot::RobotModel robot = robot::LoadRobotModel(demo::ResolveDataPath(robot_path));
     execution::ExecutionOptions o;
     o.selection = execution::ParseSelectionPolicy(select);
     o.instantiation = execution::ParseInstantiationPolicy(instantiate);
@@ -140,7 +152,8 @@ void AddExecuteCommands(CLI::App& app) {
     o.robot = &robot;
     o.seed = seed;
     std::vector<execution::ExecutionOutcome> outcomes;
-    const execution::AggregateMetrics m = execution::EvaluatePlans(plans, worlds, goal, o, &outcomes);
+    const execution::AggregateMetrics m =
+        execution::EvaluatePlans(plans, worlds, goal, o, &outcomes);
     for (size_t i = 0; i < outcomes.size(); ++i) {
       const auto& r = outcomes[i];
       std::printf("%s: %s plan=%s groups=%zu needless=%d path=%.3f m time=%.2f s%s%s\n",
@@ -149,10 +162,11 @@ void AddExecuteCommands(CLI::App& app) {
                   r.needless_manipulations, r.path_length, r.execution_time,
                   r.reason.empty() ? "" : " : ", r.reason.c_str());
     }
-    std::printf("aggregate: worlds=%d applicable=%d succeeded=%d refused=%d correctly_refused=%d "
-                "needless=%d mean_path=%.3f m mean_time=%.2f s\n",
-                m.worlds, m.applicable, m.succeeded, m.refused, m.correctly_refused,
-                m.needless_manipulations, m.mean_path_length, m.mean_execution_time);
+    std::printf(
+        "aggregate: worlds=%d applicable=%d succeeded=%d refused=%d correctly_refused=%d "
+        "needless=%d mean_path=%.3f m mean_time=%.2f s\n",
+        m.worlds, m.applicable, m.succeeded, m.refused, m.correctly_refused,
+        m.needless_manipulations, m.mean_path_length, m.mean_execution_time);
     if (!valii_path.empty() && !outcomes.empty()) {
       core::WriteFileAtomically(
           valii_path, execution::ValIIProgram(outcomes.back().sequenced.program, "rpdprogram"));
@@ -163,12 +177,12 @@ void AddExecuteCommands(CLI::App& app) {
   static std::string w_scenario, w_out;
   static int w_count = 10;
   static std::uint64_t w_seed = 0;
-  worlds_cmd->add_option("--scenario", w_scenario, "scenario file")->required();
+  worlds_cmd->add_option("--scenario", w_scenario, "scenario name or file")->required();
   worlds_cmd->add_option("--count", w_count, "number of worlds")->required();
   worlds_cmd->add_option("--seed", w_seed, "seed")->required();
   worlds_cmd->add_option("--out", w_out, "output folder")->required();
   worlds_cmd->callback([] {
-    const world::Scenario s = world::LoadScenario(w_scenario);
+    const world::Scenario s = world::LoadScenario(demo::ResolveScenarioPath(w_scenario));
     const language::Condition goal = ScenarioGoal(s);
     std::filesystem::create_directories(w_out);
     WorldLabels labels;

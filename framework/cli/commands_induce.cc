@@ -15,6 +15,7 @@
 #include "framework/cli/command_registry.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
+#include "framework/demo/generate.h"
 #include "framework/dialog/session.h"
 #include "framework/experiment/pipeline.h"
 #include "framework/induction/induce.h"
@@ -57,7 +58,7 @@ void AddInduceCommand(CLI::App& app) {
   cmd->add_option("--kb", kb_dir, "also store the plan in this knowledge base directory");
   cmd->add_option("--kb-name", kb_name, "name in the knowledge base (default: the scenario's)");
   cmd->callback([] {
-    const world::Scenario scenario = world::LoadScenario(scenario_path);
+    const world::Scenario scenario = world::LoadScenario(demo::ResolveScenarioPath(scenario_path));
     induction::InductionOptions options;
     induction::BoSequence bos;
     std::vector<dialog::ReviewItem> truth;

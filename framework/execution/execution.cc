@@ -30,14 +30,22 @@ using language::Term;
 
 std::string_view OutcomeClassName(OutcomeClass c) {
   switch (c) {
-    case OutcomeClass::kSucceeded: return "succeeded";
-    case OutcomeClass::kNotApplicable: return "not_applicable";
-    case OutcomeClass::kIkUnreachable: return "ik_unreachable";
-    case OutcomeClass::kCollision: return "collision";
-    case OutcomeClass::kGripMissed: return "grip_missed";
-    case OutcomeClass::kObjectDropped: return "object_dropped";
-    case OutcomeClass::kGoalNotReached: return "goal_not_reached";
-    case OutcomeClass::kSimulationFailed: return "simulation_failed";
+    case OutcomeClass::kSucceeded:
+      return "succeeded";
+    case OutcomeClass::kNotApplicable:
+      return "not_applicable";
+    case OutcomeClass::kIkUnreachable:
+      return "ik_unreachable";
+    case OutcomeClass::kCollision:
+      return "collision";
+    case OutcomeClass::kGripMissed:
+      return "grip_missed";
+    case OutcomeClass::kObjectDropped:
+      return "object_dropped";
+    case OutcomeClass::kGoalNotReached:
+      return "goal_not_reached";
+    case OutcomeClass::kSimulationFailed:
+      return "simulation_failed";
   }
   return "?";
 }
@@ -220,8 +228,7 @@ class SimulationBackend final : public Backend {
     const robot::IkResult ik =
         robot::SolveIk(*o_.robot, ToIsometry(w.manipulator().X_WT.position), seed);
     if (!ik.ok()) {
-      return {false, OutcomeClass::kIkUnreachable,
-              "the initial tool pose: " + ik.reason, 0.0};
+      return {false, OutcomeClass::kIkUnreachable, "the initial tool pose: " + ik.reason, 0.0};
     }
     robot_ = robot::SimulatedRobot::Create(*o_.robot, o_.simulation, ik.q);
     for (const world::Object& obj : w.objects()) {
@@ -236,7 +243,7 @@ class SimulationBackend final : public Backend {
         spec.shape = robot::ObjectShape::kCylinder;
         spec.size = Eigen::Vector3d(2 * obj.shape.radius, 2 * obj.shape.radius, h);
       }
-      spec.mass = 0.05;
+      spec.mass = obj.mass > 0.0 ? obj.mass : o_.default_object_mass;
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
       X.linear() = obj.X_WO.rotation.toRotationMatrix();
       X.translation() = obj.X_WO * Eigen::Vector3d(0, 0, h / 2);
@@ -262,8 +269,8 @@ class SimulationBackend final : public Backend {
     out.duration = robot_->time() - t0;
     if (r.status == robot::MotionStatus::kUnreachable) {
       return {false, OutcomeClass::kIkUnreachable,
-              fmt::format("{} to {} mm: {}", language::BoName(kind),
-                          world::FormatPositionMm(to), r.reason),
+              fmt::format("{} to {} mm: {}", language::BoName(kind), world::FormatPositionMm(to),
+                          r.reason),
               out.duration};
     }
     if (!r.ok()) {
@@ -409,9 +416,8 @@ class Executor {
         }
         const world::Pose X_tip(p - Eigen::Vector3d(0, 0, 0.002));
         if (world::CollidesWith(tip, X_tip, obj, collision_options_)) {
-          return Abort(OutcomeClass::kCollision,
-                       fmt::format("the tool collides with {} at {} mm", obj.name,
-                                   world::FormatPositionMm(p)));
+          return Abort(OutcomeClass::kCollision, fmt::format("the tool collides with {} at {} mm",
+                                                             obj.name, world::FormatPositionMm(p)));
         }
       }
     }
@@ -450,8 +456,7 @@ std::vector<Literal> AllLiterals(const Condition& c) {
 
 // Maps the variables of a loop condition onto the variables of a group plan by literals of the
 // same predicate whose constants agree (see README.md): on(?c,tray) ~ on(?v5,tray) maps c -> v5.
-std::map<std::string, std::string> MapLoopVariables(const Condition& loop,
-                                                    const Operator& group) {
+std::map<std::string, std::string> MapLoopVariables(const Condition& loop, const Operator& group) {
   std::vector<Literal> loop_lits = AllLiterals(loop);
   std::stable_partition(loop_lits.begin(), loop_lits.end(),
                         [](const Literal& l) { return !l.negated; });
@@ -521,8 +526,10 @@ class Sequencer {
         if (bo.object) bo.object = Substitute(*bo.object, *b);
         return ex_->Step(bo);
       }
-      case Operator::Kind::kPlan: return RunBody(op.body, b);
-      case Operator::Kind::kCall: return RunCall(op, *b, loop, loop_binding);
+      case Operator::Kind::kPlan:
+        return RunBody(op.body, b);
+      case Operator::Kind::kCall:
+        return RunCall(op, *b, loop, loop_binding);
       case Operator::Kind::kIf: {
         const auto bs = Bindings(language::Substitute(op.condition, *b));
         if (!bs.empty()) {
@@ -613,8 +620,7 @@ class Sequencer {
     if (!place) {
       for (const Literal& l : AllLiterals(post)) {
         if (l.negated || l.atom.predicate != "position" || l.atom.args.size() != 2) continue;
-        if (l.atom.args[1].kind() == Term::Kind::kPosition &&
-            !l.atom.args[0].is_variable() &&
+        if (l.atom.args[1].kind() == Term::Kind::kPosition && !l.atom.args[0].is_variable() &&
             l.atom.args[0].name() == gb->at(kg.object).name()) {
           place = l.atom.args[1].position();
         }
@@ -635,9 +641,8 @@ class Sequencer {
   bool RunGroup(const Operator& group, const induction::KnowledgeGroup& kg, Binding* gb) {
     if (!gb->count(kg.object)) {  // instantiate the group's object now, on the current world
       Condition pre = language::Substitute(group.pre, *gb);
-      pre = language::DropLiterals(pre, [](const Literal& l) {
-        return l.atom.predicate == "space" && !l.negated;
-      });
+      pre = language::DropLiterals(
+          pre, [](const Literal& l) { return l.atom.predicate == "space" && !l.negated; });
       const auto bs = Bindings(pre);
       if (bs.empty()) {
         return ex_->Abort(OutcomeClass::kGoalNotReached,
@@ -656,11 +661,10 @@ class Sequencer {
     const Eigen::Vector3d place = TargetPlace(group, kg, gb);
     // the group's precondition on the current world (space at the target included)
     if (!language::Holds(language::Substitute(group.pre, *gb), State())) {
-      return ex_->Abort(OutcomeClass::kGoalNotReached,
-                        fmt::format("{}: precondition {} does not hold when it is reached",
-                                    group.name,
-                                    language::FormatCondition(
-                                        language::Substitute(group.pre, *gb))));
+      return ex_->Abort(
+          OutcomeClass::kGoalNotReached,
+          fmt::format("{}: precondition {} does not hold when it is reached", group.name,
+                      language::FormatCondition(language::Substitute(group.pre, *gb))));
     }
     // demonstrated pick: the TCP at the grip minus the grasp offset
     const std::vector<Operator>& body = group.body;
@@ -740,8 +744,8 @@ void MarkNeedless(const world::World& initial, const Condition& goal,
     for (size_t j = i + 1; j < gs.size() && oi != nullptr && !freed; ++j) {
       const world::Object* oj = initial.FindObject(gs[j].object);
       if (oj == nullptr) continue;
-      freed = world::SpaceRegionsOverlap(initial, oi->type, gs[i].from, oj->type, gs[j].to,
-                                         options);
+      freed =
+          world::SpaceRegionsOverlap(initial, oi->type, gs[i].from, oj->type, gs[j].to, options);
     }
     gs[i].needless = !freed;
   }
@@ -775,8 +779,7 @@ ExecutionOutcome Finish(Executor& ex, SequencedProgram seq, const world::World& 
     out.outcome = OutcomeClass::kGoalNotReached;
     out.reason = "the goal does not hold in the final world: " + language::FormatCondition(goal);
   }
-  out.wall_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 
@@ -837,8 +840,9 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
       }
     }
     if (bs.empty()) continue;
-    std::sort(bs.begin(), bs.end(),
-              [](const Binding& a, const Binding& b) { return language::CompareBindings(a, b) < 0; });
+    std::sort(bs.begin(), bs.end(), [](const Binding& a, const Binding& b) {
+      return language::CompareBindings(a, b) < 0;
+    });
     bs.erase(std::unique(bs.begin(), bs.end(),
                          [](const Binding& a, const Binding& b) {
                            return language::CompareBindings(a, b) == 0;
@@ -872,12 +876,13 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
     if (o.selection == SelectionPolicy::kGreedy) break;
   }
   if (!best.applicable) {
-    best.reason = best.goal_matches == 0
-                      ? fmt::format("no plan's postcondition matches the goal ({} plans)",
-                                    plans.size())
-                      : fmt::format("the precondition of none of the {} plans matching the goal "
-                                    "holds in the world",
-                                    best.goal_matches);
+    best.reason =
+        best.goal_matches == 0
+            ? fmt::format("no plan's postcondition matches the goal ({} plans)", plans.size())
+            : fmt::format(
+                  "the precondition of none of the {} plans matching the goal "
+                  "holds in the world",
+                  best.goal_matches);
   }
   return best;
 }
@@ -944,7 +949,8 @@ language::Program DirectRepetitionProgram(const induction::BoSequence& demonstra
 ExecutionOutcome ExecuteDirectRepetition(const induction::BoSequence& demonstration,
                                          const world::World& world, const Condition& goal,
                                          const ExecutionOptions& options) {
-  ExecutionOutcome out = ExecuteProgram(DirectRepetitionProgram(demonstration), world, goal, options);
+  ExecutionOutcome out =
+      ExecuteProgram(DirectRepetitionProgram(demonstration), world, goal, options);
   out.plan = "direct_repetition";
   return out;
 }

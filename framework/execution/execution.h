@@ -80,6 +80,8 @@ struct ExecutionOptions {
   double estimate_grip_time = 0.5;
   /// Collision checks sample motions every this many metres.
   double collision_step = 0.004;
+  /// Mass of a simulated object whose world entry gives none, kg.
+  double default_object_mass = 0.05;
 };
 
 /// A plan that can be executed: the stored plan file (plans[0] the plan, then its group plans)
@@ -102,13 +104,13 @@ std::optional<language::Binding> MatchGoal(const language::Condition& post,
 /// A selected plan and its instantiation.
 struct Selection {
   bool applicable = false;
-  std::string reason;          // why nothing was selected
-  int plan_index = -1;         // into the candidate list
-  language::Binding binding;   // the chosen instantiation
-  std::size_t bindings = 0;    // how many the unification offered (up to max_bindings)
-  double estimated_cost = 0;   // metres of TCP path (cost policy / cheapest instantiation)
-  int goal_matches = 0;        // plans passing phase 1
-  int applicable_plans = 0;    // plans passing phase 2 (greedy stops at the first)
+  std::string reason;         // why nothing was selected
+  int plan_index = -1;        // into the candidate list
+  language::Binding binding;  // the chosen instantiation
+  std::size_t bindings = 0;   // how many the unification offered (up to max_bindings)
+  double estimated_cost = 0;  // metres of TCP path (cost policy / cheapest instantiation)
+  int goal_matches = 0;       // plans passing phase 1
+  int applicable_plans = 0;   // plans passing phase 2 (greedy stops at the first)
 };
 /// Selects a plan for `world` and `goal` (see the file comment) and instantiates it.
 Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::World& world,
@@ -136,7 +138,7 @@ struct SequencedProgram {
 struct ExecutionOutcome {
   OutcomeClass outcome = OutcomeClass::kNotApplicable;
   std::string reason;
-  std::string plan;        // the executed plan ("" when none)
+  std::string plan;  // the executed plan ("" when none)
   bool applicable = false;
   bool succeeded = false;
   SequencedProgram sequenced;
@@ -167,8 +169,7 @@ ExecutionOutcome ExecuteProgram(const language::Program& program, const world::W
 /// frames unchanged, replayed without selection or checks.
 language::Program DirectRepetitionProgram(const induction::BoSequence& demonstration);
 ExecutionOutcome ExecuteDirectRepetition(const induction::BoSequence& demonstration,
-                                         const world::World& world,
-                                         const language::Condition& goal,
+                                         const world::World& world, const language::Condition& goal,
                                          const ExecutionOptions& options);
 
 /// VAL II text of an outcome's program (language::ValIITranslator).
@@ -186,9 +187,9 @@ struct AggregateMetrics {
   int worlds = 0;
   int applicable = 0;
   int succeeded = 0;
-  int refused = 0;             // not applicable
-  int correctly_refused = 0;   // refused and labelled infeasible
-  int wrongly_refused = 0;     // refused and labelled feasible
+  int refused = 0;            // not applicable
+  int correctly_refused = 0;  // refused and labelled infeasible
+  int wrongly_refused = 0;    // refused and labelled feasible
   int needless_manipulations = 0;
   std::map<std::string, int> outcomes;  // class name -> count
   double mean_path_length = 0.0;        // over succeeded runs, metres

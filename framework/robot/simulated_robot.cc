@@ -167,7 +167,7 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
   ServoForce(const SimTK::GeneralForceSubsystem& forces,
              const SimTK::SimbodyMatterSubsystem& matter, std::vector<SimTK::MobilizedBody> arm,
              const KinematicChain* chain, Eigen::VectorXd kp, Eigen::VectorXd kd,
-             Eigen::Vector3d g_W, bool enabled, bool computed_torque)
+             Eigen::Vector3d g_W, bool enabled, bool computed_torque, Eigen::VectorXd effort_limit)
       : forces_(forces),
         matter_(matter),
         arm_(std::move(arm)),
@@ -176,7 +176,8 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
         kd_(std::move(kd)),
         g_W_(g_W),
         enabled_(enabled),
-        computed_torque_(computed_torque) {}
+        computed_torque_(computed_torque),
+        effort_limit_(std::move(effort_limit)) {}
 
   void realizeTopology(SimTK::State& state) const override {
     const int n = chain_->num_joints();
@@ -211,7 +212,9 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
       for (int i = 0; i < n; ++i) a[i] = Ma[arm_[i].getFirstUIndex(state)];
     }
     for (int i = 0; i < n; ++i) {
-      arm_[i].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), a[i] + g[i], mobility_forces);
+      double tau = a[i] + g[i];
+      if (effort_limit_[i] > 0.0) tau = std::clamp(tau, -effort_limit_[i], effort_limit_[i]);
+      arm_[i].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau, mobility_forces);
     }
   }
 
@@ -227,6 +230,7 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
   bool enabled_;
   bool computed_torque_;
   Inertial payload_;
+  Eigen::VectorXd effort_limit_;  // per joint, N·m or N; 0: not clamped
   mutable SimTK::DiscreteVariableIndex index_;
 };
 
@@ -304,9 +308,13 @@ class SimulatedRobot::Impl {
     const Eigen::VectorXd scale = computed_torque ? Eigen::VectorXd::Ones(n_) : inertia;
     kp_ = scale * w * w;
     kd_ = scale * 2.0 * config_.servo_damping_ratio * w;
-    auto* servo =
-        new ServoForce(*forces_, *matter_, arm_, &model_.chain, kp_, kd_,
-                       Eigen::Vector3d(0, 0, -config_.gravity), config_.servo, computed_torque);
+    Eigen::VectorXd effort = Eigen::VectorXd::Zero(n_);
+    if (config_.effort_limits) {
+      for (int i = 0; i < n_; ++i) effort[i] = chain.joint(i).effort_limit;
+    }
+    auto* servo = new ServoForce(*forces_, *matter_, arm_, &model_.chain, kp_, kd_,
+                                 Eigen::Vector3d(0, 0, -config_.gravity), config_.servo,
+                                 computed_torque, effort);
     servo_ = servo;
     SimTK::Force::Custom(*forces_, servo);  // the force subsystem owns it
     // the gripped object, if any, is a body welded to the last link (a Weld mobilizer: no degrees

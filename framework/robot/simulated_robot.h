@@ -54,6 +54,9 @@ struct SimulationConfig {
   /// "pd_gravity": τ = Kp e + Kd ė + g(q) with gains scaled per joint to M_ii at the start pose
   std::string servo_type = "computed_torque";
   double servo_bandwidth_hz = 8.0;
+  /// clamp each joint's servo torque to the URDF effort limit (joints without one are not
+  /// clamped); off by default because the PUMA 260's limits are estimates (robots/puma260)
+  bool effort_limits = false;
   double servo_damping_ratio = 1.0;
   bool joint_stops = true;
   double stop_frequency_hz = 50.0;  ///< natural frequency of a joint against its stop
@@ -81,6 +84,7 @@ struct SimulationConfig {
     a->Visit("servo_type", &servo_type, core::OneOf{{"computed_torque", "pd_gravity"}},
              Doc{"joint servo law"});
     a->Visit("servo_bandwidth_hz", &servo_bandwidth_hz, Range{0.01, 1000.0});
+    a->Visit("effort_limits", &effort_limits, Doc{"clamp servo torques to the URDF effort limits"});
     a->Visit("servo_damping_ratio", &servo_damping_ratio, Range{0.0, 10.0});
     a->Visit("joint_stops", &joint_stops, Doc{"compliant stops at the URDF limits"});
     a->Visit("stop_frequency_hz", &stop_frequency_hz, Range{0.01, 10000.0});

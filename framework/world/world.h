@@ -72,6 +72,7 @@ struct Object {
   Shape shape;
   Pose X_WO;                              // reference point (base centre) and orientation
   std::vector<Compartment> compartments;  // containers only
+  double mass = 0.0;  // kg, movable objects; 0: not given (the simulator then assumes its default)
 
   bool movable() const { return role == ObjectRole::kMovable; }
   /// Height of the top face above the world origin (upright objects), metres.

@@ -191,6 +191,15 @@ World BuildWorld(const WorldConfig& config, const YAML::Node& node, std::string_
     }
     o.X_WO = Pose(p, OrientationOf(oc.orientation, oc.yaw));
     o.compartments = compartments[i];
+    if (oc.mass) {
+      if (oc.role != "movable") {
+        FailAt(
+            Child(on, "mass"), file, JoinKey(op, "mass"),
+            fmt::format("expected no mass for role {} (only movable objects are carried); got {}",
+                        oc.role, *oc.mass));
+      }
+      o.mass = *oc.mass;
+    }
     try {
       world.AddObject(std::move(o));
     } catch (const DataError& e) {
@@ -256,6 +265,7 @@ WorldConfig DescribeWorld(const World& world) {
     oc.box = sc.box;
     oc.cylinder = sc.cylinder;
     oc.position = o.X_WO.position;
+    if (o.mass > 0.0) oc.mass = o.mass;
     if (!o.X_WO.rotation.coeffs().isApprox(Eigen::Quaterniond::Identity().coeffs(), 0.0)) {
       oc.orientation = FromQuaternion(o.X_WO.rotation);
     }

@@ -164,6 +164,7 @@ struct ObjectConfig {
   std::optional<std::string> at;
   std::optional<Eigen::Vector4d> orientation;
   std::optional<double> yaw;
+  std::optional<double> mass;
   std::vector<CompartmentConfig> compartments;
   std::optional<SlotGridConfig> slots;
   template <class Archive>
@@ -177,6 +178,8 @@ struct ObjectConfig {
     a->Visit("at", &at, core::Doc{"a compartment or slot: the object stands at its place point"});
     a->Visit("orientation", &orientation, core::Doc{"unit quaternion [w, x, y, z]"});
     a->Visit("yaw", &yaw, core::Doc{"rotation about world z, radians"});
+    a->Visit("mass", &mass, core::Range{1e-6, 1e4},
+             core::Doc{"kg, movable objects (default: the simulator's, 0.05 kg)"});
     a->Visit("compartments", &compartments);
     a->Visit("slots", &slots);
     if (!a->reading()) return;

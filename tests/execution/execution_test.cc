@@ -147,9 +147,9 @@ TEST(ExecutionPaperCaseTest, DemonstrationWorldSucceedsAndRunsTheBranch) {
   EXPECT_EQ(r.sequenced.program.size(), 24u);
   EXPECT_GT(r.execution_time, 1.0);
   // the final world comes from the simulated geometry
-  EXPECT_NEAR((r.final_world.GetObject("cyl1").X_WO.position - Eigen::Vector3d(-0.068, 0.24, 0.53))
-                  .norm(),
-              0.0, 1e-3);
+  EXPECT_NEAR(
+      (r.final_world.GetObject("cyl1").X_WO.position - Eigen::Vector3d(-0.068, 0.24, 0.53)).norm(),
+      0.0, 1e-3);
 }
 
 TEST(ExecutionPaperCaseTest, Shelf10FreeSucceedsAndSkipsTheBranch) {
@@ -169,9 +169,9 @@ TEST(ExecutionPaperCaseTest, CylindersElsewhereOnTheTraySucceed) {
   ASSERT_EQ(r.sequenced.groups.size(), 3u);
   EXPECT_LT((r.sequenced.groups[0].from - Eigen::Vector3d(0.18, 0.26, 0.46)).norm(), 1e-9);
   // the grasp follows the object: the approach before the first grip ends 20 mm above its base
-  EXPECT_LT((r.sequenced.program[1].destination.position() - Eigen::Vector3d(0.18, 0.26, 0.48))
-                .norm(),
-            1e-9);
+  EXPECT_LT(
+      (r.sequenced.program[1].destination.position() - Eigen::Vector3d(0.18, 0.26, 0.48)).norm(),
+      1e-9);
 }
 
 TEST(ExecutionPaperCaseTest, Shelf9BlockedIsCorrectlyRefused) {
@@ -216,7 +216,8 @@ TEST(ExecutionBaselineTest, AcceptAllPlansAreNeedlessOrNotApplicable) {
   EXPECT_EQ(demo.sequenced.groups.size(), 4u);
   EXPECT_GE(demo.needless_manipulations, 1);  // cub2 is moved for nothing
   for (const world::World& w : {CylindersMoved(), Shelf10Free()}) {
-    const ExecutionOutcome r = ExecutePlanInWorld(Paper().accept_all, w, Paper().goal, Options(false));
+    const ExecutionOutcome r =
+        ExecutePlanInWorld(Paper().accept_all, w, Paper().goal, Options(false));
     EXPECT_EQ(r.outcome, OutcomeClass::kNotApplicable);
   }
   // the full system in the same worlds: applicable, nothing needless
@@ -304,7 +305,7 @@ const PalletPlan& Pallet() {
 TEST(ExecutionPalletTest, LoopFillsPalletsOf2To12SlotsAndStops) {
   const language::Condition goal = language::ParseCondition("in(?c,?s) ^ type(?c,cube)");
   const language::Condition loop = Pallet().plan.main().body.at(0).condition;
-  const std::vector<std::pair<int, int>> grids = {{1, 2}, {1, 3}, {2, 2}, {1, 5}, {2, 3}, {1, 7},
+  const std::vector<std::pair<int, int>> grids = {{1, 2}, {1, 3}, {2, 2}, {1, 5},  {2, 3}, {1, 7},
                                                   {2, 4}, {3, 3}, {2, 5}, {1, 11}, {3, 4}};
   for (const auto& [rows, cols] : grids) {
     const int slots = rows * cols;
@@ -361,7 +362,8 @@ TEST(ExecutionFailureTest, EveryClassFromAWorldMadeForIt) {
   }
   // collision: a wall between the tray and the case
   {
-    const world::World w = Edit(p.s.world, {Support("wall", {0.02, 0.40, 0.25}, {0.07, 0.2, 0.45})});
+    const world::World w =
+        Edit(p.s.world, {Support("wall", {0.02, 0.40, 0.25}, {0.07, 0.2, 0.45})});
     const ExecutionOutcome r = ExecutePlanInWorld(p.plan, w, p.goal, o);
     EXPECT_EQ(r.outcome, OutcomeClass::kCollision) << r.reason;
     EXPECT_THAT(r.reason, HasSubstr("wall"));
@@ -384,6 +386,22 @@ TEST(ExecutionFailureTest, EveryClassFromAWorldMadeForIt) {
                                             Movable("cyl2", "cylinder", {0.27, 0.12, 0.46})});
     const ExecutionOutcome r = ExecuteDirectRepetition(demo, w, p.goal, o);
     EXPECT_EQ(r.outcome, OutcomeClass::kGoalNotReached) << r.reason;
+  }
+  // simulation failed: cyl2 is a 20 kg steel slug, which the arm with its servo torques clamped
+  // to the URDF effort limits cannot lift to the transfer height (it sags and never settles)
+  {
+    world::ObjectConfig slug = Movable("cyl2", "cylinder", {0.307, 0.065, 0.46});
+    slug.mass = 20.0;
+    const world::World w = Edit(p.s.world, {slug});
+    ASSERT_EQ(w.GetObject("cyl2").mass, 20.0);
+    ExecutionOptions heavy = Options(true);
+    heavy.simulation.effort_limits = true;
+    const ExecutionOutcome r = ExecutePlanInWorld(p.plan, w, p.goal, heavy);
+    EXPECT_EQ(r.outcome, OutcomeClass::kSimulationFailed) << r.reason;
+    EXPECT_THAT(r.reason, HasSubstr("not_settled")) << r.reason;
+    // the same world with the default 0.05 kg part succeeds under the same limits
+    const ExecutionOutcome light = ExecutePlanInWorld(p.plan, p.s.world, p.goal, heavy);
+    EXPECT_EQ(light.outcome, OutcomeClass::kSucceeded) << light.reason;
   }
   // not applicable: shelf9 blocked
   EXPECT_EQ(ExecutePlanInWorld(p.plan, Shelf9Blocked(), p.goal, o).outcome,

@@ -32,3 +32,11 @@ add_test(NAME integration_rpd_run_determinism
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_determinism_test.cmake)
 set_tests_properties(integration_rpd_run_determinism PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
                      ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
+# rpd induce, rpd worlds, rpd execute --simulate --valii on the seed's example; bad inputs exit 2
+add_test(NAME integration_rpd_execute
+         COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_execute
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_execute_test.cmake)
+set_tests_properties(integration_rpd_execute PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")

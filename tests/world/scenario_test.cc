@@ -189,7 +189,7 @@ TEST(WorldScenarioTest, PaperCaseIntentionIsTheSeedsFigureEleven) {
   // variation ranges are distributions
   ASSERT_EQ(scenario.variations().compartments.size(), 2u);
   EXPECT_EQ(scenario.variations().compartments[0].occupied_probability, 0.5);
-  EXPECT_EQ(scenario.variations().placements[0].x, core::Distribution::Uniform(0.14, 0.32));
+  EXPECT_EQ(scenario.variations().placements[0].x, core::Distribution::Uniform(0.14, 0.225));
 }
 
 // a valid scenario with one line to replace

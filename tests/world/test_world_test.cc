@@ -62,7 +62,7 @@ TEST(WorldTestWorldTest, PaperCaseWorldsFollowTheVariationRanges) {
     const World world = SampleTestWorld(scenario, rng);
     ExpectPhysical(world);
     const Eigen::Vector3d p = world.GetObject("cyl1").X_WO.position;
-    EXPECT_TRUE(p.x() >= 0.14 && p.x() < 0.32 && p.y() >= 0.22 && p.y() < 0.29) << p.transpose();
+    EXPECT_TRUE(p.x() >= 0.14 && p.x() < 0.225 && p.y() >= 0.225 && p.y() < 0.245) << p.transpose();
     EXPECT_NEAR(p.z(), 0.46, 1e-12);
     // cub1 is either where it starts, in shelf10, or on the tray in its free region
     const Object& cub1 = world.GetObject("cub1");

@@ -134,7 +134,7 @@ TEST(WorldFileTest, MalformedFilesGiveLocatedMessages) {
   // structural errors (the core archive)
   EXPECT_EQ(ErrorOf(WithLine("{name: x, " + cube + ", position: [0, 0, 0], colour: red}")),
             "w.yaml:13:73: objects[3].colour: unknown key; expected one of [name, type, role, box, "
-            "cylinder, position, at, orientation, yaw, compartments, slots]");
+            "cylinder, position, at, orientation, yaw, mass, compartments, slots]");
   EXPECT_EQ(ErrorOf(WithLine("{name: x, " + cube + ", position: [0, 0]}")),
             "w.yaml:13:62: objects[3].position: expected 3 numbers; got 2");
   EXPECT_EQ(ErrorOf(WithLine("{name: x, " + cube + ", position: [0, 0, zero]}")),
@@ -184,6 +184,24 @@ TEST(WorldFileTest, MalformedFilesGiveLocatedMessages) {
       "w.yaml:14:5: objects[4]: object 'r2': type rod has shape cylinder r 0.01 h 0.04 (from "
       "object 'r1'); got cylinder r 0.01 h 0.05 (declare the type's shape under types: to mix "
       "sizes)");
+}
+
+TEST(WorldFileTest, MassIsReadWrittenAndChecked) {
+  const World world = LoadWorldString(
+      WithLine("{name: slug, type: slug, box: [0.02, 0.02, 0.02], position: [0.1, 0.2, 0.46], "
+               "mass: 2.5}"));
+  EXPECT_EQ(world.GetObject("slug").mass, 2.5);
+  EXPECT_EQ(world.GetObject("cub1").mass, 0.0);  // not given
+  const World again = LoadWorldString(SaveWorldString(world), "again.yaml");
+  EXPECT_EQ(again.GetObject("slug").mass, 2.5);
+  EXPECT_EQ(SaveWorldString(again), SaveWorldString(world));
+  EXPECT_EQ(ErrorOf(WithLine("{name: x, type: cube, box: [0.02, 0.02, 0.02], position: [0, 0, 0], "
+                             "mass: -1}")),
+            "w.yaml:13:79: objects[3].mass: expected a value in [1e-06, 10000]; got -1");
+  EXPECT_EQ(ErrorOf(WithLine("{name: t2, type: t2, role: support, box: [0.1, 0.1, 0.01], "
+                             "position: [0, 0, 0], mass: 3}")),
+            "w.yaml:13:91: objects[3].mass: expected no mass for role support (only movable "
+            "objects are carried); got 3");
 }
 
 TEST(WorldFileTest, ManipulatorAndTopLevelErrors) {

@@ -1,0 +1,58 @@
+# rpd induce -> rpd worlds -> rpd execute --simulate end to end on the seed's example: the outcome
+# lines and the aggregate are asserted, the VAL II program is written; a plan file outside a
+# knowledge base and a malformed world file exit 2 with a located message.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+function(run_rpd)
+  execute_process(COMMAND "${RPD}" ${ARGN} WORKING_DIRECTORY "${WORK_DIR}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(rc "${rc}" PARENT_SCOPE)
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+
+run_rpd(induce --scenario paper_case --oracle perfect -o induced.plan --kb kb)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/kb/paper_case.plan")
+  message(FATAL_ERROR "rpd induce exited ${rc}:\n${out}\n${err}")
+endif()
+run_rpd(worlds --scenario paper_case --count 6 --seed 3 --out worlds)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "6 worlds in worlds \\(([0-9]) feasible\\)")
+  message(FATAL_ERROR "rpd worlds exited ${rc}:\n${out}\n${err}")
+endif()
+set(feasible "${CMAKE_MATCH_1}")
+
+# six drawn worlds, simulated, with the VAL II program of the last applicable one
+run_rpd(execute --plan kb/paper_case.plan --worlds worlds --scenario paper_case --simulate
+        --valii program.v2)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rpd execute exited ${rc}:\n${out}\n${err}")
+endif()
+string(REGEX MATCHALL "world_000[1-6]: [a-z_]+" lines "${out}")
+list(LENGTH lines n)
+if(NOT n EQUAL 6)
+  message(FATAL_ERROR "expected an outcome line per world:\n${out}")
+endif()
+# every feasible world succeeds, every infeasible one is correctly refused
+if(NOT out MATCHES "aggregate: worlds=6 applicable=${feasible} succeeded=${feasible} ")
+  message(FATAL_ERROR "unexpected aggregate (${feasible} feasible):\n${out}")
+endif()
+math(EXPR infeasible "6 - ${feasible}")
+if(NOT out MATCHES "correctly_refused=${infeasible} ")
+  message(FATAL_ERROR "infeasible worlds not all correctly refused:\n${out}")
+endif()
+file(READ "${WORK_DIR}/program.v2" program)
+if(NOT program MATCHES "CLOSEI" OR NOT program MATCHES "MOVES")
+  message(FATAL_ERROR "program.v2 is not a VAL II program:\n${program}")
+endif()
+
+# a plan written with -o only is not executable: a clear error naming the remedy
+run_rpd(execute --plan induced.plan --worlds worlds --scenario paper_case)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "induced.plan is not in a knowledge base \\(no index.yaml in \\.\\)")
+  message(FATAL_ERROR "plain plan file: exit ${rc}, message:\n${err}")
+endif()
+# a malformed world file: exit 2, the file and line named
+file(WRITE "${WORK_DIR}/bad_world.yaml" "objects:\n  - name: cyl1\n    type: cylinder\n    positon: [0, 0, 0]\n")
+run_rpd(execute --plan kb --world bad_world.yaml --scenario paper_case)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "bad_world.yaml:[0-9]+:[0-9]+:")
+  message(FATAL_ERROR "malformed world: exit ${rc}, message:\n${err}")
+endif()
