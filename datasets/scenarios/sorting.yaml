@@ -28,7 +28,7 @@ world:
         - {name: bin_b, type: bin, floor: [0.0, 0.0, 0.01], size: [0.09, 0.05, 0.02]}
     - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], position: [0.18, 0.12, 0.46]}
     - {name: cyl1, type: cylinder, cylinder: {radius: 0.009, height: 0.04}, position: [0.20, 0.22, 0.46]}
-    - {name: cub2, type: cube, box: [0.02, 0.02, 0.02], position: [0.26, 0.22, 0.46]}
+    - {name: cub2, type: cube, box: [0.02, 0.02, 0.02], position: [0.24, 0.20, 0.46]}
     - {name: cyl2, type: cylinder, cylinder: {radius: 0.009, height: 0.04}, position: [0.28, 0.10, 0.46]}
   manipulator: {position: [0.22, 0.09, 0.55], opening: 0.08}
 script:
@@ -48,7 +48,7 @@ intention:
     - "type(cyl2,cylinder)"
   criteria:
     - {object: cub1, keep: ["on(cub1,tray)", "type(cub1,cube)"], variables: ["cub1", "(180 120 460)"]}
-    - {object: cub2, keep: ["on(cub2,tray)", "type(cub2,cube)"], variables: ["cub2", "(260 220 460)"]}
+    - {object: cub2, keep: ["on(cub2,tray)", "type(cub2,cube)"], variables: ["cub2", "(240 200 460)"]}
     - {object: cyl1, keep: ["on(cyl1,tray)", "type(cyl1,cylinder)"], variables: ["cyl1", "(200 220 460)"]}
     - {object: cyl2, keep: ["on(cyl2,tray)", "type(cyl2,cylinder)"], variables: ["cyl2", "(280 100 460)"]}
   loops:

@@ -497,7 +497,20 @@ class SimulatedRobot::Impl {
     const auto between = ObjectBetweenJaws();
     const double stop = between ? std::max(g.min_width, between->second) : g.min_width;
     width_ = std::max(stop, width_ - step);
-    if (between && width_ <= stop + 1e-12) Attach(between->first);
+    if (!between) return;
+    // self-centring: the nearer jaw pushes the part along the closing axis (it slides on its
+    // support; contact is not simulated, so the push is kinematic), so a part that was between the
+    // jaws ends centred and gripped whatever its offset
+    const size_t k = between->first;
+    const Eigen::Isometry3d X_WT = model_.chain.CalcToolPose(Q());
+    const Eigen::Vector3d c_W = X_WT.linear() * g.closing_axis_T.normalized();
+    const double offset = (objects_[k].X_WO.translation() - X_WT.translation()).dot(c_W);
+    const double allowed = std::max(0.0, 0.5 * width_ - 0.5 * between->second);
+    if (std::abs(offset) > allowed) {
+      const double target = offset > 0.0 ? allowed : -allowed;
+      objects_[k].X_WO.translation() += (target - offset) * c_W;
+    }
+    if (width_ <= stop + 1e-12) Attach(k);
   }
 
   // rebuilds the system at the current state (called at a set-point boundary)

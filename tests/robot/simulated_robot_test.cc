@@ -238,6 +238,39 @@ TEST(RobotSimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) 
             1e-9);
 }
 
+// Parallel jaws centre the part they close on: a part 6 mm off the jaw centre along the closing
+// axis (tool y = world -y with the tool pointing down) is pushed to the centre and gripped, and
+// carried with no offset along that axis.
+TEST(RobotSimulatedRobotTest, JawsCentreAnOffCentrePartAndGripIt) {
+  const Eigen::Vector3d p_tool(0.22, 0.223, 0.429);
+  for (const double offset : {0.006, -0.006, 0.0004}) {
+    auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown(p_tool)));
+    const Eigen::Isometry3d X_WT = robot->ToolPose();
+    const Eigen::Vector3d c_W = X_WT.linear() * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d p_obj = X_WT.translation() + offset * c_W;
+    robot->AddObject("cyl1", ObjectShape::kCylinder, Eigen::Vector3d(0.04, 0.04, 0.06), 0.1,
+                     Eigen::Translation3d(p_obj) * Eigen::Isometry3d::Identity());
+    ASSERT_TRUE(robot->CloseGripper().ok());
+    ASSERT_TRUE(robot->GrippedObject().has_value()) << "offset " << offset;
+    EXPECT_NEAR(robot->GripperWidth(), 0.04, 1e-6);
+    const Eigen::Vector3d p_TO =
+        (robot->ToolPose().inverse() * robot->ObjectPose("cyl1")).translation();
+    EXPECT_NEAR(p_TO.y(), 0.0, 1e-9) << "offset " << offset;
+    // pushed along the closing axis only
+    EXPECT_NEAR(p_TO.x(), 0.0, 1e-4);
+    EXPECT_NEAR(p_TO.z(), 0.0, 1e-4);
+  }
+  // a part wider than the open jaws' reach of it (centre outside the gap) is not gripped
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown(p_tool)));
+  const Eigen::Isometry3d X_WT = robot->ToolPose();
+  const Eigen::Vector3d c_W = X_WT.linear() * Eigen::Vector3d::UnitY();
+  robot->AddObject(
+      "cyl1", ObjectShape::kCylinder, Eigen::Vector3d(0.04, 0.04, 0.06), 0.1,
+      Eigen::Translation3d(X_WT.translation() + 0.05 * c_W) * Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(robot->CloseGripper().ok());
+  EXPECT_FALSE(robot->GrippedObject().has_value());
+}
+
 TEST(RobotSimulatedRobotTest, ClosingOnNothingClosesFully) {
   auto robot = SimulatedRobot::Create(Puma());
   ASSERT_TRUE(robot->CloseGripper().ok());
