@@ -1,10 +1,13 @@
 #include "framework/experiment/experiment_config.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "framework/core/atomic_file.h"
+#include "framework/demo/generate.h"
+#include "framework/world/scenario.h"
 
 namespace rpd::experiment {
 
@@ -36,6 +39,62 @@ void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value) 
     node.reset(child);
   }
   node[parts.back()] = value;
+}
+
+// The mark of the value at a dotted path in a config node (the node itself when the path is
+// absent: a default was used).
+YAML::Mark MarkOf(const YAML::Node& root, const std::string& path) {
+  const YAML::Node* node = &root;
+  YAML::Node child;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot - start);
+    if (!node->IsMap()) return root.Mark();
+    const YAML::Node next = static_cast<const YAML::Node&>(*node)[key];
+    if (!next) return root.Mark();
+    child.reset(next);
+    node = &child;
+    if (dot == std::string::npos) return child.Mark();
+    start = dot + 1;
+  }
+}
+
+// The files a cell reads (scenario, robot, oracle answers) exist and the scenario reads; checked
+// before anything is written, so a bad path is a config error (exit 2) at the value that named it
+// rather than a crash of every trial.
+void CheckInputFiles(const ExperimentConfig& config, const YAML::Node& original_root,
+                     const std::vector<std::pair<std::string, YAML::Mark>>& swept,
+                     const std::string& file_name) {
+  auto mark = [&](const std::string& path) {
+    for (const auto& [p, m] : swept) {
+      if (p == path) return m;
+    }
+    return MarkOf(original_root, path);
+  };
+  std::string scenario_path;
+  try {
+    scenario_path = demo::ResolveScenarioPath(config.scenario);
+  } catch (const ConfigError& e) {
+    std::string message = e.what();
+    const std::string prefix = "scenario: ";
+    if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
+    core::internal::ThrowAt(file_name, mark("scenario"), "scenario", message);
+  }
+  world::LoadScenario(scenario_path);  // a malformed scenario: its own file:line:col message
+  namespace fs = std::filesystem;
+  const auto check = [&](const std::string& path, const std::string& value, const char* what) {
+    if (value.empty()) return;
+    const std::string resolved = demo::ResolveDataPath(value);
+    if (!fs::is_regular_file(resolved)) {
+      core::internal::ThrowAt(file_name, mark(path), path,
+                              fmt::format("expected {} file; got '{}' (not found; relative paths "
+                                          "are tried in the working folder, then in {})",
+                                          what, value, demo::DataRoot()));
+    }
+  };
+  check("robot", config.robot, "a robot URDF");
+  check("oracle.answers", config.oracle.answers, "an answers");
 }
 
 }  // namespace
@@ -118,8 +177,10 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
       rest /= experiment.sweep[p].second.size();
     }
     std::vector<std::string> key_parts;
+    std::vector<std::pair<std::string, YAML::Mark>> swept;
     for (std::size_t p = 0; p < experiment.sweep.size(); ++p) {
       const auto& [path, values] = experiment.sweep[p];
+      swept.emplace_back(path, sweep_values[p][index[p]].Mark());
       SetPath(node, path, sweep_values[p][index[p]]);
       cell.parameters.emplace_back(path, values[index[p]]);
       key_parts.push_back(path + "=" + values[index[p]]);
@@ -127,6 +188,7 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
     cell.key = key_parts.empty() ? "base" : fmt::format("{}", fmt::join(key_parts, " "));
     // values keep their marks, so a bad value is reported where it was written
     core::LoadYamlNode(node, file_name, "", &cell.config);
+    CheckInputFiles(cell.config, base_node, swept, file_name);
     cell.resolved_yaml = core::SaveYamlString(cell.config);
     experiment.cells.push_back(std::move(cell));
   }

@@ -84,6 +84,22 @@ TEST(ExperimentConfigTest, BadSweepsArePositional) {
             "exp.yaml:2:8: sweep: expected a map of config path to list of values; got a sequence");
 }
 
+// the files a config names are checked before anything runs, at the value that named them
+TEST(ExperimentConfigTest, MissingInputFilesArePositional) {
+  EXPECT_EQ(ErrorOf("name: x\nscenario: no_such\n"),
+            "exp.yaml:2:11: scenario: expected a scenario file or one of [pallet, paper_case, "
+            "sorting, stacking] (in " RPD_SOURCE_DIR "/datasets/scenarios); got 'no_such'");
+  EXPECT_EQ(ErrorOf("name: x\nsweep:\n  scenario: [paper_case, sortng]\n"),
+            "exp.yaml:3:26: scenario: expected a scenario file or one of [pallet, paper_case, "
+            "sorting, stacking] (in " RPD_SOURCE_DIR "/datasets/scenarios); got 'sortng'");
+  EXPECT_EQ(ErrorOf("name: x\nrobot: robots/puma560.urdf\n"),
+            "exp.yaml:2:8: robot: expected a robot URDF file; got 'robots/puma560.urdf' (not "
+            "found; relative paths are tried in the working folder, then in " RPD_SOURCE_DIR ")");
+  EXPECT_EQ(ErrorOf("name: x\noracle: {kind: scripted, answers: nowhere.yaml}\n"),
+            "exp.yaml:2:35: oracle.answers: expected an answers file; got 'nowhere.yaml' (not "
+            "found; relative paths are tried in the working folder, then in " RPD_SOURCE_DIR ")");
+}
+
 TEST(ExperimentConfigTest, SweepablePathsAreLeafFields) {
   const auto paths = SweepablePaths();
   EXPECT_THAT(paths, ::testing::Contains("oracle.error_rate"));

@@ -1,5 +1,6 @@
 # rpd run end to end on a tiny experiment (the seed's example, one trial), its table asserted;
-# a rerun skips the stored trial; a bad config exits 2 and writes nothing.
+# a rerun skips the stored trial; bad configs (bad sweep path, unknown key, wrong type, missing
+# scenario file) exit 2 with a positional message and write nothing.
 set(results "${WORK_DIR}/results")
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND "${RPD}" run "${SOURCE_DIR}/tests/data/experiment/tiny_paper_case.yaml"
@@ -32,3 +33,25 @@ endif()
 if(EXISTS "${results}/bad_sweep")
   message(FATAL_ERROR "a bad config wrote results")
 endif()
+
+# more bad configs, each written to a file: exit 2, file:line:col, nothing under results/
+function(expect_bad_config name text expected)
+  file(WRITE "${WORK_DIR}/${name}.yaml" "${text}")
+  execute_process(COMMAND "${RPD}" run "${name}.yaml" --results "${results}"
+                  WORKING_DIRECTORY "${WORK_DIR}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${err}" "${expected}" at)
+  if(NOT rc EQUAL 2 OR at EQUAL -1)
+    message(FATAL_ERROR "${name}: exit ${rc}, expected '${expected}', message:\n${err}")
+  endif()
+  if(EXISTS "${results}/${name}")
+    message(FATAL_ERROR "${name}: a bad config wrote results")
+  endif()
+endfunction()
+expect_bad_config(unknown_key "name: unknown_key\ntrails: 3\n"
+                  "unknown_key.yaml:2:1: trails: unknown key")
+expect_bad_config(wrong_type "name: wrong_type\ntrials: three\n"
+                  "wrong_type.yaml:2:9: trials: expected an integer; got 'three'")
+expect_bad_config(missing_scenario
+                  "name: missing_scenario\nscenario: datasets/scenarios/nowhere.yaml\n"
+                  "missing_scenario.yaml:2:11: scenario: expected a scenario file")
