@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+
+#include <unistd.h>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -67,7 +69,8 @@ GenerateReport GenerateTraces(const GenerateOptions& options) {
 
   GenerateReport report;
   core::Progress progress(options.count, "generate " + scenario.name(),
-                          options.progress && options.count > 0, stderr);
+                          options.progress && options.count > 0 && isatty(fileno(stderr)) != 0,
+                          stderr);
   for (int i = 0; i < options.count; ++i) {
     const std::uint64_t seed = DemonstrationSeed(options.seed, i);
     Demonstration d = GenerateDemonstration(scenario, model, profile, seed, options.config);

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The headline segmenter table (issue 6): every variant trained on 10 novice demonstrations of a
+# scenario (as the seed did) and evaluated on 20 held-out novice demonstrations of it.
+#
+#   experiments/segmenter_table.sh [OUT_DIR] [RPD]     (defaults: results/reference/segmenter_table,
+#                                                       build/release/framework/cli/rpd)
+#
+# Writes OUT_DIR/table.md (one row per scenario and variant) and OUT_DIR/train_seconds.txt; the
+# traces and models go to OUT_DIR/work (not committed). Training and test batches use different
+# batch seeds (101, 202), so no held-out trace is a training trace.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="${1:-${root}/results/reference/segmenter_table}"
+rpd="${2:-${root}/build/release/framework/cli/rpd}"
+work="${out}/work"
+mkdir -p "${work}"
+export RPD_DATA_DIR="${RPD_DATA_DIR:-${root}}"
+table="${out}/table.md.partial"
+: > "${out}/train_seconds.txt"
+{
+  echo "| scenario | segmenter | traces | frame acc % | edit | F1@10 % | F1@25 % | F1@50 % | exact % | boundary err (samples) |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+} > "${table}"
+for scenario in paper_case sorting; do
+  "${rpd}" generate --scenario "${scenario}" --count 10 --seed 101 --profile novice \
+    --out "${work}/${scenario}-train" > /dev/null
+  "${rpd}" generate --scenario "${scenario}" --count 20 --seed 202 --profile novice \
+    --out "${work}/${scenario}-test" > /dev/null
+  for kind in tdnn tdnn_viterbi tdnn_multiclass foa rules ground_truth; do
+    model="${work}/${scenario}-${kind}.json"
+    start=$(date +%s.%N)
+    "${rpd}" train --data "${work}/${scenario}-train" --segmenter "${kind}" -o "${model}" > /dev/null
+    end=$(date +%s.%N)
+    echo "${scenario} ${kind} $(echo "${end} - ${start}" | bc)" >> "${out}/train_seconds.txt"
+    "${rpd}" evaluate-segmenter --model "${model}" --data "${work}/${scenario}-test" |
+      awk -v s="${scenario}" 'NR > 2 { print "| " s " " $0 }' >> "${table}"
+  done
+done
+mv "${table}" "${out}/table.md"
+cat "${out}/table.md"
