@@ -164,6 +164,13 @@ RunSummary RunExperiment(const Experiment& experiment, const TrialFunction& run_
     }
   }
   summary.total = static_cast<int>(share.size());
+  // trial-major order: concurrent workers start different cells, whose segmenter models (trained
+  // once per cell and shared by its trials through the pipeline cache) then train in parallel;
+  // cell-major order made the second worker wait for the first's training (segmenters.yaml ran
+  // slower with 2 jobs than with 1). Results do not depend on the order (per-trial seeds).
+  std::stable_sort(todo.begin(), todo.end(), [](const TrialRef& a, const TrialRef& b) {
+    return std::make_pair(a.trial, a.cell) < std::make_pair(b.trial, b.cell);
+  });
 
   std::unique_ptr<core::Progress> progress;
   if (options.progress && mpi.rank == 0) {
