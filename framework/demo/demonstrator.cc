@@ -279,8 +279,17 @@ class Run {
     auto reachable = [&](double z) {
       const world::Pose X = world::Pose::ToolDown(Eigen::Vector3d(p.x(), p.y(), z));
       const robot::IkResult r = robot::SolveIk(model_, ToIsometry(X), seed);
-      // (the waist and the flange may turn freely; shoulder, elbow and wrist must stay close)
-      return r.ok() && (r.q - seed).segment(1, 4).cwiseAbs().maxCoeff() < 1.5;
+      // (the waist and the flange may turn freely; shoulder and elbow must stay close, and so must
+      // the wrist bend |q5|: with the tool pointing down the wrist is near its singularity, where
+      // q4 and q6 trade angle freely and the nearest IK branch may differ from the arm's in q4 by
+      // up to pi for the same pose, which is no branch change at all)
+      if (!r.ok()) return false;
+      const Eigen::VectorXd d = r.q - seed;
+      const Eigen::Index n = d.size();
+      for (Eigen::Index i = 1; i < std::min<Eigen::Index>(n, 3); ++i) {
+        if (std::abs(d[i]) >= 1.5) return false;
+      }
+      return n <= 4 || std::abs(std::abs(r.q[4]) - std::abs(seed[4])) < 1.5;
     };
     const double z_top = z_max + config_.workspace_margin;
     if (reachable(z_top)) return z_max;
@@ -412,7 +421,12 @@ class Run {
         // as high as the clearance asks, but within what the arm reaches with the tool down
         const double wanted = std::max({top + config_.travel_clearance + offset,
                                         geometry_.place_tcp.z() + a_h, here.z() + a_h});
-        p.aim = Eigen::Vector3d(here.x(), here.y(), std::min(wanted, ReachableZ(here, wanted)));
+        // at least a short lift even where the branch check finds no more room: the operator
+        // always lifts a gripped part off its support before moving it (a depart the arm cannot
+        // make ends by the stall rule)
+        p.aim = Eigen::Vector3d(
+            here.x(), here.y(),
+            std::max(std::min(wanted, ReachableZ(here, wanted)), here.z() + config_.minimum_lift));
         travel_z_ = std::max(std::min(wanted, ReachableZ(geometry_.place_tcp, wanted)),
                              geometry_.place_tcp.z() + config_.release_gap + 2.0 * tol +
                                  0.5 * params_.approach_height);

@@ -73,6 +73,7 @@ struct DemonstratorConfig {
   std::vector<double> ik_seed;
   double grasp_height_fraction = 0.5;  ///< TCP height above an object's base at a grasp / height
   double travel_clearance = 0.02;      ///< m: carried object's base above the tops on its way
+  double minimum_lift = 0.02;          ///< m: the shortest depart after a grip
   double path_corridor = 0.03;         ///< m: objects this close to the path count for clearance
   double release_gap = 0.001;          ///< m: release at least this far above the rest height
   double object_mass = 0.05;           ///< kg, every object
@@ -149,6 +150,7 @@ void DemonstratorConfig::Serialize(Archive* a) {
   a->Visit("ik_seed", &ik_seed, Doc{"radians; empty: clamped zero configuration"});
   a->Visit("grasp_height_fraction", &grasp_height_fraction, Range{0.05, 0.95});
   a->Visit("travel_clearance", &travel_clearance, Range{0.0, 0.3}, Doc{"m"});
+  a->Visit("minimum_lift", &minimum_lift, Range{0.0, 0.2}, Doc{"m, shortest depart after a grip"});
   a->Visit("path_corridor", &path_corridor, Range{0.0, 0.3}, Doc{"m"});
   a->Visit("release_gap", &release_gap, Range{0.0, 0.02}, Doc{"m"});
   a->Visit("object_mass", &object_mass, Range{1e-4, 10.0}, Doc{"kg"});
