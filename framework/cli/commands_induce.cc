@@ -36,7 +36,8 @@ void AddInduceCommand(CLI::App& app) {
       oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
   static double error_rate = 0.1;
   static std::uint64_t seed = 0;
-  cmd->add_option("--scenario", scenario_path, "scenario file (world, script, true intention)")
+  cmd->add_option("--scenario", scenario_path,
+                  "scenario name or file (world, script, true intention)")
       ->required();
   auto* trace_opt = cmd->add_option("--trace", trace_path, "trace CSV to segment (with --model)");
   cmd->add_option("--model", model_path, "segmenter model (rpd train)")->needs(trace_opt);
