@@ -15,7 +15,7 @@ world:
       type: pallet
       role: container
       box: [0.12, 0.08, 0.01]
-      position: [0.0, 0.32, 0.45]
+      position: [-0.02, 0.22, 0.45]  # every slot of the largest grid (3 x 4) within reach
       slots: {rows: 2, cols: 3, pitch: [0.04, 0.04], first: [-0.04, -0.02, 0.01], size: [0.035, 0.035, 0.03]}
     - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], position: [0.18, 0.12, 0.46]}
     - {name: cub2, type: cube, box: [0.02, 0.02, 0.02], position: [0.24, 0.12, 0.46]}
@@ -49,6 +49,7 @@ variations:
     # the pallet's body is resized to cover the grid with the same margin
     - {container: pal, rows: !Uniform {min: 1, max: 3.49}, cols: !Uniform {min: 2, max: 4.49}, min_slots: 2, max_slots: 12}
   counts:
-    - {template_object: cub1, count: !Uniform {min: 1, max: 12.49}, region: {x: !Uniform {min: 0.13, max: 0.31}, y: !Uniform {min: 0.04, max: 0.28}, z: 0.46}}
+    # cubes within the PUMA's reach (the tray's far corner is not: around x 0.28, y 0.23)
+    - {template_object: cub1, count: !Uniform {min: 1, max: 12.49}, region: {x: !Uniform {min: 0.13, max: 0.25}, y: !Uniform {min: 0.04, max: 0.22}, z: 0.46}}
   compartments:
     - {compartment: slot1, occupied_probability: 0.2, occupant_type: cube}

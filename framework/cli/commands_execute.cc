@@ -51,11 +51,7 @@ struct WorldLabels {
   }
 };
 
-language::Condition ScenarioGoal(const world::Scenario& s) {
-  std::string text;
-  for (const auto& g : s.intention().goal) text += (text.empty() ? "" : " ^ ") + g;
-  return language::ParseCondition(text, s.name() + ": intention.goal");
-}
+language::Condition ScenarioGoal(const world::Scenario& s) { return execution::TaskGoal(s); }
 
 std::vector<std::string> Blockers(const world::Scenario& s) {
   std::vector<std::string> out;

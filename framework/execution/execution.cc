@@ -1,9 +1,11 @@
 #include "framework/execution/execution.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -733,9 +735,22 @@ std::set<std::string> GoalSymbols(const Condition& goal) {
   return out;
 }
 
-void MarkNeedless(const world::World& initial, const Condition& goal,
-                  const world::RelationOptions& options, SequencedProgram* seq) {
-  const std::set<std::string> symbols = GoalSymbols(goal);
+// A manipulation is needed when its object is named by the goal, or takes one of the goal's
+// variables in a distinct-variable binding that makes the goal true at the end (a generalized
+// goal: the cubes a loop put into the slots), or when it frees a later manipulation's place.
+void MarkNeedless(const world::World& initial, const world::World& final_world,
+                  const Condition& goal, const world::RelationOptions& options,
+                  SequencedProgram* seq) {
+  std::set<std::string> symbols = GoalSymbols(goal);
+  for (const language::Binding& b :
+       language::Unify(goal, induction::StateOf(final_world, options))) {
+    std::set<std::string> terms;
+    for (const auto& [variable, term] : b) terms.insert(language::FormatTerm(term));
+    if (terms.size() != b.size()) continue;  // not injective
+    for (const auto& [variable, term] : b) {
+      if (term.is_symbol()) symbols.insert(term.name());
+    }
+  }
   auto& gs = seq->groups;
   for (size_t i = 0; i < gs.size(); ++i) {
     if (symbols.count(gs[i].object)) continue;
@@ -757,7 +772,7 @@ ExecutionOutcome Finish(Executor& ex, SequencedProgram seq, const world::World& 
   ExecutionOutcome out;
   out.applicable = true;
   seq.program = ex.program();
-  MarkNeedless(initial, goal, o.relations, &seq);
+  MarkNeedless(initial, ex.world(), goal, o.relations, &seq);
   for (const auto& g : seq.groups) out.needless_manipulations += g.needless ? 1 : 0;
   out.sequenced = std::move(seq);
   out.path_length = ex.path_length();
@@ -772,7 +787,7 @@ ExecutionOutcome Finish(Executor& ex, SequencedProgram seq, const world::World& 
   } else if (ex.missed()) {
     out.outcome = OutcomeClass::kGripMissed;
     out.reason = *ex.missed();
-  } else if (language::Holds(goal, induction::StateOf(out.final_world, o.relations))) {
+  } else if (GoalHolds(goal, induction::StateOf(out.final_world, o.relations))) {
     out.outcome = OutcomeClass::kSucceeded;
     out.succeeded = true;
   } else {
@@ -1005,13 +1020,133 @@ AggregateMetrics EvaluatePlans(const std::vector<ExecutablePlan>& plans,
   return m;
 }
 
+language::Condition TaskGoal(const world::Scenario& scenario) {
+  const auto& atoms = scenario.intention().goal;
+  const auto& variables = scenario.intention().goal_variables;
+  const auto object_of = [](const std::string& atom) {
+    const auto open = atom.find('('), comma = atom.find(',');
+    return open == std::string::npos || comma == std::string::npos
+               ? std::string()
+               : atom.substr(open + 1, comma - open - 1);
+  };
+  const auto placed = [&](const std::string& object) {
+    for (const auto& a : atoms) {
+      if ((a.rfind("in(", 0) == 0 || a.rfind("on(", 0) == 0) && object_of(a) == object) return true;
+    }
+    return false;
+  };
+  // an argument token (after '(' or ',') equal to a goal variable becomes ?token
+  const auto generalize = [&](const std::string& atom) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < atom.size()) {
+      const char c = atom[i];
+      if ((std::isalpha(static_cast<unsigned char>(c)) || c == '_') && i > 0 &&
+          (atom[i - 1] == '(' || atom[i - 1] == ',')) {
+        std::size_t j = i;
+        while (j < atom.size() &&
+               (std::isalnum(static_cast<unsigned char>(atom[j])) || atom[j] == '_')) {
+          ++j;
+        }
+        const std::string token = atom.substr(i, j - i);
+        if (std::find(variables.begin(), variables.end(), token) != variables.end()) out += '?';
+        out += token;
+        i = j;
+      } else {
+        out += c;
+        ++i;
+      }
+    }
+    return out;
+  };
+  std::string text;
+  for (const auto& g : atoms) {
+    if (g.rfind("position(", 0) == 0 && placed(object_of(g))) continue;
+    if (!text.empty()) text += " ^ ";
+    text += generalize(g);
+  }
+  return language::ParseCondition(text, scenario.name() + ": intention.goal");
+}
+
+bool GoalHolds(const Condition& goal, const language::SymbolicState& state) {
+  for (const language::Binding& b : language::Unify(goal, state)) {
+    // distinct goal variables stand for distinct things (cub1, cub2 -> ?cub1, ?cub2)
+    std::vector<std::string> seen;
+    bool injective = true;
+    for (const auto& [variable, term] : b) {
+      const std::string key = language::FormatTerm(term);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        injective = false;
+        break;
+      }
+      seen.push_back(key);
+    }
+    if (injective) return true;
+  }
+  return false;
+}
+
 bool GoalFeasible(const world::World& world, const Condition& goal,
                   const std::vector<std::string>& movable_blockers,
                   const world::RelationOptions& options, std::string* reason) {
   std::string why;
   for (const Conjunction& d : goal.disjuncts()) {
     bool ok = true;
+    // generalized literals in(?o, ?c) [with type(?o, T)]: enough distinct objects of each type and
+    // enough free compartments for distinct variables
+    {
+      std::map<std::string, std::string> type_of;  // object variable -> required type
+      std::set<std::string> object_vars, container_vars;
+      for (const Literal& l : d) {
+        if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_variable()) continue;
+        if (l.atom.predicate == "type" && l.atom.args[1].is_symbol()) {
+          type_of[l.atom.args[0].name()] = l.atom.args[1].name();
+        }
+        if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
+          object_vars.insert(l.atom.args[0].name());
+          container_vars.insert(l.atom.args[1].name());
+        }
+      }
+      std::map<std::string, int> needed;  // type ("" any) -> distinct object variables
+      for (const auto& v : object_vars) ++needed[type_of.count(v) ? type_of[v] : ""];
+      for (const auto& [type, n] : needed) {
+        int have = 0;
+        for (const world::Object& x : world.objects()) {
+          if (x.movable() && (type.empty() || x.type == type)) ++have;
+        }
+        if (have < n) {
+          ok = false;
+          why = fmt::format("{} {} object(s) needed, {} present", n,
+                            type.empty() ? std::string("movable") : type, have);
+        }
+      }
+      if (ok && !container_vars.empty()) {
+        // a compartment counts when it is empty, or holds an object the goal could take as one
+        // of its variables (a cube already in a slot is part of a filled pallet)
+        int free = 0;
+        for (const world::Object& c : world.objects()) {
+          for (const world::Compartment& k : c.compartments) {
+            bool occupied = false;
+            for (const world::Object& x : world.objects()) {
+              if (x.movable() &&
+                  std::find(movable_blockers.begin(), movable_blockers.end(), x.name) ==
+                      movable_blockers.end() &&
+                  world::IsIn(world, x.name, k.name, options) && !needed.count(x.type)) {
+                occupied = true;
+              }
+            }
+            if (!occupied) ++free;
+          }
+        }
+        if (free < static_cast<int>(container_vars.size())) {
+          ok = false;
+          why = fmt::format("{} free compartment(s) needed, {} available", container_vars.size(),
+                            free);
+        }
+      }
+    }
     for (const Literal& l : d) {
+      if (!ok) break;
       if (l.negated || l.atom.args.size() != 2 || l.atom.args[0].is_variable()) continue;
       const std::string o = l.atom.args[0].name();
       const Term& t = l.atom.args[1];

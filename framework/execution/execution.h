@@ -28,9 +28,11 @@
 #include "framework/induction/knowledge_base.h"
 #include "framework/language/condition.h"
 #include "framework/language/operator.h"
+#include "framework/language/symbolic_state.h"
 #include "framework/robot/robot_model.h"
 #include "framework/robot/simulated_robot.h"
 #include "framework/world/relations.h"
+#include "framework/world/scenario.h"
 #include "framework/world/world.h"
 
 namespace rpd::execution {
@@ -203,6 +205,20 @@ AggregateMetrics EvaluatePlans(const std::vector<ExecutablePlan>& plans,
                                const std::vector<LabelledWorld>& worlds,
                                const language::Condition& goal, const ExecutionOptions& options,
                                std::vector<ExecutionOutcome>* outcomes = nullptr);
+
+/// The task a scenario poses in its test worlds: its true intention's goal atoms, with
+///  - every constant listed in `intention.goal_variables` turned into a variable (`cub1` ->
+///    `?cub1`): the intended generalization, so that a loop that fills a pallet in another order
+///    or with other cubes still reaches the goal;
+///  - the millimetre `position` of an object whose placement an `in`/`on` atom already states
+///    dropped: a demonstrated placement differs from the script's by a few millimetres (more than
+///    the language's 1 mm tolerance), and the container is what the user asked for.
+/// Shared by `rpd run` (experiment pipeline), `rpd worlds` and `rpd execute --scenario`.
+language::Condition TaskGoal(const world::Scenario& scenario);
+
+/// Whether `goal` holds in `state` under a binding that maps distinct variables to distinct
+/// terms (?cub1 and ?cub2 are two cubes): the success test of an execution.
+bool GoalHolds(const language::Condition& goal, const language::SymbolicState& state);
 
 /// Whether the goal can be reached in a test world, decided on its geometry: every goal literal
 /// in(O, C) / position(O, p) needs O present and C's place (or p) free of objects other than O

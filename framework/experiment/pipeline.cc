@@ -180,33 +180,6 @@ void AddPlanMetrics(const Induced& induced, const world::World& initial, SystemR
   if (!check.ok) result->failures.push_back({"demonstration", "plan_check", check.reason});
 }
 
-// the task posed in the test worlds: the scenario's true intention, without the millimetre
-// position of an object whose placement the goal already states by in/on: a demonstrated
-// placement differs from the script's by a few millimetres (more than the language's 1 mm
-// tolerance), and the container is what the user asked for
-language::Condition Goal(const world::Scenario& scenario) {
-  const auto& atoms = scenario.intention().goal;
-  const auto object_of = [](const std::string& atom) {
-    const auto open = atom.find('('), comma = atom.find(',');
-    return open == std::string::npos || comma == std::string::npos
-               ? std::string()
-               : atom.substr(open + 1, comma - open - 1);
-  };
-  const auto placed = [&](const std::string& object) {
-    for (const auto& a : atoms) {
-      if ((a.rfind("in(", 0) == 0 || a.rfind("on(", 0) == 0) && object_of(a) == object) return true;
-    }
-    return false;
-  };
-  std::string text;
-  for (const auto& g : atoms) {
-    if (g.rfind("position(", 0) == 0 && placed(object_of(g))) continue;
-    if (!text.empty()) text += " ^ ";
-    text += g;
-  }
-  return language::ParseCondition(text);
-}
-
 // the trial's test worlds, drawn from the scenario's variation ranges, labelled feasible or not
 // by checking their geometry (objects the demonstration moved out of the way may be moved again)
 std::vector<execution::LabelledWorld> TestWorlds(const world::Scenario& scenario,
@@ -351,7 +324,7 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
   }
 
   // the varied test worlds and how plans run in them
-  const language::Condition goal = Goal(*scenario);
+  const language::Condition goal = execution::TaskGoal(*scenario);
   const auto worlds =
       TestWorlds(*scenario, goal, config.evaluation.worlds, core::DeriveSeed(seed, "", "worlds"));
   execution::ExecutionOptions exec;

@@ -305,14 +305,16 @@ const PalletPlan& Pallet() {
 TEST(ExecutionPalletTest, LoopFillsPalletsOf2To12SlotsAndStops) {
   const language::Condition goal = language::ParseCondition("in(?c,?s) ^ type(?c,cube)");
   const language::Condition loop = Pallet().plan.main().body.at(0).condition;
-  const std::vector<std::pair<int, int>> grids = {{1, 2}, {1, 3}, {2, 2}, {1, 5},  {2, 3}, {1, 7},
-                                                  {2, 4}, {3, 3}, {2, 5}, {1, 11}, {3, 4}};
+  // every grid of the scenario's variation ranges (1-3 rows, 2-4 columns): 2 to 12 slots (longer
+  // single rows would overlap the tray since the pallet was moved into the PUMA's reach)
+  const std::vector<std::pair<int, int>> grids = {{1, 2}, {1, 3}, {1, 4}, {2, 2}, {2, 3},
+                                                  {2, 4}, {3, 2}, {3, 3}, {3, 4}};
   for (const auto& [rows, cols] : grids) {
     const int slots = rows * cols;
     for (const int cubes : {slots + 1, slots - 1}) {
       if (cubes < 1) continue;
       const world::World w = PalletWorld(rows, cols, cubes);
-      ExecutionOptions o;  // symbolic, no IK (the widest grids leave the PUMA's reach)
+      ExecutionOptions o;  // symbolic, no IK
       o.instantiation = InstantiationPolicy::kFirst;
       const ExecutionOutcome r = ExecutePlanInWorld(Pallet().plan, w, goal, o);
       ASSERT_EQ(r.outcome, OutcomeClass::kSucceeded) << slots << " slots: " << r.reason;
@@ -438,6 +440,37 @@ namespace {
 
 // Test worlds drawn from paper_case's variation ranges, labelled by GoalFeasible: no infeasible
 // world is ever reported a success, refusals of infeasible worlds are counted as correct.
+// The task of the test worlds: goal_variables generalized, placed objects' positions dropped.
+TEST(ExecutionTaskGoalTest, GeneralizesGoalVariablesAndChecksDistinctBindings) {
+  EXPECT_EQ(language::FormatCondition(TaskGoal(Pallet().s)),
+            "in(?cub1,?slot1) ^ type(?cub1,cube) ^ in(?cub2,?slot2) ^ type(?cub2,cube) ^ "
+            "in(?cub3,?slot3) ^ type(?cub3,cube)");
+  const std::string paper = language::FormatCondition(TaskGoal(Paper().s));
+  EXPECT_EQ(paper.find('?'), std::string::npos) << paper;  // paper_case names no goal variables
+  EXPECT_EQ(paper.find("position(cyl1"), std::string::npos) << paper;
+  EXPECT_NE(paper.find("in(cyl1,shelf9)"), std::string::npos) << paper;
+  // distinct variables need distinct objects: one cube in one slot is not two cubes in two slots
+  const language::Condition two = language::ParseCondition("in(?a,?s) ^ in(?b,?t)");
+  language::SymbolicState one_cube, two_cubes;
+  const auto atom = [](const char* text) {
+    return language::ParseCondition(text).disjuncts().at(0).at(0).atom;
+  };
+  one_cube.Add(atom("in(cub1,slot1)"));
+  two_cubes.Add(atom("in(cub1,slot1)"));
+  two_cubes.Add(atom("in(cub2,slot2)"));
+  EXPECT_TRUE(language::Holds(two, one_cube));  // plain unification may reuse a binding
+  EXPECT_FALSE(GoalHolds(two, one_cube));
+  EXPECT_TRUE(GoalHolds(two, two_cubes));
+  // feasibility counts objects of the required type and free compartments
+  const language::Condition goal = TaskGoal(Pallet().s);
+  std::string why;
+  EXPECT_TRUE(GoalFeasible(PalletWorld(2, 3, 4), goal, {}, {}, &why)) << why;
+  EXPECT_FALSE(GoalFeasible(PalletWorld(2, 3, 2), goal, {}, {}, &why));
+  EXPECT_EQ(why, "3 cube object(s) needed, 2 present");
+  EXPECT_FALSE(GoalFeasible(PalletWorld(1, 2, 5), goal, {}, {}, &why));
+  EXPECT_EQ(why, "3 free compartment(s) needed, 2 available");
+}
+
 TEST(ExecutionTestWorldsTest, LabelledDrawsAreRefusedOrExecuted) {
   std::uint64_t seed = 11;
   if (const char* env = std::getenv("RPD_TEST_SEED")) seed = std::strtoull(env, nullptr, 10);
