@@ -603,8 +603,43 @@ class Sequencer {
     return RunGroup(*group, *kg, &gb);
   }
 
-  // The target place of a group: in(O, C) with C a known compartment, else position(O, p)
-  // ground, else the demonstrated place.
+  // Where the group's object goes in compartment c: its place point when that is free, else the
+  // free spot nearest to it on the compartment's floor (a bin takes several parts: "any place in
+  // the bin will do"), searched on a 5 mm grid with the object's footprint inside the floor. The
+  // place point itself when nothing is free (the collision check then reports it).
+  Eigen::Vector3d FreePlaceIn(const world::CompartmentRef& c, const Binding& gb,
+                              const induction::KnowledgeGroup& kg) const {
+    const world::World& w = ex_->world();
+    const Eigen::Vector3d place = c.PlacePose().position;
+    const std::string object = gb.at(kg.object).name();
+    const world::Object* obj = w.FindObject(object);
+    if (obj == nullptr) return place;
+    const std::vector<std::string> ignore = {object};
+    if (world::HasSpace(w, obj->type, place, o_.relations, ignore)) return place;
+    const world::Aabb box = world::ComputeAabb(obj->shape, world::Pose(Eigen::Vector3d::Zero()));
+    const Eigen::Vector2d half = 0.5 * (box.max - box.min).head<2>();
+    const Eigen::Vector2d room = 0.5 * c.compartment->size.head<2>() - half;
+    if (room.minCoeff() < 0.0) return place;
+    const world::Pose floor = c.FloorPose();
+    const double step = 0.005;
+    std::optional<Eigen::Vector3d> best;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (double x = -room.x(); x <= room.x() + 1e-9; x += step) {
+      for (double y = -room.y(); y <= room.y() + 1e-9; y += step) {
+        Eigen::Vector3d p = floor * Eigen::Vector3d(x, y, 0.0);
+        p.z() = place.z();
+        const double d = (p - place).norm();
+        if (d < best_distance && world::HasSpace(w, obj->type, p, o_.relations, ignore)) {
+          best = p;
+          best_distance = d;
+        }
+      }
+    }
+    return best ? *best : place;
+  }
+
+  // The target place of a group: in(O, C) with C a known compartment (its place point, or the
+  // nearest free spot in it), else position(O, p) ground, else the demonstrated place.
   Eigen::Vector3d TargetPlace(const Operator& group, const induction::KnowledgeGroup& kg,
                               Binding* gb) const {
     const Condition post = language::Substitute(group.post, *gb);
@@ -616,7 +651,7 @@ class Sequencer {
       if (o.is_variable() || o.name() != gb->at(kg.object).name()) continue;
       const Term& t = l.atom.args[1];
       if (l.atom.predicate == "in" && t.is_symbol()) {
-        if (auto c = w.FindCompartment(t.name())) place = c->PlacePose().position;
+        if (auto c = w.FindCompartment(t.name())) place = FreePlaceIn(*c, *gb, kg);
       }
     }
     if (!place) {
@@ -661,12 +696,26 @@ class Sequencer {
     }
     const Eigen::Vector3d pick = obj->X_WO.position;
     const Eigen::Vector3d place = TargetPlace(group, kg, gb);
-    // the group's precondition on the current world (space at the target included)
-    if (!language::Holds(language::Substitute(group.pre, *gb), State())) {
-      return ex_->Abort(
-          OutcomeClass::kGoalNotReached,
-          fmt::format("{}: precondition {} does not hold when it is reached", group.name,
-                      language::FormatCondition(language::Substitute(group.pre, *gb))));
+    // the group's precondition on the current world (space at the target included); a space
+    // literal at the demonstrated place asks for room where the object will go, which is the
+    // chosen target (another spot of a bin that already holds the demonstrated one)
+    std::vector<Conjunction> pre_disjuncts;
+    const Condition pre_bound = language::Substitute(group.pre, *gb);
+    for (Conjunction d : pre_bound.disjuncts()) {
+      for (Literal& l : d) {
+        if (!l.negated && l.atom.predicate == "space" && l.atom.args.size() == 2 &&
+            l.atom.args[1].kind() == Term::Kind::kPosition &&
+            (l.atom.args[1].position() - kg.place).norm() <= world::kPositionTolerance) {
+          l.atom.args[1] = Term::Position(place);
+        }
+      }
+      pre_disjuncts.push_back(std::move(d));
+    }
+    const Condition pre_here = Condition::FromDisjuncts(std::move(pre_disjuncts));
+    if (!language::Holds(pre_here, State())) {
+      return ex_->Abort(OutcomeClass::kGoalNotReached,
+                        fmt::format("{}: precondition {} does not hold when it is reached",
+                                    group.name, language::FormatCondition(pre_here)));
     }
     // demonstrated pick: the TCP at the grip minus the grasp offset
     const std::vector<Operator>& body = group.body;
