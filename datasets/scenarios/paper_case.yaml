@@ -70,7 +70,9 @@ variations:
     # be free: 300 draws, 0 unreachable (the earlier x 0.14-0.32, y 0.22-0.29 put 15 of 40 out of
     # reach)
     - {object: cyl1, x: !Uniform {min: 0.14, max: 0.225}, y: !Uniform {min: 0.225, max: 0.245}}
-    - {object: cyl2, x: !Uniform {min: 0.26, max: 0.32}, y: !Uniform {min: 0.03, max: 0.12}}
+    # cyl2 (demonstrated at (307, 65)): beyond x 0.30 a novice's depart height (~530 mm) is out
+    # of reach
+    - {object: cyl2, x: !Uniform {min: 0.26, max: 0.30}, y: !Uniform {min: 0.03, max: 0.12}}
     - {object: cub2, x: !Uniform {min: 0.12, max: 0.20}, y: !Uniform {min: 0.03, max: 0.16}}
   compartments:
     # shelf10 is blocked by cub1 in half of the test worlds (the branch runs), free otherwise

@@ -321,6 +321,28 @@ class Executor {
     return true;
   }
 
+  // A demonstrated depart or transfer height that lies just beyond the arm's reach (a person's
+  // lift overshoots at full stretch; the demonstrated arm got there, the IK's boundary is a
+  // hair closer) is lowered to the highest reachable one, by at most max_reach_lowering: the
+  // move still lifts and travels, and the collision check judges the lower path. Approaches and
+  // the places themselves are never moved.
+  Eigen::Vector3d WithinReach(BoKind kind, const Eigen::Vector3d& from,
+                              const Eigen::Vector3d& to) const {
+    if (o_.robot == nullptr || (kind != BoKind::kDepart && kind != BoKind::kTransfer)) return to;
+    const Eigen::VectorXd seed = PumaSeed(o_.robot->chain.num_joints());
+    const auto reachable = [&](const Eigen::Vector3d& p) {
+      return robot::SolveIk(*o_.robot, ToIsometry(p), seed).ok();
+    };
+    if (reachable(to)) return to;
+    const double floor_z = kind == BoKind::kDepart ? from.z() : -1e9;
+    for (double dz = 0.001; dz <= o_.max_reach_lowering + 1e-12; dz += 0.001) {
+      const Eigen::Vector3d p(to.x(), to.y(), to.z() - dz);
+      if (p.z() <= floor_z) break;
+      if (reachable(p)) return p;
+    }
+    return to;  // unreachable: the backend reports it
+  }
+
   // false when the run is aborted (outcome set).
   bool Step(const BasicOperation& bo) {
     program_.push_back(bo);
@@ -330,7 +352,7 @@ class Executor {
                      "a motion without a frame: " + language::FormatBasicOperation(bo));
       }
       const Eigen::Vector3d from = w_.manipulator().X_WT.position;
-      const Eigen::Vector3d to = bo.destination.position();
+      const Eigen::Vector3d to = WithinReach(bo.kind, from, bo.destination.position());
       if (!CheckPath(from, to)) return false;
       const MoveReport r = backend_->Move(bo.kind, from, to);
       time_ += r.duration;

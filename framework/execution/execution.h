@@ -82,6 +82,9 @@ struct ExecutionOptions {
   double estimate_grip_time = 0.5;
   /// Collision checks sample motions every this many metres.
   double collision_step = 0.004;
+  /// A depart or transfer target beyond the arm's reach is lowered to the highest reachable
+  /// height, by at most this much (metres; 0: never).
+  double max_reach_lowering = 0.03;
   /// Mass of a simulated object whose world entry gives none, kg.
   double default_object_mass = 0.05;
 };
