@@ -46,6 +46,8 @@ intention:
     - "type(cyl1,cylinder)"
     - "in(cyl2,bin_b)"
     - "type(cyl2,cylinder)"
+  # any two cubes and any two cylinders (test worlds have other counts and names)
+  goal_variables: ["cub1", "cub2", "cyl1", "cyl2"]
   criteria:
     - {object: cub1, keep: ["on(cub1,tray)", "type(cub1,cube)"], variables: ["cub1", "(180 120 460)"]}
     - {object: cub2, keep: ["on(cub2,tray)", "type(cub2,cube)"], variables: ["cub2", "(240 200 460)"]}

@@ -217,8 +217,14 @@ void AddExecutionMetrics(const std::vector<execution::ExecutionOutcome>& outcome
   result->metrics["worlds"] = m.worlds;
   result->metrics["applicable_rate"] = m.applicable / n;
   result->metrics["success_rate"] = m.succeeded / n;
+  // successes among the worlds labelled feasible (a success in a world labelled infeasible would
+  // be a labelling error; it is not counted here)
+  int succeeded_feasible = 0;
+  for (std::size_t i = 0; i < outcomes.size() && i < worlds.size(); ++i) {
+    if (outcomes[i].succeeded && worlds[i].feasible.value_or(true)) ++succeeded_feasible;
+  }
   result->metrics["success_rate_feasible"] =
-      feasible ? static_cast<double>(m.succeeded) / feasible : 0.0;
+      feasible ? static_cast<double>(succeeded_feasible) / feasible : 0.0;
   result->metrics["correct_refusal_rate"] =
       infeasible ? static_cast<double>(m.correctly_refused) / infeasible : 1.0;
   result->metrics["needless_per_world"] = m.needless_manipulations / n;
