@@ -51,8 +51,6 @@ struct WorldLabels {
   }
 };
 
-language::Condition ScenarioGoal(const world::Scenario& s) { return execution::TaskGoal(s); }
-
 std::vector<std::string> Blockers(const world::Scenario& s) {
   std::vector<std::string> out;
   for (const auto& m : s.script()) {
@@ -91,7 +89,7 @@ void AddExecuteCommands(CLI::App& app) {
     }
     const language::Condition goal =
         goal_text.empty()
-            ? ScenarioGoal(world::LoadScenario(demo::ResolveScenarioPath(scenario_path)))
+            ? execution::TaskGoal(world::LoadScenario(demo::ResolveScenarioPath(scenario_path)))
             : language::ParseCondition(goal_text, "--goal");
     std::vector<execution::ExecutablePlan> plans;
     namespace fs = std::filesystem;
@@ -179,7 +177,7 @@ void AddExecuteCommands(CLI::App& app) {
   worlds_cmd->add_option("--out", w_out, "output folder")->required();
   worlds_cmd->callback([] {
     const world::Scenario s = world::LoadScenario(demo::ResolveScenarioPath(w_scenario));
-    const language::Condition goal = ScenarioGoal(s);
+    const language::Condition goal = execution::TaskGoal(s);
     std::filesystem::create_directories(w_out);
     WorldLabels labels;
     labels.scenario = s.name();

@@ -1,7 +1,6 @@
 #include "framework/execution/execution.h"
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -796,6 +795,19 @@ class Sequencer {
   SequencedProgram out_;
 };
 
+// The bindings that make `goal` true in `state` and map distinct variables to distinct terms
+// (?cub1 and ?cub2 stand for two cubes).
+std::vector<language::Binding> InjectiveBindings(const Condition& goal,
+                                                 const language::SymbolicState& state) {
+  std::vector<language::Binding> out;
+  for (language::Binding& b : language::Unify(goal, state)) {
+    std::set<std::string> terms;
+    for (const auto& [variable, term] : b) terms.insert(language::FormatTerm(term));
+    if (terms.size() == b.size()) out.push_back(std::move(b));
+  }
+  return out;
+}
+
 std::set<std::string> GoalSymbols(const Condition& goal) {
   std::set<std::string> out;
   for (const Literal& l : AllLiterals(goal)) {
@@ -807,17 +819,14 @@ std::set<std::string> GoalSymbols(const Condition& goal) {
 }
 
 // A manipulation is needed when its object is named by the goal, or takes one of the goal's
-// variables in a distinct-variable binding that makes the goal true at the end (a generalized
-// goal: the cubes a loop put into the slots), or when it frees a later manipulation's place.
-void MarkNeedless(const world::World& initial, const world::World& final_world,
-                  const Condition& goal, const world::RelationOptions& options,
-                  SequencedProgram* seq) {
+// variables in a binding that makes the goal true at the end (`satisfying`, InjectiveBindings: a
+// generalized goal, the cubes a loop put into the slots), or when it frees a later
+// manipulation's place.
+void MarkNeedless(const world::World& initial, const Condition& goal,
+                  const std::vector<language::Binding>& satisfying,
+                  const world::RelationOptions& options, SequencedProgram* seq) {
   std::set<std::string> symbols = GoalSymbols(goal);
-  for (const language::Binding& b :
-       language::Unify(goal, induction::StateOf(final_world, options))) {
-    std::set<std::string> terms;
-    for (const auto& [variable, term] : b) terms.insert(language::FormatTerm(term));
-    if (terms.size() != b.size()) continue;  // not injective
+  for (const language::Binding& b : satisfying) {
     for (const auto& [variable, term] : b) {
       if (term.is_symbol()) symbols.insert(term.name());
     }
@@ -843,7 +852,9 @@ ExecutionOutcome Finish(Executor& ex, SequencedProgram seq, const world::World& 
   ExecutionOutcome out;
   out.applicable = true;
   seq.program = ex.program();
-  MarkNeedless(initial, ex.world(), goal, o.relations, &seq);
+  const std::vector<language::Binding> satisfying =
+      InjectiveBindings(goal, induction::StateOf(ex.world(), o.relations));
+  MarkNeedless(initial, goal, satisfying, o.relations, &seq);
   for (const auto& g : seq.groups) out.needless_manipulations += g.needless ? 1 : 0;
   out.sequenced = std::move(seq);
   out.path_length = ex.path_length();
@@ -858,7 +869,7 @@ ExecutionOutcome Finish(Executor& ex, SequencedProgram seq, const world::World& 
   } else if (ex.missed()) {
     out.outcome = OutcomeClass::kGripMissed;
     out.reason = *ex.missed();
-  } else if (GoalHolds(goal, induction::StateOf(out.final_world, o.relations))) {
+  } else if (!satisfying.empty()) {
     out.outcome = OutcomeClass::kSucceeded;
     out.succeeded = true;
   } else {
@@ -1092,69 +1103,39 @@ AggregateMetrics EvaluatePlans(const std::vector<ExecutablePlan>& plans,
 }
 
 language::Condition TaskGoal(const world::Scenario& scenario) {
-  const auto& atoms = scenario.intention().goal;
   const auto& variables = scenario.intention().goal_variables;
-  const auto object_of = [](const std::string& atom) {
-    const auto open = atom.find('('), comma = atom.find(',');
-    return open == std::string::npos || comma == std::string::npos
-               ? std::string()
-               : atom.substr(open + 1, comma - open - 1);
-  };
-  const auto placed = [&](const std::string& object) {
-    for (const auto& a : atoms) {
-      if ((a.rfind("in(", 0) == 0 || a.rfind("on(", 0) == 0) && object_of(a) == object) return true;
-    }
-    return false;
-  };
-  // an argument token (after '(' or ',') equal to a goal variable becomes ?token
-  const auto generalize = [&](const std::string& atom) {
-    std::string out;
-    std::size_t i = 0;
-    while (i < atom.size()) {
-      const char c = atom[i];
-      if ((std::isalpha(static_cast<unsigned char>(c)) || c == '_') && i > 0 &&
-          (atom[i - 1] == '(' || atom[i - 1] == ',')) {
-        std::size_t j = i;
-        while (j < atom.size() &&
-               (std::isalnum(static_cast<unsigned char>(atom[j])) || atom[j] == '_')) {
-          ++j;
-        }
-        const std::string token = atom.substr(i, j - i);
-        if (std::find(variables.begin(), variables.end(), token) != variables.end()) out += '?';
-        out += token;
-        i = j;
-      } else {
-        out += c;
-        ++i;
-      }
-    }
-    return out;
-  };
   std::string text;
-  for (const auto& g : atoms) {
-    if (g.rfind("position(", 0) == 0 && placed(object_of(g))) continue;
-    if (!text.empty()) text += " ^ ";
-    text += generalize(g);
+  for (const auto& g : scenario.intention().goal) text += (text.empty() ? "" : " ^ ") + g;
+  const Condition stated = language::ParseCondition(text, scenario.name() + ": intention.goal");
+  std::vector<Conjunction> disjuncts;
+  for (const Conjunction& d : stated.disjuncts()) {
+    const auto placed = [&](const Term& object) {
+      return std::any_of(d.begin(), d.end(), [&](const Literal& l) {
+        return !l.negated && (l.atom.predicate == "in" || l.atom.predicate == "on") &&
+               !l.atom.args.empty() && language::TermsMatch(l.atom.args[0], object);
+      });
+    };
+    Conjunction task;
+    for (Literal l : d) {
+      if (!l.negated && l.atom.predicate == "position" && !l.atom.args.empty() &&
+          placed(l.atom.args[0])) {
+        continue;
+      }
+      for (Term& t : l.atom.args) {
+        if (t.is_symbol() &&
+            std::find(variables.begin(), variables.end(), t.name()) != variables.end()) {
+          t = Term::Variable(t.name());
+        }
+      }
+      task.push_back(std::move(l));
+    }
+    disjuncts.push_back(std::move(task));
   }
-  return language::ParseCondition(text, scenario.name() + ": intention.goal");
+  return Condition::FromDisjuncts(std::move(disjuncts));
 }
 
 bool GoalHolds(const Condition& goal, const language::SymbolicState& state) {
-  for (const language::Binding& b : language::Unify(goal, state)) {
-    // distinct goal variables stand for distinct things (cub1, cub2 -> ?cub1, ?cub2)
-    std::vector<std::string> seen;
-    bool injective = true;
-    for (const auto& [variable, term] : b) {
-      const std::string key = language::FormatTerm(term);
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-        injective = false;
-        break;
-      }
-      seen.push_back(key);
-    }
-    if (injective) return true;
-  }
-  return false;
+  return !InjectiveBindings(goal, state).empty();
 }
 
 bool GoalFeasible(const world::World& world, const Condition& goal,
