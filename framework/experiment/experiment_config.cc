@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -62,29 +63,32 @@ YAML::Mark MarkOf(const YAML::Node& root, const std::string& path) {
 
 // The files a cell reads (scenario, robot, oracle answers) exist and the scenario reads; checked
 // before anything is written, so a bad path is a config error (exit 2) at the value that named it
-// rather than a crash of every trial.
+// rather than a crash of every trial. `checked` holds the (path, value) pairs already found
+// good, so that cells sharing a file read it once.
 void CheckInputFiles(const ExperimentConfig& config, const YAML::Node& original_root,
                      const std::vector<std::pair<std::string, YAML::Mark>>& swept,
-                     const std::string& file_name) {
+                     const std::string& file_name, std::set<std::string>* checked) {
   auto mark = [&](const std::string& path) {
     for (const auto& [p, m] : swept) {
       if (p == path) return m;
     }
     return MarkOf(original_root, path);
   };
-  std::string scenario_path;
-  try {
-    scenario_path = demo::ResolveScenarioPath(config.scenario);
-  } catch (const ConfigError& e) {
-    std::string message = e.what();
-    const std::string prefix = "scenario: ";
-    if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
-    core::internal::ThrowAt(file_name, mark("scenario"), "scenario", message);
+  if (checked->insert("scenario=" + config.scenario).second) {
+    std::string scenario_path;
+    try {
+      scenario_path = demo::ResolveScenarioPath(config.scenario);
+    } catch (const ConfigError& e) {
+      std::string message = e.what();
+      const std::string prefix = "scenario: ";
+      if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
+      core::internal::ThrowAt(file_name, mark("scenario"), "scenario", message);
+    }
+    world::LoadScenario(scenario_path);  // a malformed scenario: its own file:line:col message
   }
-  world::LoadScenario(scenario_path);  // a malformed scenario: its own file:line:col message
   namespace fs = std::filesystem;
   const auto check = [&](const std::string& path, const std::string& value, const char* what) {
-    if (value.empty()) return;
+    if (value.empty() || !checked->insert(path + "=" + value).second) return;
     const std::string resolved = demo::ResolveDataPath(value);
     if (!fs::is_regular_file(resolved)) {
       core::internal::ThrowAt(file_name, mark(path), path,
@@ -164,6 +168,7 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
   }
 
   // expand the grid, the last path varying fastest
+  std::set<std::string> checked_inputs;
   std::size_t total = 1;
   for (const auto& [path, values] : experiment.sweep) total *= values.size();
   for (std::size_t cell_index = 0; cell_index < total; ++cell_index) {
@@ -188,7 +193,7 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
     cell.key = key_parts.empty() ? "base" : fmt::format("{}", fmt::join(key_parts, " "));
     // values keep their marks, so a bad value is reported where it was written
     core::LoadYamlNode(node, file_name, "", &cell.config);
-    CheckInputFiles(cell.config, base_node, swept, file_name);
+    CheckInputFiles(cell.config, base_node, swept, file_name, &checked_inputs);
     cell.resolved_yaml = core::SaveYamlString(cell.config);
     experiment.cells.push_back(std::move(cell));
   }
