@@ -8,8 +8,10 @@
 
 namespace rpd::core {
 
+bool Progress::IsTerminal(std::FILE* out) { return isatty(fileno(out)) != 0; }
+
 Progress::Progress(std::int64_t total, std::string label)
-    : Progress(total, std::move(label), isatty(fileno(stderr)) != 0, stderr) {}
+    : Progress(total, std::move(label), IsTerminal(stderr), stderr) {}
 
 Progress::Progress(std::int64_t total, std::string label, bool enabled, std::FILE* out)
     : total_(std::max<std::int64_t>(total, 0)),

@@ -27,6 +27,9 @@ class Progress {
   /// Draws the final state and ends the line (also done by the destructor).
   void Finish();
 
+  /// Whether `out` is a terminal (where a bar is drawn by default).
+  static bool IsTerminal(std::FILE* out);
+
   std::int64_t done() const { return done_.load(); }
   bool enabled() const { return enabled_; }
 

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-
-#include <unistd.h>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -68,9 +66,9 @@ GenerateReport GenerateTraces(const GenerateOptions& options) {
   core::SaveYamlFile(profile, (fs::path(options.out_dir) / "profile.yaml").string());
 
   GenerateReport report;
-  core::Progress progress(options.count, "generate " + scenario.name(),
-                          options.progress && options.count > 0 && isatty(fileno(stderr)) != 0,
-                          stderr);
+  core::Progress progress(
+      options.count, "generate " + scenario.name(),
+      options.progress && options.count > 0 && core::Progress::IsTerminal(stderr), stderr);
   for (int i = 0; i < options.count; ++i) {
     const std::uint64_t seed = DemonstrationSeed(options.seed, i);
     Demonstration d = GenerateDemonstration(scenario, model, profile, seed, options.config);
