@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -1138,65 +1139,79 @@ bool GoalHolds(const Condition& goal, const language::SymbolicState& state) {
   return !InjectiveBindings(goal, state).empty();
 }
 
+namespace {
+
+bool Listed(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The first movable object in compartment `compartment` that is not listed in `ignore` and for
+// which `counts` is true; nullptr when there is none.
+const world::Object* Occupant(const world::World& world, const std::string& compartment,
+                              const std::vector<std::string>& ignore,
+                              const world::RelationOptions& options,
+                              const std::function<bool(const world::Object&)>& counts) {
+  for (const world::Object& x : world.objects()) {
+    if (x.movable() && !Listed(ignore, x.name) && counts(x) &&
+        world::IsIn(world, x.name, compartment, options)) {
+      return &x;
+    }
+  }
+  return nullptr;
+}
+
+// Generalized literals in(?o, ?c) [with type(?o, T)] of one disjunct: enough distinct objects of
+// each type for the object variables, and enough compartments for the container variables that
+// are empty or hold an object the goal could take as one of its variables (a cube already in a
+// slot is part of a filled pallet). False with `why` set otherwise.
+bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction& d,
+                                   const std::vector<std::string>& movable_blockers,
+                                   const world::RelationOptions& options, std::string* why) {
+  std::map<std::string, std::string> type_of;  // object variable -> required type
+  std::set<std::string> object_vars, container_vars;
+  for (const Literal& l : d) {
+    if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_variable()) continue;
+    if (l.atom.predicate == "type" && l.atom.args[1].is_symbol()) {
+      type_of[l.atom.args[0].name()] = l.atom.args[1].name();
+    }
+    if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
+      object_vars.insert(l.atom.args[0].name());
+      container_vars.insert(l.atom.args[1].name());
+    }
+  }
+  std::map<std::string, int> needed;  // type ("" any) -> distinct object variables
+  for (const auto& v : object_vars) ++needed[type_of.count(v) ? type_of[v] : ""];
+  for (const auto& [type, n] : needed) {
+    const auto have = std::count_if(
+        world.objects().begin(), world.objects().end(),
+        [&](const world::Object& x) { return x.movable() && (type.empty() || x.type == type); });
+    if (have < n) {
+      *why = fmt::format("{} {} object(s) needed, {} present", n,
+                         type.empty() ? std::string("movable") : type, have);
+      return false;
+    }
+  }
+  if (container_vars.empty()) return true;
+  int free = 0;
+  for (const world::CompartmentRef& c : world.Compartments()) {
+    const auto blocks = [&](const world::Object& x) { return !needed.count(x.type); };
+    if (Occupant(world, c.compartment->name, movable_blockers, options, blocks) == nullptr) ++free;
+  }
+  if (free < static_cast<int>(container_vars.size())) {
+    *why = fmt::format("{} free compartment(s) needed, {} available", container_vars.size(), free);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool GoalFeasible(const world::World& world, const Condition& goal,
                   const std::vector<std::string>& movable_blockers,
                   const world::RelationOptions& options, std::string* reason) {
   std::string why;
   for (const Conjunction& d : goal.disjuncts()) {
-    bool ok = true;
-    // generalized literals in(?o, ?c) [with type(?o, T)]: enough distinct objects of each type and
-    // enough free compartments for distinct variables
-    {
-      std::map<std::string, std::string> type_of;  // object variable -> required type
-      std::set<std::string> object_vars, container_vars;
-      for (const Literal& l : d) {
-        if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_variable()) continue;
-        if (l.atom.predicate == "type" && l.atom.args[1].is_symbol()) {
-          type_of[l.atom.args[0].name()] = l.atom.args[1].name();
-        }
-        if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
-          object_vars.insert(l.atom.args[0].name());
-          container_vars.insert(l.atom.args[1].name());
-        }
-      }
-      std::map<std::string, int> needed;  // type ("" any) -> distinct object variables
-      for (const auto& v : object_vars) ++needed[type_of.count(v) ? type_of[v] : ""];
-      for (const auto& [type, n] : needed) {
-        int have = 0;
-        for (const world::Object& x : world.objects()) {
-          if (x.movable() && (type.empty() || x.type == type)) ++have;
-        }
-        if (have < n) {
-          ok = false;
-          why = fmt::format("{} {} object(s) needed, {} present", n,
-                            type.empty() ? std::string("movable") : type, have);
-        }
-      }
-      if (ok && !container_vars.empty()) {
-        // a compartment counts when it is empty, or holds an object the goal could take as one
-        // of its variables (a cube already in a slot is part of a filled pallet)
-        int free = 0;
-        for (const world::Object& c : world.objects()) {
-          for (const world::Compartment& k : c.compartments) {
-            bool occupied = false;
-            for (const world::Object& x : world.objects()) {
-              if (x.movable() &&
-                  std::find(movable_blockers.begin(), movable_blockers.end(), x.name) ==
-                      movable_blockers.end() &&
-                  world::IsIn(world, x.name, k.name, options) && !needed.count(x.type)) {
-                occupied = true;
-              }
-            }
-            if (!occupied) ++free;
-          }
-        }
-        if (free < static_cast<int>(container_vars.size())) {
-          ok = false;
-          why = fmt::format("{} free compartment(s) needed, {} available", container_vars.size(),
-                            free);
-        }
-      }
-    }
+    bool ok = GeneralizedPlacementsFeasible(world, d, movable_blockers, options, &why);
     for (const Literal& l : d) {
       if (!ok) break;
       if (l.negated || l.atom.args.size() != 2 || l.atom.args[0].is_variable()) continue;
@@ -1212,21 +1227,15 @@ bool GoalFeasible(const world::World& world, const Condition& goal,
       std::vector<std::string> ignore = movable_blockers;
       ignore.push_back(o);
       if (l.atom.predicate == "in" && t.is_symbol()) {
-        auto c = world.FindCompartment(t.name());
-        if (!c) {
+        if (!world.FindCompartment(t.name())) {
           ok = false;
           why = fmt::format("no compartment {}", t.name());
           break;
         }
-        for (const world::Object& x : world.objects()) {
-          if (!x.movable() || std::find(ignore.begin(), ignore.end(), x.name) != ignore.end()) {
-            continue;
-          }
-          if (world::IsIn(world, x.name, t.name(), options)) {
-            ok = false;
-            why = fmt::format("{} is blocked by {}", t.name(), x.name);
-            break;
-          }
+        const auto any = [](const world::Object&) { return true; };
+        if (const world::Object* x = Occupant(world, t.name(), ignore, options, any)) {
+          ok = false;
+          why = fmt::format("{} is blocked by {}", t.name(), x->name);
         }
       } else if (l.atom.predicate == "position" && t.kind() == Term::Kind::kPosition) {
         if (!world::HasSpace(world, obj->type, t.position(), options, ignore)) {
@@ -1237,7 +1246,6 @@ bool GoalFeasible(const world::World& world, const Condition& goal,
         ok = false;
         why = fmt::format("{} is a {}, not a {}", o, obj->type, t.name());
       }
-      if (!ok) break;
     }
     if (ok) return true;
   }
