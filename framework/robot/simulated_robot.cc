@@ -456,15 +456,22 @@ class SimulatedRobot::Impl {
 
   // ----- gripper ------------------------------------------------------------------------------
 
-  // the object between the jaws (nearest the tool origin) and its width along the closing axis
-  std::optional<std::pair<size_t, double>> ObjectBetweenJaws() const {
+  struct BetweenJaws {
+    size_t object;           // index into objects_
+    double width;            // its width along the closing axis, m
+    double offset;           // its centre's offset from the tool origin along that axis, m
+    Eigen::Vector3d axis_W;  // the closing axis (unit) in the world
+  };
+
+  // the object between the jaws (nearest the tool origin)
+  std::optional<BetweenJaws> ObjectBetweenJaws() const {
     if (!model_.gripper) return std::nullopt;
     const GripperParams& g = *model_.gripper;
     const Eigen::Isometry3d X_WT = model_.chain.CalcToolPose(Q());
     const Eigen::Vector3d c_T = g.closing_axis_T;
     const Eigen::Vector3d z_T = Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d e_T = z_T.cross(c_T).normalized();
-    std::optional<std::pair<size_t, double>> best;
+    std::optional<BetweenJaws> best;
     double best_distance = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < objects_.size(); ++k) {
       const Eigen::Isometry3d X_TO = X_WT.inverse() * ObjectPoseNow(k);
@@ -479,7 +486,8 @@ class SimulatedRobot::Impl {
                           std::abs(p.dot(e_T)) <= 0.5 * g.finger_depth + half_e;
       if (inside && p.norm() < best_distance) {
         best_distance = p.norm();
-        best = std::make_pair(k, 2.0 * half_c);
+        const Eigen::Vector3d u_T = c_T.normalized();
+        best = BetweenJaws{k, 2.0 * half_c, p.dot(u_T), X_WT.linear() * u_T};
       }
     }
     return best;
@@ -495,20 +503,18 @@ class SimulatedRobot::Impl {
     }
     if (gripped_) return;  // jaws rest on the gripped object
     const auto between = ObjectBetweenJaws();
-    const double stop = between ? std::max(g.min_width, between->second) : g.min_width;
+    const double stop = between ? std::max(g.min_width, between->width) : g.min_width;
     width_ = std::max(stop, width_ - step);
     if (!between) return;
     // self-centring: the nearer jaw pushes the part along the closing axis (it slides on its
     // support; contact is not simulated, so the push is kinematic), so a part that was between the
     // jaws ends centred and gripped whatever its offset
-    const size_t k = between->first;
-    const Eigen::Isometry3d X_WT = model_.chain.CalcToolPose(Q());
-    const Eigen::Vector3d c_W = X_WT.linear() * g.closing_axis_T.normalized();
-    const double offset = (objects_[k].X_WO.translation() - X_WT.translation()).dot(c_W);
-    const double allowed = std::max(0.0, 0.5 * width_ - 0.5 * between->second);
+    const size_t k = between->object;
+    const double offset = between->offset;
+    const double allowed = std::max(0.0, 0.5 * width_ - 0.5 * between->width);
     if (std::abs(offset) > allowed) {
       const double target = offset > 0.0 ? allowed : -allowed;
-      objects_[k].X_WO.translation() += (target - offset) * c_W;
+      objects_[k].X_WO.translation() += (target - offset) * between->axis_W;
     }
     if (width_ <= stop + 1e-12) Attach(k);
   }
