@@ -2,10 +2,16 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <numeric>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "framework/core/distribution.h"
+#include "framework/core/yaml_archive.h"
 
 namespace rpd::core {
 namespace {
@@ -51,6 +57,116 @@ TEST(RandomGeneratorTest, Uniform01GoldenValues) {
   EXPECT_DOUBLE_EQ(Uniform01(g), 0.8396274618764198);
 }
 
+// Golden values of every distribution (printed at %.17g). They were computed by an independent
+// Python port of the documented algorithms (xoshiro256**, SplitMix64 seeding, Box-Muller,
+// Robert 1995, rejection for UniformInt, the cumulative search of Categorical, Fisher-Yates from
+// the back); Python's math.log/cos/exp/sqrt are the same C library functions, so the values agree
+// bit for bit. A change of algorithm, of the number of draws per value or of their order fails
+// here.
+
+TEST(DistributionGoldenTest, NormalIsBoxMullerOfTwoUniform01Draws) {
+  RandomGenerator g(7);
+  EXPECT_EQ(Normal(g, 0.0, 1.0), -0.27902399102519809);
+  EXPECT_EQ(Normal(g, 0.0, 1.0), 1.8997685786889567);
+  EXPECT_EQ(Normal(g, 0.0, 1.0), 2.1363060147322011);
+  EXPECT_EQ(Normal(g, 0.0, 1.0), 0.28052213563404332);
+  RandomGenerator h(7);
+  EXPECT_EQ(Normal(h, 2.0, 3.0), 1.1629280269244058);
+  EXPECT_EQ(Normal(h, 2.0, 3.0), 7.6993057360668704);
+
+  // recomputed here from the first two Uniform01 values of seed 7 (pinned above):
+  // u1 = 1 - U (in (0, 1]), u2 = U', z = sqrt(-2 ln u1) cos(2 pi u2)
+  const double u1 = 1.0 - 0.7005764821796896, u2 = 0.2787512294737843;
+  const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  EXPECT_NEAR(z, -0.27902399102519809, 1e-15);
+  EXPECT_NEAR(2.0 + 3.0 * z, 1.1629280269244058, 1e-14);
+}
+
+TEST(DistributionGoldenTest, TruncatedNormalInEachProposalRegime) {
+  struct Case {
+    double mu, sigma, lo, hi;
+    double first[3];
+  };
+  const Case cases[] = {
+      // wide interval around the mean: normal proposals
+      {0, 1, -3, 3, {0.60673510977836886, -0.70385049834329805, -0.14716329073783724}},
+      // narrow interval around the mean: uniform proposals
+      {0, 1, -0.5, 0.5, {-0.27672578338276699, -0.25473927513829842, -0.41474802452978576}},
+      // upper tail: translated-exponential proposals
+      {0, 1, 2.0, INFINITY, {2.1046584742881365, 2.1165526218151278, 2.0369091765731993}},
+      // lower tail (mirrored)
+      {1, 2, -9, -3, {-3.2093169485762729, -3.2331052436302556, -3.0738183531463985}},
+      // narrow interval in the tail: uniform proposals
+      {1, 2, 9.0, 9.5, {9.1116371083086172, 9.1226303624308507, 9.0426259877351072}},
+  };
+  for (const Case& c : cases) {
+    RandomGenerator g(11);
+    for (double expected : c.first) {
+      EXPECT_EQ(TruncatedNormal(g, c.mu, c.sigma, c.lo, c.hi), expected) << c.lo << " " << c.hi;
+    }
+  }
+}
+
+TEST(DistributionGoldenTest, BernoulliCategoricalUniformIntExponentialShuffle) {
+  RandomGenerator b(13);
+  std::vector<bool> heads;
+  for (int i = 0; i < 10; ++i) heads.push_back(Bernoulli(b, 0.3));
+  EXPECT_EQ(heads,
+            (std::vector<bool>{true, false, false, true, false, false, true, false, false, false}));
+
+  RandomGenerator c(17);
+  std::vector<std::size_t> picks;
+  for (int i = 0; i < 10; ++i) picks.push_back(Categorical(c, {1.0, 0.0, 3.0, 0.5}));
+  EXPECT_EQ(picks, (std::vector<std::size_t>{2, 2, 3, 3, 2, 3, 2, 2, 2, 2}));
+
+  RandomGenerator u(19);
+  std::vector<std::int64_t> ints;
+  for (int i = 0; i < 10; ++i) ints.push_back(UniformInt(u, -3, 3));
+  EXPECT_EQ(ints, (std::vector<std::int64_t>{-1, -3, 2, -3, -2, -2, 1, 2, -1, 3}));
+  RandomGenerator v(19);  // a range that is not a power of two, near 2^62
+  EXPECT_EQ(UniformInt(v, 0, (std::int64_t{1} << 62) + 12345), 4302733760560867189);
+  EXPECT_EQ(UniformInt(v, 0, (std::int64_t{1} << 62) + 12345), 2565519535601637585);
+  EXPECT_EQ(UniformInt(v, 0, (std::int64_t{1} << 62) + 12345), 1969216315591599870);
+
+  RandomGenerator e(31);
+  EXPECT_EQ(Exponential(e, 4.0), 0.30838199207476319);
+  EXPECT_EQ(Exponential(e, 4.0), 0.18352869482269718);
+  EXPECT_EQ(Exponential(e, 4.0), 0.16784465903341242);
+
+  RandomGenerator s(23);
+  std::vector<int> items(10);
+  std::iota(items.begin(), items.end(), 0);
+  Shuffle(s, items);
+  EXPECT_EQ(items, (std::vector<int>{7, 3, 4, 0, 6, 8, 9, 5, 2, 1}));
+}
+
+struct OneDistribution {
+  Distribution d;
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("d", &d);
+  }
+};
+
+TEST(DistributionGoldenTest, DistributionsReadFromConfigsSample) {
+  const auto draw = [](const std::string& yaml) {
+    const Distribution d = LoadYamlString<OneDistribution>(yaml).d;
+    RandomGenerator g(29);
+    return std::vector<double>{d.Sample(g), d.Sample(g), d.Sample(g)};
+  };
+  EXPECT_EQ(draw("d: !Uniform {min: 0.2, max: 0.8}"),
+            (std::vector<double>{0.6257639878265624, 0.27392052233896141, 0.68322141978129047}));
+  EXPECT_EQ(draw("d: !Gaussian {mean: 0.5, stddev: 0.1}"),
+            (std::vector<double>{0.61244876044796159, 0.36802304294169375, 0.3582783644456678}));
+  EXPECT_EQ(draw("d: !TruncatedGaussian {mean: 0.5, stddev: 0.1, min: 0.4, max: 0.9}"),
+            (std::vector<double>{0.61244876044796159, 0.40857874149841339, 0.70492559266143084}));
+  EXPECT_EQ(draw("d: 0.25"), (std::vector<double>{0.25, 0.25, 0.25}));
+  // a constant draws nothing: the generator is where it was
+  RandomGenerator g(29), untouched(29);
+  Distribution::Constant(1.0).Sample(g);
+  EXPECT_EQ(g(), untouched());
+}
+
 TEST(RandomGeneratorTest, StreamsDependOnEveryPartOfTheirName) {
   std::set<std::uint64_t> seeds;
   for (std::uint64_t seed : {0ULL, 1ULL, 42ULL}) {
@@ -81,6 +197,49 @@ TEST(RandomGeneratorTest, DerivedStreamsAreUncorrelated) {
   const double corr = (sab / n - sa / n * sb / n) /
                       std::sqrt((saa / n - sa * sa / n / n) * (sbb / n - sb * sb / n / n));
   EXPECT_LT(std::abs(corr), 4.0 / std::sqrt(n));  // 4 sigma
+}
+
+double Correlation(RandomGenerator a, RandomGenerator b, int n) {
+  double sa = 0, sb = 0, sab = 0, saa = 0, sbb = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = Uniform01(a) - 0.5, y = Uniform01(b) - 0.5;
+    sa += x;
+    sb += y;
+    sab += x * y;
+    saa += x * x;
+    sbb += y * y;
+  }
+  return (sab / n - sa / n * sb / n) /
+         std::sqrt((saa / n - sa * sa / n / n) * (sbb / n - sb * sb / n / n));
+}
+
+TEST(RandomGeneratorTest, StreamsOfOneKeyWithDifferentNamesAreIndependent) {
+  // the streams a trial uses under one key: distinct seeds, distinct sequences, no correlation
+  // (also at a lag of one draw), for two experiment seeds
+  const char* names[] = {"noise", "oracle", "demo", "worlds", "instantiate"};
+  const int n = 20000;
+  for (std::uint64_t seed : {5ULL, 20261212ULL}) {
+    for (std::size_t i = 0; i < std::size(names); ++i) {
+      for (std::size_t j = i + 1; j < std::size(names); ++j) {
+        auto a = DeriveStream(seed, "cell/0/trial/0", names[i]);
+        auto b = DeriveStream(seed, "cell/0/trial/0", names[j]);
+        EXPECT_NE(DeriveSeed(seed, "cell/0/trial/0", names[i]),
+                  DeriveSeed(seed, "cell/0/trial/0", names[j]));
+        EXPECT_LT(std::abs(Correlation(a, b, n)), 4.0 / std::sqrt(n))
+            << names[i] << " vs " << names[j];
+        auto lagged = b;
+        lagged();
+        EXPECT_LT(std::abs(Correlation(a, lagged, n)), 4.0 / std::sqrt(n))
+            << names[i] << " vs " << names[j] << " lagged";
+        // no shared stretch: none of a's first 1000 outputs appears among b's first 1000
+        std::set<std::uint64_t> seen;
+        for (int k = 0; k < 1000; ++k) seen.insert(a());
+        int shared = 0;
+        for (int k = 0; k < 1000; ++k) shared += static_cast<int>(seen.count(b()));
+        EXPECT_EQ(shared, 0) << names[i] << " vs " << names[j];
+      }
+    }
+  }
 }
 
 TEST(RandomGeneratorTest, JumpMovesToADifferentSubsequence) {
