@@ -1,8 +1,13 @@
 // Errors, files, logging, progress, provenance and config distributions.
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -91,6 +96,75 @@ TEST(ProgressTest, SilentWhenDisabledAndDrawsWhenEnabled) {
   }
   EXPECT_GT(std::ftell(loud), 0);
   std::fclose(loud);
+}
+
+// Runs `body` with stderr (fd 2) redirected to `fd`, then restores it.
+template <typename Body>
+void WithStderrOn(int fd, Body body) {
+  std::fflush(stderr);
+  const int saved = dup(2);
+  ASSERT_GE(saved, 0);
+  ASSERT_GE(dup2(fd, 2), 0);
+  body();
+  std::fflush(stderr);
+  dup2(saved, 2);
+  close(saved);
+}
+
+TEST(ProgressTest, ChoosesSilenceOnItsOwnWhenStderrIsAFile) {
+  // the constructor without `enabled` detects the terminal itself
+  std::FILE* file = std::tmpfile();
+  ASSERT_NE(file, nullptr);
+  bool enabled = true;
+  WithStderrOn(fileno(file), [&] {
+    Progress p(4, "auto");
+    enabled = p.enabled();
+    p.Advance(2);
+    p.Advance(2);
+    p.Finish();
+  });
+  EXPECT_FALSE(enabled);
+  EXPECT_EQ(std::ftell(file), 0);
+  std::fseek(file, 0, SEEK_END);
+  EXPECT_EQ(std::ftell(file), 0) << "nothing may be printed on a non-terminal";
+  std::fclose(file);
+
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  WithStderrOn(fds[1], [&] {
+    Progress p(3, "piped");
+    enabled = p.enabled();
+    p.Advance(3);
+  });
+  close(fds[1]);
+  char buffer[64];
+  EXPECT_FALSE(enabled);
+  EXPECT_EQ(read(fds[0], buffer, sizeof buffer), 0) << "a pipe gets nothing either";
+  close(fds[0]);
+}
+
+TEST(ProgressTest, DrawsOnItsOwnWhenStderrIsATerminal) {
+  const int master = posix_openpt(O_RDWR | O_NOCTTY);
+  if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0) {
+    GTEST_SKIP() << "no pseudo-terminal available";
+  }
+  const int terminal = open(ptsname(master), O_RDWR | O_NOCTTY);
+  ASSERT_GE(terminal, 0);
+  bool enabled = false;
+  WithStderrOn(terminal, [&] {
+    Progress p(2, "tty");
+    enabled = p.enabled();
+    p.Advance(2);
+  });
+  close(terminal);
+  EXPECT_TRUE(enabled);
+  std::string seen;
+  fcntl(master, F_SETFL, O_NONBLOCK);
+  char buffer[256];
+  for (ssize_t n; (n = read(master, buffer, sizeof buffer)) > 0;) seen.append(buffer, n);
+  close(master);
+  EXPECT_NE(seen.find("tty [#"), std::string::npos) << seen;
+  EXPECT_NE(seen.find("2/2 100%"), std::string::npos) << seen;
 }
 
 TEST(ProvenanceTest, NamesVersionRevisionCompilerAndLibraries) {
