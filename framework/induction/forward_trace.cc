@@ -133,6 +133,11 @@ GroupingResult FormObjectGroups(const BoSequence& bos) {
         break;
       case BoKind::kDepart:
         if (holding) break;  // leaving the old place or an interaction
+        // a free approach and depart without a grip (hovering) belong to the group they open
+        if (open && !after_ungrip && g.grip_bo < 0 && i > 0 &&
+            bos[i - 1].kind == BoKind::kApproach) {
+          break;
+        }
         if (!after_ungrip) return fail(i, "depart with a free gripper that follows no ungrip");
         g.last_bo = k;
         r.groups.push_back(g);

@@ -5,9 +5,11 @@
 // Object groups follow the BO graph (seed Figure 4): a group starts with the first transfer or
 // approach after the previous group (gripper free), holds one grip, any number of interactions
 // (depart / transfer / approach while holding) and one ungrip, and ends with the depart after the
-// ungrip. Motions before the first group's grip that lead nowhere (a final transfer home) belong
-// to no group.
+// ungrip. A free approach followed by a depart before the grip (hovering over a place without
+// gripping) belongs to the group it opened and has no effects. Motions after the last group that
+// lead nowhere (a final transfer home) belong to no group.
 //
+// clang-format off
 // The forward trace applies every BO virtually to a copy of the initial world (framework/world
 // mutations) and records its fully parametrized pre- and postcondition as STRIPS effects:
 //   approach, gripper free   pre: the object's relations (on/in, type, position)   add: enclosed(O,manipulator)
@@ -21,6 +23,7 @@
 //                            add: every relation of O at its new place (position, on/in, type)
 //   depart, gripper free     del: enclosed(O,manipulator)
 //   transfer                 (none)
+// clang-format on
 // Effects fuse in sequence: a later BO's precondition that an earlier one produced is internal; a
 // later delete cancels an earlier add and the reverse; an occupied place (del space(T,p)) also
 // cancels every earlier add space(T',p') whose region overlaps it (geometric, as `meets`). The
@@ -55,7 +58,8 @@ struct GroupingResult {
 
 /// Splits a BO sequence into object groups along the BO graph. Fails (ok = false) on a grip
 /// while holding, a grip without an approach before it, an ungrip while free, a depart with a
-/// free gripper that does not follow an ungrip, or a sequence that ends while holding.
+/// free gripper that follows neither an ungrip nor a free approach, or a sequence that ends while
+/// holding.
 GroupingResult FormObjectGroups(const BoSequence& bos);
 
 /// STRIPS effects: `pre` must hold before, `add` holds after, `del` (positive atoms) no longer
@@ -86,8 +90,8 @@ struct GroupTrace {
   /// grip_frame(O, (x,y,z)) (TCP frame), then the object's relations then (on/in, type,
   /// position).
   language::Conjunction criterion;
-  world::Pose X_WO_start;  // the object's pose when gripped
-  world::Pose X_WO_end;    // its pose at rest after the ungrip
+  world::Pose X_WO_start;                              // the object's pose when gripped
+  world::Pose X_WO_end;                                // its pose at rest after the ungrip
   Eigen::Vector3d p_grip_W = Eigen::Vector3d::Zero();  // TCP at the grip (metres)
   double grip_counts = 0.0;
   std::string support_start;  // what it stood on / in before (object or compartment name)
@@ -96,7 +100,7 @@ struct GroupTrace {
 
 struct ForwardTrace {
   bool ok = false;
-  std::string reason;  // when !ok: the BO and what went wrong
+  std::string reason;        // when !ok: the BO and what went wrong
   std::vector<Effects> bos;  // one per BO of the sequence
   std::vector<GroupTrace> groups;
   Effects demonstration;  // fused over all groups (seed Figure 10: demonstration.add)

@@ -77,11 +77,22 @@ struct Replacements {
     const std::string key = language::FormatTerm(from);
     if (texts.count(key)) {
       if (texts[key] != name) {
-        throw DataError(fmt::format("the constant {} was made variable ?{} and ?{}: contradictory "
-                                    "answers",
-                                    key, texts[key], name));
+        throw DataError(
+            fmt::format("the constant {} was made variable ?{} and ?{}: contradictory "
+                        "answers",
+                        key, texts[key], name));
       }
       return;
+    }
+    // one variable stands for one constant (the same constant may be written differently
+    // within the language's tolerance)
+    for (const auto& [other, var] : pairs) {
+      if (var.name() != name) continue;
+      if (other.kind() == from.kind() && language::TermsMatch(other, from)) continue;
+      throw DataError(
+          fmt::format("the constants {} and {} were both made variable ?{}: "
+                      "contradictory answers",
+                      language::FormatTerm(other), key, name));
     }
     texts[key] = name;
     pairs.emplace_back(from, Term::Variable(name));
@@ -105,8 +116,8 @@ struct Replacements {
 Conjunction Without(const Conjunction& c, const std::vector<Literal>& drop) {
   Conjunction out;
   for (const auto& l : c) {
-    const bool dropped =
-        std::any_of(drop.begin(), drop.end(), [&](const Literal& d) { return LiteralsMatch(l, d); });
+    const bool dropped = std::any_of(drop.begin(), drop.end(),
+                                     [&](const Literal& d) { return LiteralsMatch(l, d); });
     if (!dropped) out.push_back(l);
   }
   return out;
@@ -160,8 +171,8 @@ class AntiUnifier {
   int count_ = 0;
 };
 
-Operator MakeBo(const DemoBo& bo, const Term& object, const Condition& selection,
-                bool keep_counts, bool keep_frame) {
+Operator MakeBo(const DemoBo& bo, const Term& object, const Condition& selection, bool keep_counts,
+                bool keep_frame) {
   using language::BasicOperation;
   using language::BoKind;
   language::Frame end{bo.p_end_W, {}};
@@ -169,9 +180,8 @@ Operator MakeBo(const DemoBo& bo, const Term& object, const Condition& selection
     end.q_WT = world::Pose::ToolDown(bo.p_end_W, bo.yaw).rotation;
   }
   if (bo.kind == BoKind::kGrip || bo.kind == BoKind::kUngrip) {
-    BasicOperation b = BasicOperation::GripObject(bo.kind, object,
-                                                  bo.kind == BoKind::kGrip ? selection
-                                                                           : Condition::True());
+    BasicOperation b = BasicOperation::GripObject(
+        bo.kind, object, bo.kind == BoKind::kGrip ? selection : Condition::True());
     if (keep_frame) b.frame = Term::FrameTerm(end);
     if (keep_counts && std::isfinite(bo.grip_counts)) b.width_counts = std::round(bo.grip_counts);
     return Operator::Basic(std::move(b));
@@ -213,8 +223,9 @@ BackwardResult BackwardTrace(const std::vector<Effects>& effects, const Conjunct
       r.roles[k] = GroupRole::kConditioned;
       const Conjunction met = language::MetLiterals(post, upre, match);
       r.conditions[k] = language::Negate(Condition::FromConjunction(met));
-      upre = language::Disjoin(upre,
-                               language::Conjoin(pre, language::Subtract(upre, post, match)));
+      // (UPreC - post) first: the later groups' requirements precede the branch group's own, as
+      // in the seed's Figure 13 (its second disjunct: cyl2's literals, then cub1's)
+      upre = language::Disjoin(upre, language::Conjoin(language::Subtract(upre, post, match), pre));
     }
   }
   r.precondition = upre;
@@ -248,9 +259,10 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
         plan.bos = SequenceFromSpans(*segmented_trace, kinds, spans);
       } else {
         if (kinds.size() != plan.bos.size()) {
-          throw DataError(fmt::format("segmentation review: without the trace a correction may "
-                                      "only change kinds; expected {} BOs; got {}",
-                                      plan.bos.size(), kinds.size()));
+          throw DataError(
+              fmt::format("segmentation review: without the trace a correction may "
+                          "only change kinds; expected {} BOs; got {}",
+                          plan.bos.size(), kinds.size()));
         }
         for (size_t i = 0; i < kinds.size(); ++i) plan.bos[i].kind = kinds[i];
       }
@@ -366,8 +378,8 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
     const Condition selection = replace.Apply(selections[k]);
     std::vector<Operator> body;
     for (int i = groups[k].span.first_bo; i <= groups[k].span.last_bo; ++i) {
-      Operator op = MakeBo(plan.bos[i], plan.object_terms[k], selection, keep_counts[k],
-                           keep_frame[k]);
+      Operator op =
+          MakeBo(plan.bos[i], plan.object_terms[k], selection, keep_counts[k], keep_frame[k]);
       const Effects& e = plan.forward.bos[i];
       op.pre = replace.Apply(Condition::FromConjunction(Without(e.pre, drops[k])));
       op.post = replace.Apply(Condition::FromConjunction(e.Post()));
@@ -454,16 +466,16 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
         q.object_type = groups[k0].type;
         Conjunction go_on;
         for (const auto& l : *pre_g) {
-          const bool about_object = std::any_of(
-              l.atom.args.begin(), l.atom.args.end(), [&](const Term& t) {
+          const bool about_object =
+              std::any_of(l.atom.args.begin(), l.atom.args.end(), [&](const Term& t) {
                 return t.kind() == object_g->kind() && language::TermsMatch(t, *object_g);
               });
           if (about_object && !l.negated && l.atom.predicate != "position") go_on.push_back(l);
         }
         q.proposal = language::FormatConjunction(go_on);
-        q.body = fmt::format("{}: pre: {} post: {}", groups[k0].name,
-                             language::FormatConjunction(*pre_g),
-                             language::FormatConjunction(*post_g));
+        q.body =
+            fmt::format("{}: pre: {} post: {}", groups[k0].name,
+                        language::FormatConjunction(*pre_g), language::FormatConjunction(*post_g));
         const dialog::LoopAnswer a = session.Ask(q);
         if (a.accept) {
           InducedLoop loop;

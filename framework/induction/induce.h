@@ -40,21 +40,22 @@ std::string_view GroupRoleName(GroupRole role);
 
 /// The seed's determine-branches over the groups' fused effects.
 struct BackwardResult {
-  std::vector<GroupRole> roles;                   // one per group
-  std::vector<language::Condition> conditions;    // branch condition per group (true if none)
-  language::Condition precondition;               // the final UPreC
-  language::Condition unsatisfied_intention;      // the final UI (empty conjunction: all met)
+  std::vector<GroupRole> roles;                 // one per group
+  std::vector<language::Condition> conditions;  // branch condition per group (true if none)
+  language::Condition precondition;             // the final UPreC
+  language::Condition unsatisfied_intention;    // the final UI (empty conjunction: all met)
 };
 /// I = `intention`, UI := I, UPreC := true; for each group from the last to the first (pre and
 /// post of group k: effects[k].pre and effects[k].Post()):
 ///   Meets(post, UI)    -> intended:    UI := UI - post; UPreC := pre ^ (UPreC - post)
 ///   Meets(post, UPreC) -> conditioned: BC := not (MetLiterals(post, UPreC));
-///                                      UPreC := UPreC v (pre ^ (UPreC - post))
+///                                      UPreC := UPreC v ((UPreC - post) ^ pre)
 ///   otherwise          -> superfluous (dropped).
 /// `-`, Meets and MetLiterals use `match` (its space_overlap: the world's region overlap).
-/// Conjunctions are formed with the group's precondition first, so the literals of earlier groups
-/// come first, as in the seed's Figure 13. Throws rpd::DataError when the DNF exceeds
-/// language::kMaxDisjuncts.
+/// Literal order (deterministic, the seed's Figure 13): an intended group's precondition comes
+/// first (pre ^ (UPreC - post)); a conditioned group's comes after the later groups' requirements
+/// ((UPreC - post) ^ pre), so Figure 13's second disjunct lists cyl1's, cyl2's, then cub1's
+/// literals. Throws rpd::DataError when the DNF exceeds language::kMaxDisjuncts.
 BackwardResult BackwardTrace(const std::vector<Effects>& effects,
                              const language::Conjunction& intention,
                              const language::MatchOptions& match);
@@ -84,10 +85,10 @@ struct InducedLoop {
 
 /// Everything the induction produced.
 struct InducedPlan {
-  language::PlanFile plans;  // plans[0]: the plan; then the group plans
-  language::Conjunction intention;      // I, after generalization
-  language::Condition precondition;     // PreC(plan), after generalization
-  std::vector<GroupRole> roles;         // per group
+  language::PlanFile plans;                            // plans[0]: the plan; then the group plans
+  language::Conjunction intention;                     // I, after generalization
+  language::Condition precondition;                    // PreC(plan), after generalization
+  std::vector<GroupRole> roles;                        // per group
   std::vector<language::Condition> branch_conditions;  // per group (after generalization)
   std::vector<InducedLoop> loops;
   /// Per group: the term standing for its object in the plan (the object or a variable).
@@ -112,8 +113,8 @@ struct InductionResult {
 /// without it a correction may only change kinds (same number of BOs). Throws what the session
 /// throws (oracle input errors, invalid answers: rpd::DataError / ParseError / IoError) and
 /// rpd::ParseError when a loop answer's condition is not in the text format.
-InductionResult Induce(const world::World& initial, const BoSequence& bos,
-                       dialog::Session& session, const InductionOptions& options = {},
+InductionResult Induce(const world::World& initial, const BoSequence& bos, dialog::Session& session,
+                       const InductionOptions& options = {},
                        const trace::Trace* segmented_trace = nullptr);
 
 /// The seed's Figure 12 form of the plan body: "OG1 ; if not space(cylinder,(-70 180 530)) then

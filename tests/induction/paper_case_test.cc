@@ -25,6 +25,25 @@ const char* kFigure13 =
     "^ space(cylinder,(-68 240 530)) ^ on(cyl2,tray) ^ type(cyl2,cylinder) ^ in(cub1,shelf10) ^ "
     "type(cub1,cube) ^ position(cub1,(-72 170 530)) ^ space(cube,(225 205 460)))";
 
+// FormatPrecondition's text of Figure 13: the seed's literal order in both disjuncts
+const char* kFigure13Text =
+    "(on(cyl1,tray) ^ type(cyl1,cylinder) ^ space(cylinder,(-68 240 530)) ^ on(cyl2,tray) ^ "
+    "type(cyl2,cylinder) ^ space(cylinder,(-70 180 530)))\n"
+    "v (on(cyl1,tray) ^ type(cyl1,cylinder) ^ space(cylinder,(-68 240 530)) ^ on(cyl2,tray) ^ "
+    "type(cyl2,cylinder) ^ in(cub1,shelf10) ^ type(cub1,cube) ^ position(cub1,(-72 170 530)) ^ "
+    "space(cube,(225 205 460)))";
+
+// seed Figure 10, the demonstration's postcondition, with its typos fixed (in(cyl2,shelf10),
+// type(cyl2,...)) and one documented difference (framework/induction/README.md, "Space
+// overlap"): the place cub1 left in shelf 10 is taken by cyl2, so its space(cube, ...) does not
+// last (the seed lists it, at a misprinted place)
+const char* kFigure10 =
+    "position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) ^ "
+    "space(cylinder,(220 225 460)) ^ position(cub1,(225 205 460)) ^ on(cub1,tray) ^ "
+    "type(cub1,cube) ^ position(cub2,(125 245 460)) ^ on(cub2,tray) ^ type(cub2,cube) ^ "
+    "space(cube,(180 140 460)) ^ position(cyl2,(-70 180 530)) ^ in(cyl2,shelf10) ^ "
+    "type(cyl2,cylinder) ^ space(cylinder,(307 65 460))";
+
 InductionResult RunInduction(dialog::Oracle& oracle, dialog::Transcript* transcript = nullptr) {
   const world::Scenario s = PaperCase();
   const BoSequence bos = GroundTruthFromScenario(s);
@@ -46,12 +65,57 @@ TEST(PaperCaseTest, PerfectOracleGivesFigures12And13) {
   EXPECT_EQ(r.plan.roles[2], GroupRole::kSuperfluous);
   EXPECT_EQ(r.plan.roles[3], GroupRole::kIntended);
   EXPECT_EQ(r.plan.precondition.size(), 2u);
-  EXPECT_EQ(r.plan.precondition, language::ParseCondition(kFigure13))
-      << FormatPrecondition(r.plan);
+  EXPECT_EQ(r.plan.precondition, language::ParseCondition(kFigure13)) << FormatPrecondition(r.plan);
+  // the exact text and literal order of Figure 13 (cylinder start positions are variables)
+  EXPECT_EQ(FormatPrecondition(r.plan), kFigure13Text);
   std::cout << "Figure 10: " << FormatDemonstrationPostcondition(r.plan) << "\n";
   std::cout << "Figure 12: " << FormatPlanOutline(r.plan) << "\n";
   std::cout << "Figure 13:\n" << FormatPrecondition(r.plan) << "\n";
   std::cout << language::FormatPlanFile(r.plan.plans);
+}
+
+// Figure 10 and the pre/postcondition of every object group, from the forward trace (before any
+// generalization): each group needs its object's relations at the start and a place for it at
+// the target; it deletes them and adds the object's relations at the target and the freed space
+TEST(PaperCaseTest, Figure10AndTheGroupConditions) {
+  const world::Scenario s = PaperCase();
+  oracles::PerfectOracle oracle(s, {});
+  const InductionResult r = RunInduction(oracle);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(FormatDemonstrationPostcondition(r.plan), kFigure10);
+  struct Expected {
+    const char* pre;
+    const char* post;
+  };
+  const Expected expected[] = {
+      {"on(cyl1,tray) ^ type(cyl1,cylinder) ^ position(cyl1,(220 225 460)) ^ "
+       "space(cylinder,(-68 240 530))",
+       "position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) ^ "
+       "space(cylinder,(220 225 460)) ^ not on(cyl1,tray) ^ not position(cyl1,(220 225 460)) ^ "
+       "not space(cylinder,(-68 240 530))"},
+      {"in(cub1,shelf10) ^ type(cub1,cube) ^ position(cub1,(-72 170 530)) ^ "
+       "space(cube,(225 205 460))",
+       "position(cub1,(225 205 460)) ^ on(cub1,tray) ^ type(cub1,cube) ^ "
+       "space(cube,(-72 170 530)) ^ not in(cub1,shelf10) ^ not position(cub1,(-72 170 530)) ^ "
+       "not space(cube,(225 205 460))"},
+      {"on(cub2,tray) ^ type(cub2,cube) ^ position(cub2,(180 140 460)) ^ "
+       "space(cube,(125 245 460))",
+       "position(cub2,(125 245 460)) ^ on(cub2,tray) ^ type(cub2,cube) ^ "
+       "space(cube,(180 140 460)) ^ not position(cub2,(180 140 460)) ^ "
+       "not space(cube,(125 245 460))"},
+      {"on(cyl2,tray) ^ type(cyl2,cylinder) ^ position(cyl2,(307 65 460)) ^ "
+       "space(cylinder,(-70 180 530))",
+       "position(cyl2,(-70 180 530)) ^ in(cyl2,shelf10) ^ type(cyl2,cylinder) ^ "
+       "space(cylinder,(307 65 460)) ^ not on(cyl2,tray) ^ not position(cyl2,(307 65 460)) ^ "
+       "not space(cylinder,(-70 180 530))"},
+  };
+  ASSERT_EQ(r.plan.forward.groups.size(), 4u);
+  for (size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE(r.plan.forward.groups[k].name);
+    const Effects& e = r.plan.forward.groups[k].effects;
+    EXPECT_EQ(language::FormatConjunction(e.pre), expected[k].pre);
+    EXPECT_EQ(language::FormatConjunction(e.Post()), expected[k].post);
+  }
 }
 
 TEST(PaperCaseTest, ScriptedFigure11AnswersGiveTheSamePlan) {
@@ -184,8 +248,8 @@ TEST(PaperCaseTest, SegmentationReviewCorrectsAMislabelledBo) {
   for (size_t i = 0; i < bos.size(); ++i) {
     bos[i].first_sample = static_cast<int>(10 * i);
     bos[i].last_sample = static_cast<int>(10 * i + 9);
-    truth.push_back({std::string(language::BoName(bos[i].kind)), bos[i].first_sample,
-                     bos[i].last_sample});
+    truth.push_back(
+        {std::string(language::BoName(bos[i].kind)), bos[i].first_sample, bos[i].last_sample});
   }
   BoSequence wrong = bos;
   wrong[10].kind = language::BoKind::kApproach;  // OG2's grip seen as an approach
@@ -207,7 +271,11 @@ TEST(PaperCaseTest, SegmentationReviewCorrectsAMislabelledBo) {
     dialog::Session session(oracle);
     const InductionResult r = Induce(s.world, wrong, session, options);
     EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.reason.find("BO 12"), std::string::npos) << r.reason;
+    // the grip seen as an approach: approach, approach, depart is a hover without a grip, so
+    // OG2's ungrip finds the gripper free
+    EXPECT_NE(r.reason.find("BO 15 (ungrip((225,205,470),(4939))): ungrip with a free gripper"),
+              std::string::npos)
+        << r.reason;
   }
 }
 
