@@ -45,8 +45,9 @@ language::Literal LiteralAt(const Locator& loc, const YAML::Node& node, const st
   try {
     return ParseLiteral(text, "literal");
   } catch (const ParseError& e) {
-    loc.Fail(node, path, fmt::format("expected one literal of the planning language; got '{}' ({})",
-                                     text, e.what()));
+    loc.Fail(node, path,
+             fmt::format("expected one literal of the planning language; got '{}' ({})", text,
+                         e.what()));
   }
 }
 language::Term TermAt(const Locator& loc, const YAML::Node& node, const std::string& path,
@@ -54,9 +55,9 @@ language::Term TermAt(const Locator& loc, const YAML::Node& node, const std::str
   try {
     return ParseTerm(text, "constant");
   } catch (const ParseError& e) {
-    loc.Fail(node, path,
-             fmt::format("expected one term of the planning language; got '{}' ({})", text,
-                         e.what()));
+    loc.Fail(
+        node, path,
+        fmt::format("expected one term of the planning language; got '{}' ({})", text, e.what()));
   }
 }
 
@@ -72,8 +73,9 @@ std::vector<int> Choose(const Locator& loc, const YAML::Node& entry, const std::
     const std::string p = fmt::format("{}.{}[{}]", path, chosen_key, i);
     const int k = FindLiteral(offered, LiteralAt(loc, node, p, chosen[i]), tol);
     if (k < 0) {
-      loc.Fail(node, p, fmt::format("'{}' was not offered for {}; offered: {}", chosen[i], subject,
-                                    Offered(offered)));
+      loc.Fail(node, p,
+               fmt::format("'{}' was not offered for {}; offered: {}", chosen[i], subject,
+                           Offered(offered)));
     }
     if (!in.insert(k).second) {
       loc.Fail(node, p, fmt::format("contradictory answers: '{}' is listed twice", chosen[i]));
@@ -84,8 +86,9 @@ std::vector<int> Choose(const Locator& loc, const YAML::Node& entry, const std::
     const std::string p = fmt::format("{}.{}[{}]", path, excluded_key, i);
     const int k = FindLiteral(offered, LiteralAt(loc, node, p, excluded[i]), tol);
     if (k < 0) {
-      loc.Fail(node, p, fmt::format("'{}' was not offered for {}; offered: {}", excluded[i],
-                                    subject, Offered(offered)));
+      loc.Fail(node, p,
+               fmt::format("'{}' was not offered for {}; offered: {}", excluded[i], subject,
+                           Offered(offered)));
     }
     if (in.count(k)) {
       loc.Fail(node, p,
@@ -103,15 +106,17 @@ std::vector<dialog::VariableChoice> Variables(const Locator& loc, const YAML::No
                                               const std::string& path,
                                               const std::vector<ScriptedVariable>& vars,
                                               const std::vector<language::Term>& offered,
-                                              const std::string& subject, double tol) {
+                                              const std::string& subject, double tol,
+                                              std::map<std::string, NamedConstant>* names) {
   std::vector<dialog::VariableChoice> out;
   for (size_t i = 0; i < vars.size(); ++i) {
     const YAML::Node node = entry["variables"][i];
     const std::string p = fmt::format("{}.variables[{}]", path, i);
     const int k = FindTerm(offered, TermAt(loc, node, p, vars[i].constant), tol);
     if (k < 0) {
-      loc.Fail(node, p, fmt::format("constant '{}' was not offered for {}; offered: {}",
-                                    vars[i].constant, subject, Offered(offered)));
+      loc.Fail(node, p,
+               fmt::format("constant '{}' was not offered for {}; offered: {}", vars[i].constant,
+                           subject, Offered(offered)));
     }
     for (const auto& v : out) {
       if (v.constant == k) {
@@ -125,6 +130,26 @@ std::vector<dialog::VariableChoice> Variables(const Locator& loc, const YAML::No
                fmt::format("expected a variable name (a letter, then letters, digits, _ or -); "
                            "got '{}'",
                            vars[i].name));
+    }
+    // one name stands for one constant, across all questions
+    const auto it = names->find(vars[i].name);
+    if (it != names->end() && !TermsAgree(it->second.constant, offered[k], tol)) {
+      loc.Fail(node, p,
+               fmt::format("contradictory answers: constants '{}' and '{}' are both named '{}' "
+                           "(the first at {})",
+                           language::FormatTerm(it->second.constant), vars[i].constant,
+                           vars[i].name, it->second.where));
+    }
+    for (const auto& [other, named] : *names) {
+      if (other != vars[i].name && TermsAgree(named.constant, offered[k], tol)) {
+        loc.Fail(node, p,
+                 fmt::format("contradictory answers: constant '{}' is named '{}' here and '{}' "
+                             "at {}",
+                             vars[i].constant, vars[i].name, other, named.where));
+      }
+    }
+    if (it == names->end()) {
+      (*names)[vars[i].name] = {offered[k], core::internal::Where(loc.file(), node.Mark())};
     }
     out.push_back({k, vars[i].name});
   }
@@ -152,8 +177,8 @@ const T* FindEntry(const Locator& loc, const YAML::Node& root, const char* key,
 }  // namespace
 
 ScriptedOracle::ScriptedOracle(const ScriptedOracleOptions& options)
-    : ScriptedOracle(core::ReadFile(options.answers), options.answers,
-                     options.position_tolerance) {}
+    : ScriptedOracle(core::ReadFile(options.answers), options.answers, options.position_tolerance) {
+}
 
 ScriptedOracle::ScriptedOracle(std::string_view text, std::string file_name,
                                double position_tolerance)
@@ -185,9 +210,10 @@ dialog::IntentionAnswer ScriptedOracle::Answer(const dialog::IntentionQuestion& 
   const YAML::Node entry = root_["intention"][index];
   const std::string path = fmt::format("intention[{}]", index);
   dialog::IntentionAnswer a;
-  a.selected = Choose(loc, entry, path, "select", e->select, "reject", e->reject, q.atoms,
-                      subject, tolerance_);
-  a.variables = Variables(loc, entry, path, e->variables, q.constants, subject, tolerance_);
+  a.selected = Choose(loc, entry, path, "select", e->select, "reject", e->reject, q.atoms, subject,
+                      tolerance_);
+  a.variables =
+      Variables(loc, entry, path, e->variables, q.constants, subject, tolerance_, &names_);
   return a;
 }
 
@@ -204,16 +230,16 @@ dialog::CriterionAnswer ScriptedOracle::Answer(const dialog::CriterionQuestion& 
   const YAML::Node entry = root_["criteria"][index];
   const std::string path = fmt::format("criteria[{}]", index);
   dialog::CriterionAnswer a;
-  a.keep = Choose(loc, entry, path, "keep", e->keep, "drop", e->drop, q.literals, subject,
-                  tolerance_);
-  a.variables = Variables(loc, entry, path, e->variables, q.constants, subject, tolerance_);
+  a.keep =
+      Choose(loc, entry, path, "keep", e->keep, "drop", e->drop, q.literals, subject, tolerance_);
+  a.variables =
+      Variables(loc, entry, path, e->variables, q.constants, subject, tolerance_, &names_);
   return a;
 }
 
 dialog::LoopAnswer ScriptedOracle::Answer(const dialog::LoopQuestion& q) {
-  const std::string subject = q.group_names.empty()
-                                  ? std::string("?")
-                                  : q.group_names.front() + "-" + q.group_names.back();
+  const std::string subject =
+      q.group_names.empty() ? std::string("?") : q.group_names.front() + "-" + q.group_names.back();
   for (size_t i = 0; i < answers_.loops.size(); ++i) {
     const auto& l = answers_.loops[i];
     if (l.groups != q.group_names) continue;
@@ -222,17 +248,17 @@ dialog::LoopAnswer ScriptedOracle::Answer(const dialog::LoopQuestion& q) {
     a.kind = l.kind;
     a.condition = l.condition;
     if (a.accept && a.condition.empty()) {
-      Locator(file_, root_).Fail(root_["loops"][i], fmt::format("loops[{}].condition", i),
-                                 "expected the loop's end condition (accept: true); got none");
+      Locator(file_, root_)
+          .Fail(root_["loops"][i], fmt::format("loops[{}].condition", i),
+                "expected the loop's end condition (accept: true); got none");
     }
     if (a.accept) {
       try {
         language::ParseCondition(a.condition, "condition");
       } catch (const ParseError& err) {
-        Locator(file_, root_).Fail(root_["loops"][i]["condition"],
-                                   fmt::format("loops[{}].condition", i),
-                                   fmt::format("expected a condition; got '{}' ({})", a.condition,
-                                               err.what()));
+        Locator(file_, root_)
+            .Fail(root_["loops"][i]["condition"], fmt::format("loops[{}].condition", i),
+                  fmt::format("expected a condition; got '{}' ({})", a.condition, err.what()));
       }
     }
     return a;

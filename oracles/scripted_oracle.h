@@ -23,9 +23,11 @@
 // naming FILE:LINE:COL of the offending item for: an atom, literal or constant that was not
 // offered (the message lists what was); text that is not one literal / term of the planning
 // language; contradictory answers (an item both selected and rejected, kept and dropped, listed
-// twice, a constant given two names, a group answered by two entries); and "FILE: no answer for
-// the intention question about OG3 (cub2)" when an asked question has no entry.
+// twice, a constant given two names, two constants given one name, also across questions, a group
+// answered by two entries); and "FILE: no answer for the intention question about OG3 (cub2)"
+// when an asked question has no entry.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +36,7 @@
 
 #include "framework/core/yaml_archive.h"
 #include "framework/dialog/oracle.h"
+#include "framework/language/term.h"
 
 namespace rpd::oracles {
 
@@ -134,6 +137,12 @@ struct ScriptedOracleOptions {
   }
 };
 
+/// A constant an answer named, and where (FILE:LINE:COL).
+struct NamedConstant {
+  language::Term constant;
+  std::string where;
+};
+
 class ScriptedOracle : public dialog::Oracle {
  public:
   /// Reads the file (throws rpd::IoError, ParseError, ConfigError).
@@ -152,6 +161,7 @@ class ScriptedOracle : public dialog::Oracle {
   YAML::Node root_;
   AnswersFile answers_;
   double tolerance_;
+  std::map<std::string, NamedConstant> names_;  // variable name -> the constant it was given to
 };
 
 }  // namespace rpd::oracles

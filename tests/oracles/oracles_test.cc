@@ -1,6 +1,7 @@
 // The oracles: scripted (strict answers files), noisy (seeded), registry; against real questions
 // from paper_case's induction.
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -104,6 +105,150 @@ TEST(ScriptedOracleTest, BadVariablesAreErrors) {
               HasSubstr("contradictory answers: constant 'cyl1' is made a variable twice"));
 }
 
+// the seed's Figure 11 answers (tests/data/induction/paper_case_answers.yaml) with `criteria`
+// replaced
+std::string PaperCaseAnswers(const std::string& criteria) {
+  return "intention:\n"
+         "  - group: OG1\n"
+         "    select: [\"position(cyl1,(-68 240 530))\", \"in(cyl1,shelf9)\", "
+         "\"type(cyl1,cylinder)\"]\n"
+         "  - {group: OG2, select: []}\n"
+         "  - {group: OG3, select: []}\n"
+         "  - group: OG4\n"
+         "    select: [\"position(cyl2,(-70 180 530))\", \"in(cyl2,shelf10)\", "
+         "\"type(cyl2,cylinder)\"]\n"
+         "criteria:\n" +
+         criteria;
+}
+const char* kOg2Criterion = "  - {group: OG2, keep: [\"in(cub1,shelf10)\", \"type(cub1,cube)\"]}\n";
+
+TEST(ScriptedOracleTest, TwoConstantsGivenOneVariableNameAreContradictory) {
+  // cyl1's and cyl2's start positions both named p1, in two questions
+  const std::string e =
+      ErrorOf(PaperCaseAnswers("  - group: OG1\n"
+                               "    keep: [\"on(cyl1,tray)\", \"type(cyl1,cylinder)\"]\n"
+                               "    variables: [{constant: \"(220 225 460)\", name: p1}]\n" +
+                               std::string(kOg2Criterion) +
+                               "  - group: OG4\n"
+                               "    keep: [\"on(cyl2,tray)\", \"type(cyl2,cylinder)\"]\n"
+                               "    variables: [{constant: \"(307 65 460)\", name: p1}]\n"));
+  EXPECT_THAT(e, HasSubstr("answers.yaml:15:17: criteria[2].variables[0]: contradictory answers: "
+                           "constants '(220 225 460)' and '(307 65 460)' are both named 'p1' (the "
+                           "first at answers.yaml:11:17)"))
+      << e;
+}
+
+TEST(ScriptedOracleTest, OneConstantGivenTwoVariableNamesInTwoQuestionsIsContradictory) {
+  std::string answers = PaperCaseAnswers(
+      "  - group: OG1\n"
+      "    keep: [\"on(cyl1,tray)\", \"type(cyl1,cylinder)\"]\n"
+      "    variables: [{constant: cyl1, name: d}]\n" +
+      std::string(kOg2Criterion) +
+      "  - {group: OG4, keep: [\"on(cyl2,tray)\", \"type(cyl2,cylinder)\"]}\n");
+  answers.replace(answers.find("\"type(cyl1,cylinder)\"]\n"), 23,
+                  "\"type(cyl1,cylinder)\"]\n    variables: [{constant: cyl1, name: c}]\n");
+  const std::string e = ErrorOf(answers);
+  EXPECT_THAT(e, HasSubstr("criteria[0].variables[0]: contradictory answers: constant 'cyl1' is "
+                           "named 'd' here and 'c' at answers.yaml:4:17"))
+      << e;
+}
+
+TEST(ScriptedOracleTest, KeepingAndDroppingOneCriterionLiteralIsContradictory) {
+  const std::string e =
+      ErrorOf(PaperCaseAnswers("  - group: OG1\n"
+                               "    keep: [\"on(cyl1,tray)\", \"type(cyl1,cylinder)\"]\n"
+                               "    drop: [\"grip_counts(cyl1,2692)\", \"on(cyl1, tray)\"]\n"));
+  EXPECT_THAT(e, HasSubstr("answers.yaml:11:38: criteria[0].drop[1]: contradictory answers: "
+                           "'on(cyl1, tray)' is in both keep and drop"))
+      << e;
+}
+
+TEST(ScriptedOracleTest, ALoopQuestionWithoutAnAnswerIsAnError) {
+  const world::Scenario s =
+      world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/pallet.yaml");
+  std::string answers = "intention:\n";
+  for (int k = 1; k <= 3; ++k) {
+    answers += fmt::format("  - {{group: OG{0}, select: [\"in(cub{0},slot{0})\"]}}\n", k);
+  }
+  answers += "criteria:\n";
+  for (int k = 1; k <= 3; ++k) {
+    answers += fmt::format("  - {{group: OG{0}, keep: [\"on(cub{0},tray)\"]}}\n", k);
+  }
+  try {
+    ScriptedOracle oracle(answers, "answers.yaml");
+    dialog::Session session(oracle);
+    induction::Induce(s.world, induction::GroundTruthFromScenario(s), session);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("answers.yaml: no answer for the loop question about OG1-OG3"));
+  }
+}
+
+// the induction itself refuses contradictory variables, whatever oracle gave them
+class RenamingOracle : public PerfectOracle {
+ public:
+  using PerfectOracle::Answer;
+  using PerfectOracle::PerfectOracle;
+  std::string criteria_variables;              // renames every variable of the criteria answers
+  std::string cyl1_intention, cyl1_criterion;  // names cyl1 in OG1's questions
+  dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override {
+    auto a = PerfectOracle::Answer(q);
+    Name(q.constants, cyl1_intention, &a.variables);
+    return a;
+  }
+  dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override {
+    auto a = PerfectOracle::Answer(q);
+    if (!criteria_variables.empty()) {
+      for (auto& v : a.variables) v.variable = criteria_variables;
+    }
+    Name(q.constants, cyl1_criterion, &a.variables);
+    return a;
+  }
+
+ private:
+  static void Name(const std::vector<language::Term>& constants, const std::string& name,
+                   std::vector<dialog::VariableChoice>* out) {
+    if (name.empty()) return;
+    for (size_t i = 0; i < constants.size(); ++i) {
+      if (constants[i].is_symbol() && constants[i].name() == "cyl1") {
+        out->push_back({static_cast<int>(i), name});
+      }
+    }
+  }
+};
+
+std::string InductionErrorOf(RenamingOracle& oracle) {
+  try {
+    Induce(oracle);
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(InductionVariablesTest, ContradictoryVariablesFromAnyOracleAreDataErrors) {
+  {
+    RenamingOracle oracle(PaperCase(), {});
+    oracle.criteria_variables = "x";  // both start positions (OG1's and OG4's criteria) -> ?x
+    EXPECT_THAT(InductionErrorOf(oracle),
+                HasSubstr("the constants (220 225 460) and (307 65 460) were both made variable "
+                          "?x: contradictory answers"));
+  }
+  {
+    RenamingOracle oracle(PaperCase(), {});
+    oracle.cyl1_intention = "c";  // cyl1 -> ?c in OG1's intention, ?d in its criterion
+    oracle.cyl1_criterion = "d";
+    EXPECT_THAT(InductionErrorOf(oracle),
+                HasSubstr("the constant cyl1 was made variable ?c and ?d: contradictory answers"));
+  }
+  {
+    RenamingOracle oracle(PaperCase(), {});
+    oracle.cyl1_intention = "c";  // the same name twice is no contradiction
+    oracle.cyl1_criterion = "c";
+    EXPECT_EQ(InductionErrorOf(oracle), "no error");
+  }
+}
+
 TEST(ScriptedOracleTest, MissingFileIsAnIoError) {
   try {
     ScriptedOracle oracle(ScriptedOracleOptions{"/nonexistent/answers.yaml"});
@@ -164,9 +309,10 @@ TEST(RegistryTest, ListsEveryOracleWithOptionsAndBuildsThem) {
   }
   OracleConfig bad;
   bad.kind = "oracle9";
-  EXPECT_THAT([&] { MakeOracle(bad, ctx); },
-              ::testing::ThrowsMessage<ConfigError>(HasSubstr(
-                  "expected one of [perfect, noisy, accept_all, scripted, console]; got 'oracle9'")));
+  EXPECT_THAT(
+      [&] { MakeOracle(bad, ctx); },
+      ::testing::ThrowsMessage<ConfigError>(HasSubstr(
+          "expected one of [perfect, noisy, accept_all, scripted, console]; got 'oracle9'")));
   EXPECT_THAT([&] { core::LoadYamlString<OracleConfig>("kind: scripted\n", "o.yaml"); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("expected scripted.answers")));
   OracleConfig perfect;
