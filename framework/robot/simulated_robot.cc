@@ -234,11 +234,34 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
   mutable SimTK::DiscreteVariableIndex index_;
 };
 
+// do two rectangles in the horizontal plane overlap (by more than 1e-9 m)? Each: centre c, unit
+// axes a (columns), half lengths h
+bool RectanglesOverlap(const Eigen::Vector2d& c1, const Eigen::Matrix2d& a1,
+                       const Eigen::Vector2d& h1, const Eigen::Vector2d& c2,
+                       const Eigen::Matrix2d& a2, const Eigen::Vector2d& h2) {
+  const Eigen::Vector2d d = c2 - c1;
+  for (const Eigen::Matrix2d* axes : {&a1, &a2}) {
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector2d n = axes->col(k);
+      const double r1 = h1.x() * std::abs(a1.col(0).dot(n)) + h1.y() * std::abs(a1.col(1).dot(n));
+      const double r2 = h2.x() * std::abs(a2.col(0).dot(n)) + h2.y() * std::abs(a2.col(1).dot(n));
+      if (std::abs(d.dot(n)) >= r1 + r2 - 1e-9) return false;
+    }
+  }
+  return true;
+}
+
 Eigen::Vector3d PoseRotationError(const Eigen::Isometry3d& X_a, const Eigen::Isometry3d& X_b) {
   return RotationError(X_a.linear(), X_b.linear());
 }
 
 }  // namespace
+
+struct SupportRecord {
+  std::string name;
+  Eigen::Vector3d size;
+  Eigen::Isometry3d X_WS;
+};
 
 struct ObjectRecord {
   ObjectSpec spec;
@@ -441,6 +464,7 @@ class SimulatedRobot::Impl {
     const bool ok = Integrate(t0 + dt);
     q_sp_ = q_next;
     UpdateGripper(dt);
+    if (ok && observer_) observer_(integ_->getTime(), q_sp_);
     return ok;
   }
 
@@ -533,13 +557,57 @@ class SimulatedRobot::Impl {
     Rebuild();
   }
 
-  // the gripped object stays where it is now, at rest, and leaves the multibody system
+  // the gripped object leaves the multibody system and drops onto what is below it (Release)
   void Detach() {
     if (!gripped_) return;
     const size_t k = *gripped_;
     objects_[k].X_WO = ObjectPoseNow(k);
     gripped_.reset();
     Rebuild();
+    last_release_ = Release(k);
+  }
+
+  // object k, released at rest at objects_[k].X_WO, drops vertically onto the highest top surface
+  // under its footprint (supports and the other resting objects) whose top is at most
+  // kReleaseTolerance above its bottom; with nothing below it stays
+  ReleaseInfo Release(size_t k) {
+    ObjectRecord& rec = objects_[k];
+    const Eigen::Matrix3d R_OW = rec.X_WO.linear().transpose();
+    const auto half = [](const ObjectSpec& spec, const Eigen::Matrix3d& R_OW_, int axis) {
+      return HalfExtentAlong(spec, R_OW_ * Eigen::Vector3d::Unit(axis));
+    };
+    const Eigen::Vector3d p = rec.X_WO.translation();
+    const double bottom = p.z() - half(rec.spec, R_OW, 2);
+    const Eigen::Vector2d h(half(rec.spec, R_OW, 0), half(rec.spec, R_OW, 1));
+    const Eigen::Matrix2d I2 = Eigen::Matrix2d::Identity();
+    ReleaseInfo info;
+    info.object = rec.spec.name;
+    double best_top = -std::numeric_limits<double>::infinity();
+    const auto consider = [&](const std::string& name, double top, const Eigen::Vector2d& c,
+                              const Eigen::Matrix2d& axes, const Eigen::Vector2d& h2) {
+      if (top > bottom + SimulatedRobot::kReleaseTolerance || top <= best_top) return;
+      if (!RectanglesOverlap(p.head<2>(), I2, h, c, axes, h2)) return;
+      best_top = top;
+      info.support = name;
+    };
+    for (const SupportRecord& s : supports_) {
+      const Eigen::Matrix2d axes = s.X_WS.linear().topLeftCorner<2, 2>();
+      consider(s.name, s.X_WS.translation().z() + 0.5 * s.size.z(), s.X_WS.translation().head<2>(),
+               axes, 0.5 * s.size.head<2>());
+    }
+    for (size_t j = 0; j < objects_.size(); ++j) {
+      if (j == k) continue;
+      const ObjectRecord& o = objects_[j];
+      const Eigen::Matrix3d R = o.X_WO.linear().transpose();
+      consider(o.spec.name, o.X_WO.translation().z() + half(o.spec, R, 2),
+               o.X_WO.translation().head<2>(), I2,
+               Eigen::Vector2d(half(o.spec, R, 0), half(o.spec, R, 1)));
+    }
+    if (!info.support.empty()) {
+      info.drop = bottom - best_top;
+      rec.X_WO.translation().z() -= info.drop;
+    }
+    return info;
   }
 
   // ----- motions ------------------------------------------------------------------------------
@@ -773,6 +841,9 @@ class SimulatedRobot::Impl {
   std::vector<SimTK::MobilizedBody> arm_;
   ServoForce* servo_ = nullptr;
   std::vector<ObjectRecord> objects_;
+  std::vector<SupportRecord> supports_;
+  std::optional<ReleaseInfo> last_release_;
+  std::function<void(double, const Eigen::VectorXd&)> observer_;
   std::unique_ptr<SimTK::MobilizedBody::Weld> payload_body_;  // the gripped object, if any
   std::unique_ptr<SimTK::Integrator> integ_;
   Eigen::VectorXd kp_, kd_;
@@ -872,6 +943,11 @@ void SimulatedRobot::AddObject(const ObjectSpec& spec, const Eigen::Isometry3d& 
       throw DataError(fmt::format("AddObject: object '{}' exists already", spec.name));
     }
   }
+  for (const SupportRecord& s : m.supports_) {
+    if (s.name == spec.name) {
+      throw DataError(fmt::format("AddObject: '{}' is the name of a support", spec.name));
+    }
+  }
   if (!(spec.mass > 0.0) || !(spec.size.minCoeff() > 0.0)) {
     throw DataError(
         fmt::format("AddObject: object '{}' needs a positive mass and sizes", spec.name));
@@ -905,6 +981,56 @@ Eigen::Isometry3d SimulatedRobot::ObjectPose(const std::string& name) const {
     if (impl_->objects_[k].spec.name == name) return impl_->ObjectPoseNow(k);
   }
   throw DataError(fmt::format("ObjectPose: no object named '{}'", name));
+}
+
+Eigen::Isometry3d SimulatedRobot::SimbodyObjectPose(const std::string& name) const {
+  const Impl& m = *impl_;
+  for (size_t k = 0; k < m.objects_.size(); ++k) {
+    if (m.objects_[k].spec.name != name) continue;
+    if (!m.gripped_ || *m.gripped_ != k) return m.objects_[k].X_WO;
+    const SimTK::State& s = m.state();
+    m.system_->realize(s, SimTK::Stage::Position);
+    return FromTransform(m.payload_body_->getBodyTransform(s));
+  }
+  throw DataError(fmt::format("SimbodyObjectPose: no object named '{}'", name));
+}
+
+void SimulatedRobot::AddSupport(const std::string& name, const Eigen::Vector3d& size,
+                                const Eigen::Isometry3d& X_WS) {
+  Impl& m = *impl_;
+  if (name.empty()) throw DataError("AddSupport: the support needs a name");
+  for (const SupportRecord& s : m.supports_) {
+    if (s.name == name)
+      throw DataError(fmt::format("AddSupport: support '{}' exists already", name));
+  }
+  for (const ObjectRecord& rec : m.objects_) {
+    if (rec.spec.name == name) {
+      throw DataError(fmt::format("AddSupport: '{}' is the name of an object", name));
+    }
+  }
+  if (!(size.minCoeff() > 0.0) || !size.allFinite()) {
+    throw DataError(fmt::format("AddSupport: support '{}' needs positive sizes", name));
+  }
+  if (!X_WS.matrix().allFinite() || std::abs(X_WS.linear()(2, 2)) < 1.0 - 1e-9) {
+    throw DataError(
+        fmt::format("AddSupport: support '{}' must be horizontal (its z axis vertical)", name));
+  }
+  m.supports_.push_back({name, size, X_WS});
+}
+
+std::vector<std::string> SimulatedRobot::SupportNames() const {
+  std::vector<std::string> names;
+  for (const SupportRecord& s : impl_->supports_) names.push_back(s.name);
+  return names;
+}
+
+const std::optional<ReleaseInfo>& SimulatedRobot::LastRelease() const {
+  return impl_->last_release_;
+}
+
+void SimulatedRobot::SetSetpointObserver(
+    std::function<void(double t, const Eigen::VectorXd& setpoint)> observer) {
+  impl_->observer_ = std::move(observer);
 }
 
 std::optional<std::string> SimulatedRobot::GrippedObject() const {

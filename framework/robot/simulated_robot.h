@@ -13,14 +13,18 @@
 // the start configuration (servo_bandwidth_hz, servo_damping_ratio). Objects: a resting object is
 // not part of the multibody system (only its pose is kept); the gripped object is a body welded
 // to the last link by a Weld mobilizer (no degrees of freedom, no constraint), added by
-// rebuilding the system at the grasp and removed at the release, where it stays at rest. Contact is
-// not simulated (README.md). The gripper's jaws are kinematic: the width moves at
-// GripperParams::speed toward its command and stops on an object between the jaws.
+// rebuilding the system at the grasp and removed at the release. Supports (AddSupport: tray, shelf
+// board, table) are static boxes outside the multibody system. At the release the object drops
+// vertically onto the highest top surface under its footprint among the supports and the other
+// resting objects (LastRelease reports which and how far); with nothing below it stays where it
+// was released. Contact is not simulated (README.md). The gripper's jaws are kinematic: the width
+// moves at GripperParams::speed toward its command and stops on an object between the jaws.
 //
 // Errors: invalid configs throw rpd::ConfigError; expected failures (unreachable targets, a
 // simulation that produced NaN) are returned in MotionResult with a reason. After a NaN the robot
 // is marked failed() and every further motion returns kSimulationFailed.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -147,6 +151,13 @@ struct TeleopReport {
   bool limited = false;         ///< a joint limit or velocity limit cut the command
 };
 
+/// What a release did (SimulatedRobot::LastRelease).
+struct ReleaseInfo {
+  std::string object;   ///< the released object
+  std::string support;  ///< the support or resting object it landed on; empty: nothing below
+  double drop = 0.0;    ///< m it fell (negative, down to -kReleaseTolerance: lifted onto a surface)
+};
+
 enum class ObjectShape { kBox, kCylinder };
 
 /// A rigid object: a box (size = full lengths along its x, y, z) or a cylinder (axis z;
@@ -203,6 +214,29 @@ class SimulatedRobot {
   Eigen::Isometry3d ObjectPose(const std::string& name) const;
   /// The gripped object, if any.
   std::optional<std::string> GrippedObject() const;
+  /// The object's pose as Simbody has it: for the gripped object the transform of its welded body
+  /// (realizes positions); for a resting object (not a Simbody body) its stored pose. Throws
+  /// DataError for an unknown name.
+  Eigen::Isometry3d SimbodyObjectPose(const std::string& name) const;
+
+  /// A surface counts as under a released object when its top is at most this far above the
+  /// object's bottom (m): the object is then lifted onto it; a surface higher than that would
+  /// have the object start inside it and is ignored.
+  static constexpr double kReleaseTolerance = 1e-3;
+  /// Adds a static support: a box of full lengths `size` (m) with its centre frame at X_WS, whose
+  /// z axis must be vertical (a tray, shelf board or table top, rotated about the vertical only).
+  /// It is not part of the multibody system and nothing collides with it; it only catches released
+  /// objects (see LastRelease). Throws DataError for an empty name, a name used by a support or
+  /// an object, a non-positive or non-finite size, or a tilted support.
+  void AddSupport(const std::string& name, const Eigen::Vector3d& size,
+                  const Eigen::Isometry3d& X_WS);
+  std::vector<std::string> SupportNames() const;
+  /// The last release: the released object drops vertically (orientation kept, no tipping) onto
+  /// the highest top surface that overlaps its footprint (the horizontal bounding box of its
+  /// shape) among the supports and the other resting objects, if that top is at most
+  /// kReleaseTolerance above the object's bottom; with nothing below, support is empty, drop 0
+  /// and the object stays where it was released. Empty before the first release.
+  const std::optional<ReleaseInfo>& LastRelease() const;
 
   /// Non-blocking: the jaws move toward open (false) or closed (true) during the following steps;
   /// closing stops on an object between the jaws and welds it to the gripper; opening releases it.
@@ -230,6 +264,11 @@ class SimulatedRobot {
   /// trapezoidal profile, IK at every set-point tick (nearest branch), then settling. For chains
   /// with fewer than 6 joints the orientation is not constrained (position-only IK).
   MotionResult MoveLinear(const Eigen::Isometry3d& X_WT_target, const MotionLimits& limits = {});
+
+  /// Called after every set-point update (every 1/setpoint_rate_hz, or shorter in a profile's
+  /// last ticks) with the simulated time and the new set-point, e.g. to check or record a
+  /// commanded trajectory; an empty function removes it.
+  void SetSetpointObserver(std::function<void(double t, const Eigen::VectorXd& setpoint)> observer);
 
   bool failed() const;
   const std::string& failure() const;

@@ -214,6 +214,20 @@ TEST(RobotSimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) 
   EXPECT_NEAR(robot->GripperWidth(), 0.04, 1e-6);
   EXPECT_EQ(robot->GripperCounts(), 2692);
   const Eigen::Isometry3d X_TO = robot->ToolPose().inverse() * robot->ObjectPose("cyl1");
+  // along the carry, Simbody's pose of the welded body (not FK x offset) is the reported pose and
+  // keeps the grasp offset from Simbody's tool pose
+  int samples = 0;
+  double worst_body = 0.0, worst_offset = 0.0;
+  robot->SetSetpointObserver([&](double, const Eigen::VectorXd&) {
+    const Eigen::Isometry3d body = robot->SimbodyObjectPose("cyl1");
+    const Eigen::Isometry3d reported = robot->ObjectPose("cyl1");
+    const Eigen::Isometry3d offset = robot->SimbodyToolPose().inverse() * body;
+    worst_body = std::max({worst_body, (body.translation() - reported.translation()).norm(),
+                           RotationError(body.linear(), reported.linear()).norm()});
+    worst_offset = std::max({worst_offset, (offset.translation() - X_TO.translation()).norm(),
+                             RotationError(offset.linear(), X_TO.linear()).norm()});
+    ++samples;
+  });
   // depart, transfer: the object follows the tool
   const Eigen::Vector3d p_place(0.125, 0.245, 0.46);
   ASSERT_TRUE(robot->MoveLinear(ToolDown(p_obj + Eigen::Vector3d(0, 0, 0.05))).ok());
@@ -224,12 +238,25 @@ TEST(RobotSimulatedRobotTest, GrippedObjectFollowsTheToolAndStaysWhereReleased) 
   const Eigen::Isometry3d X_TO_2 = robot->ToolPose().inverse() * robot->ObjectPose("cyl1");
   EXPECT_LT((X_TO_2.translation() - X_TO.translation()).norm(), 1e-5);
   EXPECT_LT(RotationError(X_TO_2.linear(), X_TO.linear()).norm(), 1e-5);
+  robot->SetSetpointObserver(nullptr);
+  std::printf("carry: %d samples, Simbody body vs reported pose %.3g, vs grasp offset %.3g\n",
+              samples, worst_body, worst_offset);
+  EXPECT_GT(samples, 50);
+  EXPECT_LT(worst_body, 1e-9);
+  EXPECT_LT(worst_offset, 1e-9);
   // ungrip, depart: the object stays where it was released
   ASSERT_TRUE(robot->OpenGripper().ok());
   EXPECT_FALSE(robot->GrippedObject().has_value());
   EXPECT_EQ(robot->GripperCounts(), 4939);
   const Eigen::Isometry3d released = robot->ObjectPose("cyl1");
   EXPECT_LT((released.translation() - p_place).norm(), 1e-3);
+  // no supports and nothing below: it stays where it was released
+  ASSERT_TRUE(robot->LastRelease().has_value());
+  EXPECT_EQ(robot->LastRelease()->object, "cyl1");
+  EXPECT_EQ(robot->LastRelease()->support, "");
+  EXPECT_EQ(robot->LastRelease()->drop, 0.0);
+  EXPECT_LT((robot->SimbodyObjectPose("cyl1").translation() - released.translation()).norm(),
+            1e-15);
   ASSERT_TRUE(robot->MoveLinear(ToolDown(p_place + Eigen::Vector3d(0, 0, 0.05))).ok());
   ASSERT_TRUE(robot->Advance(0.3).ok());
   EXPECT_LT((robot->ObjectPose("cyl1").translation() - released.translation()).norm(), 1e-9);
@@ -269,6 +296,148 @@ TEST(RobotSimulatedRobotTest, JawsCentreAnOffCentrePartAndGripIt) {
       Eigen::Translation3d(X_WT.translation() + 0.05 * c_W) * Eigen::Isometry3d::Identity());
   ASSERT_TRUE(robot->CloseGripper().ok());
   EXPECT_FALSE(robot->GrippedObject().has_value());
+}
+
+// A robot holding a 4 cm x 6 cm cylinder gripped at its centre p (tool down), so the cylinder's
+// bottom is at p.z - 0.03.
+std::unique_ptr<SimulatedRobot> HoldingACylinder(const Eigen::Vector3d& p) {
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown(p)));
+  robot->AddObject("cyl1", ObjectShape::kCylinder, Eigen::Vector3d(0.04, 0.04, 0.06), 0.1,
+                   Eigen::Translation3d(p) * Eigen::Isometry3d::Identity());
+  EXPECT_TRUE(robot->CloseGripper().ok());
+  EXPECT_TRUE(robot->GrippedObject().has_value());
+  return robot;
+}
+
+// a horizontal box with its top face at height `top`, centred under (x, y)
+Eigen::Isometry3d BoxBelow(double x, double y, double top, double height) {
+  return Eigen::Isometry3d(Eigen::Translation3d(x, y, top - 0.5 * height));
+}
+
+TEST(RobotSimulatedRobotTest, ReleasedPartDropsOntoTheSupportBelow) {
+  const Eigen::Vector3d p(0.22, 0.223, 0.45);
+  auto robot = HoldingACylinder(p);
+  const double bottom = robot->SimbodyObjectPose("cyl1").translation().z() - 0.03;
+  // a tray 2 cm below the part's bottom, and a table further down
+  robot->AddSupport("table", Eigen::Vector3d(1.0, 1.0, 0.05), BoxBelow(0.2, 0.2, 0.30, 0.05));
+  robot->AddSupport("tray", Eigen::Vector3d(0.2, 0.15, 0.02),
+                    BoxBelow(p.x() + 0.03, p.y() - 0.02, bottom - 0.02, 0.02));
+  const Eigen::Isometry3d before = robot->ObjectPose("cyl1");
+  ASSERT_TRUE(robot->OpenGripper().ok());
+  ASSERT_TRUE(robot->LastRelease().has_value());
+  EXPECT_EQ(robot->LastRelease()->object, "cyl1");
+  EXPECT_EQ(robot->LastRelease()->support, "tray");
+  EXPECT_NEAR(robot->LastRelease()->drop, 0.02, 1e-12);
+  const Eigen::Isometry3d after = robot->ObjectPose("cyl1");
+  EXPECT_NEAR(after.translation().z() - 0.03, bottom - 0.02, 1e-12);  // its bottom on the tray top
+  EXPECT_LT((after.translation().head<2>() - before.translation().head<2>()).norm(), 1e-15);
+  EXPECT_LT(RotationError(after.linear(), before.linear()).norm(), 1e-15);
+  EXPECT_LT((robot->SimbodyObjectPose("cyl1").translation() - after.translation()).norm(), 1e-15);
+  // and it stays there
+  ASSERT_TRUE(robot->MoveLinear(ToolDown(p + Eigen::Vector3d(0, 0, 0.05))).ok());
+  EXPECT_LT((robot->ObjectPose("cyl1").translation() - after.translation()).norm(), 1e-15);
+}
+
+TEST(RobotSimulatedRobotTest, ReleasedPartLandsOnTheObjectItIsStackedOn) {
+  const Eigen::Vector3d p(0.22, 0.223, 0.45);
+  auto robot = HoldingACylinder(p);
+  const double bottom = robot->SimbodyObjectPose("cyl1").translation().z() - 0.03;
+  robot->AddSupport("tray", Eigen::Vector3d(0.2, 0.2, 0.02),
+                    BoxBelow(p.x(), p.y(), bottom - 0.05, 0.02));
+  // a 3 cm cube on the tray, 1 cm off the part's axis: its top is 2 cm below the part's bottom
+  robot->AddObject("cube1", ObjectShape::kBox, Eigen::Vector3d::Constant(0.03), 0.05,
+                   BoxBelow(p.x() + 0.01, p.y(), bottom - 0.02, 0.03));
+  // a tall post beside the part (its footprint does not reach the part's): ignored
+  robot->AddObject("post", ObjectShape::kCylinder, Eigen::Vector3d(0.02, 0.02, 0.04), 0.05,
+                   BoxBelow(p.x(), p.y() + 0.0301, bottom - 0.001, 0.04));
+  ASSERT_TRUE(robot->OpenGripper().ok());
+  EXPECT_EQ(robot->LastRelease()->support, "cube1");
+  EXPECT_NEAR(robot->LastRelease()->drop, 0.02, 1e-12);
+  EXPECT_NEAR(robot->ObjectPose("cyl1").translation().z() - 0.03, bottom - 0.02, 1e-12);
+  // the cube did not move
+  EXPECT_NEAR(robot->ObjectPose("cube1").translation().z(), bottom - 0.035, 1e-15);
+}
+
+TEST(RobotSimulatedRobotTest, ReleasedOverNothingStaysWhereReleased) {
+  const Eigen::Vector3d p(0.22, 0.223, 0.45);
+  auto robot = HoldingACylinder(p);
+  const double bottom = robot->SimbodyObjectPose("cyl1").translation().z() - 0.03;
+  // a shelf 5 mm beside the part's footprint, and one above its bottom (it would start inside)
+  robot->AddSupport("beside", Eigen::Vector3d(0.1, 0.1, 0.02),
+                    BoxBelow(p.x() + 0.02 + 0.005 + 0.05, p.y(), bottom - 0.01, 0.02));
+  robot->AddSupport("inside", Eigen::Vector3d(0.1, 0.1, 0.02),
+                    BoxBelow(p.x(), p.y(), bottom + 0.002, 0.02));
+  const Eigen::Isometry3d before = robot->SimbodyObjectPose("cyl1");
+  ASSERT_TRUE(robot->OpenGripper().ok());
+  ASSERT_TRUE(robot->LastRelease().has_value());
+  EXPECT_EQ(robot->LastRelease()->support, "");
+  EXPECT_EQ(robot->LastRelease()->drop, 0.0);
+  EXPECT_LT((robot->ObjectPose("cyl1").translation() - before.translation()).norm(), 1e-15);
+}
+
+TEST(RobotSimulatedRobotTest, ReleasedAtTheSurfaceDropsAlmostNothing) {
+  const Eigen::Vector3d p(0.22, 0.223, 0.45);
+  // the support's top exactly at, 0.5 mm below and 0.5 mm above (within the tolerance) the
+  // part's bottom; a yawed tray whose corner only is under the part
+  for (const double gap : {0.0, 0.0005, -0.0005}) {
+    auto robot = HoldingACylinder(p);
+    const double bottom = robot->SimbodyObjectPose("cyl1").translation().z() - 0.03;
+    robot->AddSupport("tray", Eigen::Vector3d(0.2, 0.2, 0.02),
+                      BoxBelow(p.x(), p.y(), bottom - gap, 0.02));
+    ASSERT_TRUE(robot->OpenGripper().ok());
+    EXPECT_EQ(robot->LastRelease()->support, "tray") << gap;
+    EXPECT_NEAR(robot->LastRelease()->drop, gap, 1e-12);
+    EXPECT_NEAR(robot->ObjectPose("cyl1").translation().z() - 0.03, bottom - gap, 1e-12);
+  }
+  auto robot = HoldingACylinder(p);
+  const double bottom = robot->SimbodyObjectPose("cyl1").translation().z() - 0.03;
+  // yawed 45 deg, centred 8 cm away along x: its corner reaches to 0.08 - 0.05 sqrt(2) = 0.0093 m
+  // from the part's axis, 10.7 mm under the part's footprint (half width 0.02 m)
+  Eigen::Isometry3d X = BoxBelow(p.x() + 0.08, p.y(), bottom - 0.01, 0.02);
+  X.linear() = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  robot->AddSupport("yawed", Eigen::Vector3d(0.1, 0.1, 0.02), X);
+  ASSERT_TRUE(robot->OpenGripper().ok());
+  EXPECT_EQ(robot->LastRelease()->support, "yawed");
+  EXPECT_NEAR(robot->LastRelease()->drop, 0.01, 1e-12);
+  // the same tray not yawed: its edge is 3 cm from the part's axis, 1 cm beyond its footprint
+  auto robot2 = HoldingACylinder(p);
+  robot2->AddSupport("square", Eigen::Vector3d(0.1, 0.1, 0.02),
+                     BoxBelow(p.x() + 0.08, p.y(), bottom - 0.01, 0.02));
+  ASSERT_TRUE(robot2->OpenGripper().ok());
+  EXPECT_EQ(robot2->LastRelease()->support, "");
+}
+
+TEST(RobotSimulatedRobotTest, AddSupportValidates) {
+  auto robot = SimulatedRobot::Create(Puma());
+  const Eigen::Vector3d size(0.2, 0.2, 0.02);
+  robot->AddSupport("tray", size, Eigen::Isometry3d::Identity());
+  robot->AddObject("cube", ObjectShape::kBox, Eigen::Vector3d::Constant(0.03), 0.05,
+                   Eigen::Isometry3d::Identity());
+  EXPECT_THAT(robot->SupportNames(), ::testing::ElementsAre("tray"));
+  const auto message = [&](const std::string& name, const Eigen::Vector3d& s,
+                           const Eigen::Isometry3d& X) -> std::string {
+    try {
+      robot->AddSupport(name, s, X);
+    } catch (const DataError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  EXPECT_THAT(message("", size, I), HasSubstr("needs a name"));
+  EXPECT_THAT(message("tray", size, I), HasSubstr("support 'tray' exists already"));
+  EXPECT_THAT(message("cube", size, I), HasSubstr("'cube' is the name of an object"));
+  EXPECT_THAT(message("flat", Eigen::Vector3d(0.2, 0.2, 0.0), I), HasSubstr("positive sizes"));
+  EXPECT_THAT(message("neg", Eigen::Vector3d(-0.2, 0.2, 0.1), I), HasSubstr("positive sizes"));
+  EXPECT_THAT(message("inf", Eigen::Vector3d(0.2, INFINITY, 0.1), I), HasSubstr("positive sizes"));
+  Eigen::Isometry3d tilted = I;
+  tilted.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_THAT(message("tilted", size, tilted), HasSubstr("must be horizontal"));
+  EXPECT_THROW(robot->AddObject("tray", ObjectShape::kBox, Eigen::Vector3d::Constant(0.03), 0.05,
+                                Eigen::Isometry3d::Identity()),
+               DataError);
+  EXPECT_THROW(robot->SimbodyObjectPose("nope"), DataError);
+  EXPECT_FALSE(robot->LastRelease().has_value());
 }
 
 TEST(RobotSimulatedRobotTest, ClosingOnNothingClosesFully) {
