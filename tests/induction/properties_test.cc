@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "framework/core/error.h"
 #include "framework/core/random.h"
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
@@ -93,6 +94,52 @@ TEST(InductionPropertiesTest, EveryScenarioManySeeds) {
   }
 }
 
+// The noisy oracle also turning constants into variables at random: a variable may change what a
+// branch condition or a criterion means, so the plan need not reach the intention. What must
+// hold: the induction either gives a plan or refuses with a clear error (never a crash), and a
+// plan is a valid plan file that round-trips through the text format and can be checked on the
+// world model without an exception.
+TEST(InductionPropertiesTest, NoisyOracleFlippingVariablesGivesValidPlansOrClearRefusals) {
+  const std::uint64_t base = BaseSeed();
+  int plans = 0, refusals = 0, reached = 0;
+  for (const auto& file : ScenarioFiles()) {
+    const world::Scenario s = world::LoadScenario(file);
+    const BoSequence bos = GroundTruthFromScenario(s);
+    for (int i = 0; i < 8; ++i) {
+      const std::uint64_t seed = base + static_cast<std::uint64_t>(i);
+      SCOPED_TRACE(fmt::format("{} seed {}", s.name(), seed));
+      oracles::NoisyOracleOptions no;
+      no.seed = seed;
+      no.key = s.name();
+      no.error_rate = 0.2;
+      no.flip_variables = true;
+      oracles::NoisyOracle noisy(s, {}, no);
+      dialog::Session session(noisy);
+      InductionResult r;
+      try {
+        r = Induce(s.world, bos, session);
+      } catch (const Error& e) {
+        ++refusals;
+        EXPECT_FALSE(std::string(e.what()).empty());
+        continue;
+      }
+      ASSERT_TRUE(r.ok) << r.reason;  // ground-truth BOs always group and trace
+      ++plans;
+      EXPECT_TRUE(language::Validate(r.plan.plans).empty())
+          << language::FormatPlanFile(r.plan.plans);
+      const std::string text = language::FormatPlanFile(r.plan.plans);
+      EXPECT_EQ(language::FormatPlanFile(language::ParsePlanFile(text, "plan.txt")), text);
+      PlanCheck check;
+      EXPECT_NO_THROW(check = CheckPlan(r.plan, s.world));
+      if (check.ok) ++reached;
+      for (int k : check.executed_groups) EXPECT_NE(r.plan.roles[k], GroupRole::kSuperfluous);
+    }
+  }
+  std::cout << "flip_variables: " << plans << " plans (" << reached << " reach the intention), "
+            << refusals << " refusals\n";
+  EXPECT_GT(plans, 0);
+}
+
 TEST(InductionPropertiesTest, PalletGivesALoopWithTheOraclesEndCondition) {
   const world::Scenario s =
       world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/pallet.yaml");
@@ -105,8 +152,8 @@ TEST(InductionPropertiesTest, PalletGivesALoopWithTheOraclesEndCondition) {
   const InducedLoop& loop = r.plan.loops[0];
   EXPECT_EQ(loop.groups, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(loop.kind, "while");
-  EXPECT_EQ(loop.condition,
-            language::ParseCondition("on(?c,tray) ^ type(?c,cube) ^ type(?s,slot) ^ not in(?x,?s)"));
+  EXPECT_EQ(loop.condition, language::ParseCondition(
+                                "on(?c,tray) ^ type(?c,cube) ^ type(?s,slot) ^ not in(?x,?s)"));
   // the body is one generalized group: its object is a variable
   ASSERT_EQ(r.plan.main().body.size(), 1u);
   const language::Operator& w = r.plan.main().body[0];
@@ -116,8 +163,7 @@ TEST(InductionPropertiesTest, PalletGivesALoopWithTheOraclesEndCondition) {
   ASSERT_NE(body, nullptr);
   bool grip_on_variable = false;
   for (const auto& op : body->body) {
-    if (op.kind == language::Operator::Kind::kBasic &&
-        op.basic.kind == language::BoKind::kGrip) {
+    if (op.kind == language::Operator::Kind::kBasic && op.basic.kind == language::BoKind::kGrip) {
       grip_on_variable = op.basic.object && op.basic.object->is_variable();
     }
   }

@@ -1,6 +1,10 @@
 // The oracles: scripted (strict answers files), noisy (seeded), registry; against real questions
 // from paper_case's induction.
 
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,6 +13,7 @@
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
 #include "oracles/accept_all_oracle.h"
+#include "oracles/matching.h"
 #include "oracles/noisy_oracle.h"
 #include "oracles/perfect_oracle.h"
 #include "oracles/registry.h"
@@ -279,6 +284,77 @@ TEST(NoisyOracleTest, SameSeedSameAnswersAndZeroRateIsPerfect) {
   std::string zt = run(zero), pt = run(perfect);
   zt.replace(zt.find("noisy"), 5, "perfect");
   EXPECT_EQ(zt, pt);
+}
+
+// each answered item (intention atom, criterion literal, offered constant, loop acceptance) is
+// flipped with probability p: over many items the flip count is binomial(n, p); the bound is 5
+// standard deviations (a false failure has probability < 1e-6)
+TEST(NoisyOracleTest, ItemsFlipAtTheErrorRate) {
+  const char* env = std::getenv("RPD_TEST_SEED");
+  const std::uint64_t seed = env ? std::strtoull(env, nullptr, 10) : 20240607;
+  std::cout << "RPD_TEST_SEED=" << seed << "\n";
+  const world::Scenario s = PaperCase();
+  const int n = 2000;  // items per question type
+  dialog::IntentionQuestion iq;
+  iq.group_name = "OG1";
+  iq.object = "o1";
+  dialog::CriterionQuestion cq;
+  cq.group_name = "OG1";
+  cq.object = "o1";
+  for (int i = 0; i < n; ++i) {
+    const std::string o = fmt::format("o{}", i + 1);
+    iq.atoms.push_back(ParseLiteral(fmt::format("type({},cube)", o), "atom"));
+    iq.constants.push_back(language::Term::Symbol(o));
+    iq.suggested_names.push_back(o);
+    cq.literals.push_back(ParseLiteral(fmt::format("on({},tray)", o), "literal"));
+    cq.constants = iq.constants;
+    cq.suggested_names = iq.suggested_names;
+  }
+  // the paper_case intention and criteria concern other objects, and no loop: the perfect
+  // answer selects and names nothing, keeps every relational literal (no criteria entry) and
+  // rejects the loop, so every item selected, named, dropped or accepted is a flip
+  PerfectOracle perfect(s, {});
+  ASSERT_TRUE(perfect.Answer(iq).selected.empty());
+  ASSERT_TRUE(perfect.Answer(iq).variables.empty());
+  ASSERT_EQ(perfect.Answer(cq).keep.size(), static_cast<size_t>(n));
+  ASSERT_TRUE(perfect.Answer(cq).variables.empty());
+  const double p = 0.2;
+  NoisyOracleOptions o;
+  o.seed = seed;
+  o.key = "statistics";
+  o.error_rate = p;
+  NoisyOracle noisy(s, {}, o);
+  const dialog::IntentionAnswer ia = noisy.Answer(iq);
+  const dialog::CriterionAnswer ca = noisy.Answer(cq);
+  int loops_accepted = 0;
+  dialog::LoopQuestion lq;
+  lq.groups = {0, 1};
+  lq.group_names = {"OG1", "OG2"};
+  lq.proposal = "on(?v1,tray)";
+  ASSERT_FALSE(perfect.Answer(lq).accept);
+  for (int i = 0; i < n; ++i) {
+    const dialog::LoopAnswer la = noisy.Answer(lq);
+    if (la.accept) {
+      ++loops_accepted;
+      EXPECT_EQ(la.condition, lq.proposal);
+    }
+  }
+  const double mean = n * p, bound = 5 * std::sqrt(n * p * (1 - p));
+  for (const auto& [what, count] :
+       std::vector<std::pair<std::string, double>>{{"intention atoms", ia.selected.size()},
+                                                   {"intention constants", ia.variables.size()},
+                                                   {"criterion literals", n - ca.keep.size()},
+                                                   {"criterion constants", ca.variables.size()},
+                                                   {"loop acceptances", loops_accepted}}) {
+    EXPECT_NEAR(count, mean, bound) << what << " flipped, of " << n << " at p = " << p;
+  }
+  // a flipped constant gets its suggested name
+  for (const auto& v : ia.variables) EXPECT_EQ(v.variable, iq.suggested_names[v.constant]);
+  // and without flip_variables no constant is named
+  o.flip_variables = false;
+  NoisyOracle fixed(s, {}, o);
+  EXPECT_TRUE(fixed.Answer(iq).variables.empty());
+  EXPECT_NEAR(static_cast<double>(fixed.Answer(iq).selected.size()), mean, bound);
 }
 
 TEST(PerfectOracleTest, ReviewCorrectsTowardTheGroundTruth) {
