@@ -234,6 +234,46 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
   mutable SimTK::DiscreteVariableIndex index_;
 };
 
+// the joint stops: for each joint with finite limits a one-sided linear spring-damper beyond
+// either limit, f = -k x - c q̇ (x the violation), never pulling the joint back into the stop
+// (f <= 0 beyond the upper limit, >= 0 beyond the lower), with potential energy ½ k x². (Simbody's
+// MobilityLinearStop damps with k x (1 + d q̇), Hunt–Crossley-like: its damping vanishes with the
+// penetration, so no d makes it a damping ratio; README.md.)
+class StopForce : public SimTK::Force::Custom::Implementation {
+ public:
+  struct Stop {
+    SimTK::MobilizedBody body;
+    double lower, upper, k, c;
+  };
+  explicit StopForce(std::vector<Stop> stops) : stops_(std::move(stops)) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+    for (const Stop& s : stops_) {
+      const double q = s.body.getOneQ(state, SimTK::MobilizerQIndex(0));
+      if (q <= s.upper && q >= s.lower) continue;
+      const double u = s.body.getOneU(state, SimTK::MobilizerUIndex(0));
+      double f = 0.0;
+      if (q > s.upper) f = std::min(0.0, -s.k * (q - s.upper) - s.c * u);
+      if (q < s.lower) f = std::max(0.0, -s.k * (q - s.lower) - s.c * u);
+      s.body.applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), f, mobility_forces);
+    }
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
+    double e = 0.0;
+    for (const Stop& s : stops_) {
+      const double q = s.body.getOneQ(state, SimTK::MobilizerQIndex(0));
+      const double x = q > s.upper ? q - s.upper : (q < s.lower ? q - s.lower : 0.0);
+      e += 0.5 * s.k * x * x;
+    }
+    return e;
+  }
+
+ private:
+  std::vector<Stop> stops_;
+};
+
 // do two rectangles in the horizontal plane overlap (by more than 1e-9 m)? Each: centre c, unit
 // axes a (columns), half lengths h
 bool RectanglesOverlap(const Eigen::Vector2d& c1, const Eigen::Matrix2d& a1,
@@ -312,19 +352,19 @@ class SimulatedRobot::Impl {
     }
     // joint stops and damping, scaled to the inertia each joint sees at q
     const Eigen::VectorXd inertia = chain.CalcMassMatrixDiagonal(q);
+    std::vector<StopForce::Stop> stops;
     for (int i = 0; i < n_; ++i) {
       const ChainJoint& j = chain.joint(i);
       if (config_.joint_stops && std::isfinite(j.lower) && std::isfinite(j.upper)) {
         const double w = 2.0 * SimTK::Pi * config_.stop_frequency_hz;
-        const double k = inertia[i] * w * w;
-        const double d = 2.0 * config_.stop_damping_ratio / w;
-        SimTK::Force::MobilityLinearStop(*forces_, arm_[i], SimTK::MobilizerQIndex(0), k, d,
-                                         j.lower, j.upper);
+        stops.push_back({arm_[i], j.lower, j.upper, inertia[i] * w * w,
+                         2.0 * config_.stop_damping_ratio * inertia[i] * w});
       }
       if (config_.joint_damping && j.damping > 0.0) {
         SimTK::Force::MobilityLinearDamper(*forces_, arm_[i], SimTK::MobilizerUIndex(0), j.damping);
       }
     }
+    if (!stops.empty()) SimTK::Force::Custom(*forces_, new StopForce(std::move(stops)));
     // the servo
     const double w = 2.0 * SimTK::Pi * config_.servo_bandwidth_hz;
     const bool computed_torque = config_.servo_type == "computed_torque";

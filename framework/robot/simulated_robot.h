@@ -4,21 +4,22 @@
 //
 // Model: one body per chain joint (Pin or Slider mobilizers whose frames are rotated so that the
 // URDF axis becomes Simbody's pin Z / slider X), mass properties re-expressed about the body
-// origin, uniform gravity, compliant joint stops (MobilityLinearStop) whose stiffness is scaled to
-// each joint's inertia (stop_frequency_hz), URDF joint damping. Control: the joint servo is a
-// Force::Custom evaluated at every integrator stage: PD on the set-point with first-order hold
-// (q_sp + q̇_sp (t - t_k)) plus gravity compensation from the chain (including a gripped payload).
-// The set-points live in a discrete state variable of that force and change every
-// 1/setpoint_rate_hz seconds. The gains are scaled per joint to the diagonal of the mass matrix at
-// the start configuration (servo_bandwidth_hz, servo_damping_ratio). Objects: a resting object is
-// not part of the multibody system (only its pose is kept); the gripped object is a body welded
-// to the last link by a Weld mobilizer (no degrees of freedom, no constraint), added by
-// rebuilding the system at the grasp and removed at the release. Supports (AddSupport: tray, shelf
-// board, table) are static boxes outside the multibody system. At the release the object drops
-// vertically onto the highest top surface under its footprint among the supports and the other
-// resting objects (LastRelease reports which and how far); with nothing below it stays where it
-// was released. Contact is not simulated (README.md). The gripper's jaws are kinematic: the width
-// moves at GripperParams::speed toward its command and stops on an object between the jaws.
+// origin, uniform gravity, compliant one-sided spring-damper joint stops whose stiffness and
+// damping are scaled to each joint's inertia (stop_frequency_hz, stop_damping_ratio), URDF joint
+// damping. Control: the joint servo is a Force::Custom evaluated at every integrator stage: PD on
+// the set-point with first-order hold (q_sp + q̇_sp (t - t_k)) plus gravity compensation from the
+// chain (including a gripped payload). The set-points live in a discrete state variable of that
+// force and change every 1/setpoint_rate_hz seconds. The gains are scaled per joint to the diagonal
+// of the mass matrix at the start configuration (servo_bandwidth_hz, servo_damping_ratio). Objects:
+// a resting object is not part of the multibody system (only its pose is kept); the gripped object
+// is a body welded to the last link by a Weld mobilizer (no degrees of freedom, no constraint),
+// added by rebuilding the system at the grasp and removed at the release. Supports (AddSupport:
+// tray, shelf board, table) are static boxes outside the multibody system. At the release the
+// object drops vertically onto the highest top surface under its footprint among the supports and
+// the other resting objects (LastRelease reports which and how far); with nothing below it stays
+// where it was released. Contact is not simulated (README.md). The gripper's jaws are kinematic:
+// the width moves at GripperParams::speed toward its command and stops on an object between the
+// jaws.
 //
 // Errors: invalid configs throw rpd::ConfigError; expected failures (unreachable targets, a
 // simulation that produced NaN) are returned in MotionResult with a reason. After a NaN the robot
@@ -64,6 +65,7 @@ struct SimulationConfig {
   double servo_damping_ratio = 1.0;
   bool joint_stops = true;
   double stop_frequency_hz = 50.0;  ///< natural frequency of a joint against its stop
+  /// damping ratio of a joint against its stop: c = 2 ζ M_ii ω (one-sided: the stop never pulls)
   double stop_damping_ratio = 0.5;
   bool joint_damping = true;       ///< apply URDF <dynamics damping>
   double dls_damping = 0.02;       ///< λ of damped least squares (resolved rate), m

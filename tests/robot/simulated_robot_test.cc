@@ -440,6 +440,330 @@ TEST(RobotSimulatedRobotTest, AddSupportValidates) {
   EXPECT_FALSE(robot->LastRelease().has_value());
 }
 
+// One joint of mass m against a one-sided spring-damper stop (k = m w^2, c = 2 zeta m w), hit at
+// speed v0: the largest penetration and the speed it leaves with (RK4, small steps).
+struct StopImpact {
+  double penetration = 0.0, exit_speed = 0.0;
+};
+StopImpact ImpactOnAStop(double w, double zeta, double v0) {
+  double x = 0.0, v = v0, x_max = 0.0;
+  const double h = 1e-4 / w;
+  const auto a = [&](double xx, double vv) {
+    return xx > 0.0 ? std::min(0.0, -w * w * xx - 2.0 * zeta * w * vv) : 0.0;
+  };
+  for (int k = 0; k < 1000000 && (x > 0.0 || k == 0); ++k) {
+    const double k1x = v, k1v = a(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = a(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = a(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = a(x + h * k3x, v + h * k3v);
+    x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    x_max = std::max(x_max, x);
+  }
+  return {x_max, -v};
+}
+
+// A pendulum: one revolute joint about y, 1 kg at 0.2 m along x (M_11 = 0.041 kg m^2), limits
+// +-0.3 rad; with gravity it falls toward +q, onto its upper stop.
+const RobotModel& Pendulum() {
+  static const RobotModel m = ParseRobotModel(
+      "<?xml version=\"1.0\"?>\n<robot name=\"pendulum\">\n  <link name=\"base\"/>\n"
+      "  <joint name=\"j1\" type=\"revolute\">\n"
+      "    <parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 1 0\"/>\n"
+      "    <limit lower=\"-0.3\" upper=\"0.3\" effort=\"10\" velocity=\"2\"/>\n"
+      "    <dynamics damping=\"0.02\"/>\n  </joint>\n"
+      "  <link name=\"arm\"><inertial><origin xyz=\"0.2 0 0\"/><mass value=\"1\"/>"
+      "<inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\" iyz=\"0\" izz=\"0.001\"/>"
+      "</inertial></link>\n</robot>\n",
+      "pendulum.urdf");
+  return m;
+}
+
+// Servo, gravity and joint damping off, the pendulum hits its upper stop at 0.5 rad/s. With
+// k = M_11 w^2 and c = 2 zeta M_11 w, penetration and rebound speed are those of the linear
+// one-sided oscillator of natural frequency w and damping ratio zeta (for zeta = 0, 0.5, 1).
+// On the PUMA's base joint, where the other joints are free, the penetration is smaller (the
+// stop sees 1/(M^-1)_11 < M_11), but bounded by v0/w.
+TEST(RobotSimulatedRobotTest, JointStopCatchesAJointWithItsStiffnessAndDampingRatio) {
+  const double v0 = 0.5;
+  for (const double zeta : {0.0, 0.5, 1.0}) {
+    SimulationConfig config;
+    config.servo = false;
+    config.gravity = 0.0;
+    config.joint_damping = false;
+    config.accuracy = 1e-7;
+    config.stop_damping_ratio = zeta;
+    for (const RobotModel* m : {&Pendulum(), &Puma()}) {
+      const KinematicChain& chain = m->chain;
+      Eigen::VectorXd q0 = Eigen::VectorXd::Zero(chain.num_joints());
+      if (m == &Puma()) q0 << 0.0, 0.5, -1.8, 0.0, 1.3, 0.0;
+      q0[0] = chain.joint(0).upper - 0.005;
+      auto robot = SimulatedRobot::Create(*m, config, q0);
+      robot->SetState(q0, Eigen::VectorXd::Unit(chain.num_joints(), 0) * v0);
+      const double w = 2.0 * M_PI * config.stop_frequency_hz;
+      double penetration = 0.0, exit_speed = 0.0;
+      bool hit = false;
+      for (int k = 0; k < 1000; ++k) {
+        ASSERT_TRUE(robot->Advance(1e-4).ok()) << robot->failure();
+        const double x = robot->q()[0] - chain.joint(0).upper;
+        penetration = std::max(penetration, x);
+        if (x > 0.0) hit = true;
+        if (hit && x < -1e-4) {
+          exit_speed = -robot->v()[0];
+          break;
+        }
+      }
+      const StopImpact expected = ImpactOnAStop(w, zeta, v0);
+      std::printf(
+          "%s, zeta %.1f: penetration %.4g rad (oscillator %.4g), leaves at %.4g rad/s "
+          "(oscillator %.4g)\n",
+          m->name.c_str(), zeta, penetration, expected.penetration, exit_speed,
+          expected.exit_speed);
+      ASSERT_TRUE(hit);
+      if (m == &Pendulum()) {
+        EXPECT_NEAR(penetration, expected.penetration, 1e-3 * expected.penetration) << zeta;
+        EXPECT_NEAR(exit_speed, expected.exit_speed, 1e-3 * v0) << zeta;
+      } else {
+        EXPECT_GT(penetration, 0.5 * expected.penetration) << zeta;
+        EXPECT_LT(penetration, expected.penetration) << zeta;
+        EXPECT_LE(exit_speed, 1.01 * v0) << zeta;
+      }
+    }
+  }
+}
+
+// Servo off, gravity on: the pendulum falls onto its upper stop and comes to rest there, where
+// the stop holds the gravity torque: k x = m g l cos(q).
+TEST(RobotSimulatedRobotTest, JointStopHoldsAPendulumAgainstGravity) {
+  SimulationConfig config;
+  config.servo = false;
+  config.stop_damping_ratio = 1.0;
+  auto robot = SimulatedRobot::Create(Pendulum(), config, Eigen::VectorXd::Zero(1));
+  ASSERT_TRUE(robot->Advance(3.0).ok()) << robot->failure();
+  const double q = robot->q()[0], x = q - 0.3;
+  const double w = 2.0 * M_PI * config.stop_frequency_hz, k = 0.041 * w * w;
+  const double torque = 1.0 * 9.81 * 0.2 * std::cos(q);
+  std::printf("pendulum on its stop: x = %.4g rad, k x = %.5g N m, gravity torque %.5g N m\n", x,
+              k * x, torque);
+  EXPECT_LT(std::abs(robot->v()[0]), 1e-6);
+  EXPECT_NEAR(k * x, torque, 1e-4 * torque);
+}
+
+// Teleoperation commanded into joint 6's upper limit (a rotation about its axis, 1 rad/s, from
+// 0.1 rad below it): the periods that hit it report `limited`, the set-point never leaves the
+// limits and ends on the limit, and the command does not wind up past it.
+TEST(RobotSimulatedRobotTest, TeleopIntoAJointLimitIsClampedAndReported) {
+  const KinematicChain& chain = Puma().chain;
+  Eigen::VectorXd q0 = PumaConfiguration(ToolDown({0.22, 0.22, 0.45}));
+  q0[5] = chain.joint(5).upper - 0.1;
+  auto robot = SimulatedRobot::Create(Puma(), {}, q0);
+  Eigen::Isometry3d X;
+  Eigen::MatrixXd J;
+  chain.CalcToolPoseAndJacobian(q0, &X, &J);
+  Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
+  V.head<3>() = J.col(5).head<3>().normalized();  // joint 6's axis in the world
+  int limited = 0;
+  double worst_outside = 0.0;
+  robot->SetSetpointObserver([&](double, const Eigen::VectorXd& sp) {
+    for (int i = 0; i < 6; ++i) {
+      worst_outside =
+          std::max({worst_outside, sp[i] - chain.joint(i).upper, chain.joint(i).lower - sp[i]});
+    }
+  });
+  for (int k = 0; k < 30; ++k) {
+    const TeleopReport rep = robot->StepTeleop(V, 0.01);
+    ASSERT_EQ(rep.status, MotionStatus::kOk) << rep.reason;
+    if (rep.limited) ++limited;
+    if (k < 8) {
+      EXPECT_FALSE(rep.limited) << k;  // 0.08 rad of the 0.1 rad to go
+    }
+  }
+  std::printf("teleop into joint 6's limit: %d of 30 periods limited, set-point %.3g rad past it\n",
+              limited, worst_outside);
+  EXPECT_GE(limited, 15);
+  EXPECT_LE(worst_outside, 0.0);
+  EXPECT_NEAR(robot->setpoint()[5], chain.joint(5).upper, 1e-12);
+  // re-anchored: the command is where the clamped set-point puts the tool, so an opposite
+  // command moves the joint back at once
+  EXPECT_LT((robot->CommandedToolPose().translation() -
+             chain.CalcToolPose(robot->setpoint()).translation())
+                .norm(),
+            1e-9);
+  const TeleopReport back = robot->StepTeleop(-V, 0.01);
+  EXPECT_FALSE(back.limited);
+  EXPECT_LT(robot->setpoint()[5], chain.joint(5).upper - 0.005);
+}
+
+// the set-point trajectory of one motion, one sample a tick (time, set-point), starting with the
+// set-point before it
+struct SetpointLog {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q;
+  void Attach(SimulatedRobot* robot) {
+    t = {robot->time()};
+    q = {robot->setpoint()};
+    robot->SetSetpointObserver([this](double time, const Eigen::VectorXd& sp) {
+      t.push_back(time);
+      q.push_back(sp);
+    });
+  }
+  // the largest |velocity| and |acceleration| of f(q) by finite differences
+  template <class F>
+  std::pair<double, double> Extremes(F f) const {
+    double v_max = 0.0, a_max = 0.0, v_prev = 0.0;
+    for (size_t k = 1; k < t.size(); ++k) {
+      const double dt = t[k] - t[k - 1];
+      const double v = f(q[k - 1], q[k]) / dt;
+      v_max = std::max(v_max, std::abs(v));
+      const double dt_mid = k == 1 ? dt : 0.5 * (t[k] - t[k - 2]);
+      a_max = std::max(a_max, std::abs(v - v_prev) / dt_mid);
+      v_prev = v;
+    }
+    return {v_max, a_max};
+  }
+};
+
+TEST(RobotSimulatedRobotTest, JointMoveRespectsItsVelocityAndAccelerationLimits) {
+  const KinematicChain& chain = Puma().chain;
+  auto robot = SimulatedRobot::Create(Puma());
+  MotionLimits limits;
+  limits.joint_speed_fraction = 0.4;
+  limits.joint_acceleration = 3.0;
+  Eigen::VectorXd target(6);
+  target << 1.2, 0.4, -1.5, 0.3, 1.0, -0.2;
+  SetpointLog log;
+  log.Attach(robot.get());
+  const Eigen::VectorXd start = robot->setpoint();
+  ASSERT_TRUE(robot->MoveJoints(target, limits).ok());
+  ASSERT_GT(log.t.size(), 50u);
+  for (int i = 0; i < 6; ++i) {
+    const auto [v, a] = log.Extremes(
+        [i](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) { return q1[i] - q0[i]; });
+    const double v_lim = limits.joint_speed_fraction * chain.joint(i).velocity_limit;
+    std::printf("MOVE joint %d: |v| <= %.4g (limit %.4g), |a| <= %.4g (limit %.4g)\n", i + 1, v,
+                v_lim, a, limits.joint_acceleration);
+    EXPECT_LE(v, v_lim * (1 + 1e-9)) << i;
+    EXPECT_LE(a, limits.joint_acceleration * (1 + 1e-9)) << i;
+  }
+  // the limiting joint (joint 3: 1.5 rad at 0.8 rad/s) reaches both limits
+  const auto [v3, a3] = log.Extremes(
+      [](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) { return q1[2] - q0[2]; });
+  EXPECT_GT(v3, 0.99 * limits.joint_speed_fraction * chain.joint(2).velocity_limit);
+  EXPECT_GT(a3, 0.99 * limits.joint_acceleration);
+  // the set-points lie on the straight joint-space line
+  for (const Eigen::VectorXd& q : log.q) {
+    const double s = (q - start).dot(target - start) / (target - start).squaredNorm();
+    EXPECT_LT((q - (start + s * (target - start))).norm(), 1e-12);
+  }
+}
+
+TEST(RobotSimulatedRobotTest, StraightLineMoveRespectsItsVelocityAndAccelerationLimits) {
+  const KinematicChain& chain = Puma().chain;
+  auto robot = SimulatedRobot::Create(Puma(), {}, PumaConfiguration(ToolDown({0.22, 0.10, 0.45})));
+  MotionLimits limits;
+  limits.linear_speed = 0.15;
+  limits.linear_acceleration = 0.8;
+  limits.angular_speed = 1.0;
+  limits.angular_acceleration = 4.0;
+  Eigen::Isometry3d target = ToolDown({0.18, 0.24, 0.42});
+  target.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()) * target.linear();
+  SetpointLog log;
+  log.Attach(robot.get());
+  ASSERT_TRUE(robot->MoveLinear(target, limits).ok());
+  ASSERT_GT(log.t.size(), 50u);
+  const auto [v, a] = log.Extremes([&](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {
+    return (chain.CalcToolPose(q1).translation() - chain.CalcToolPose(q0).translation()).norm();
+  });
+  const auto [w, alpha] = log.Extremes([&](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {
+    return RotationError(chain.CalcToolPose(q1).linear(), chain.CalcToolPose(q0).linear()).norm();
+  });
+  std::printf(
+      "MOVES: |v| <= %.4g m/s, |a| <= %.4g m/s^2, |w| <= %.4g rad/s, |alpha| <= %.4g "
+      "rad/s^2\n",
+      v, a, w, alpha);
+  // finite differences of IK solutions (1e-8 m): a small allowance on the accelerations
+  EXPECT_LE(v, limits.linear_speed * (1 + 1e-6));
+  EXPECT_LE(a, limits.linear_acceleration * (1 + 1e-3));
+  EXPECT_LE(w, limits.angular_speed * (1 + 1e-6));
+  EXPECT_LE(alpha, limits.angular_acceleration * (1 + 1e-3));
+  EXPECT_GT(v, 0.9 * limits.linear_speed);  // this line cruises at the linear speed limit
+}
+
+TEST(RobotSimulatedRobotTest, TrapezoidProfileKeepsItsLimitsAndEndsAtOne) {
+  // (v_max, a_max): triangular (v_max never reached), trapezoidal, and the boundary case
+  for (const auto& [v_max, a_max] :
+       std::vector<std::pair<double, double>>{{10.0, 4.0}, {0.5, 2.0}, {2.0, 4.0}, {0.05, 100.0}}) {
+    const TrapezoidProfile p = TrapezoidProfile::Make(v_max, a_max);
+    const bool triangular = v_max * v_max / a_max >= 1.0;
+    EXPECT_EQ(p.t_cruise == 0.0, triangular) << v_max << " " << a_max;
+    if (triangular) {
+      EXPECT_NEAR(p.duration, 2.0 / std::sqrt(a_max), 1e-12);
+    } else {
+      EXPECT_NEAR(p.duration, 1.0 / v_max + v_max / a_max, 1e-12);
+    }
+    EXPECT_EQ(p.Position(0.0), 0.0);
+    EXPECT_NEAR(p.Position(p.duration), 1.0, 1e-15);
+    EXPECT_EQ(p.Position(p.duration + 1.0), 1.0);
+    EXPECT_EQ(p.Velocity(p.duration + 1.0), 0.0);
+    const int n = 20000;
+    const double h = p.duration / n;
+    double v_prev = 0.0, s_prev = 0.0, v_top = 0.0;
+    for (int k = 1; k <= n; ++k) {
+      const double t = k * h, s = p.Position(t), v = p.Velocity(t);
+      EXPECT_GE(s, s_prev);
+      EXPECT_LE(v, v_max * (1 + 1e-12));
+      EXPECT_LE(std::abs(v - v_prev) / h, a_max * (1 + 1e-9)) << t;
+      // Velocity is the derivative of Position
+      EXPECT_NEAR((s - s_prev) / h, 0.5 * (v + v_prev), 0.5 * a_max * h) << t;
+      v_top = std::max(v_top, v);
+      v_prev = v;
+      s_prev = s;
+    }
+    EXPECT_NEAR(v_top, triangular ? std::sqrt(a_max) : v_max, a_max * h);
+  }
+}
+
+TEST(RobotSimulatedRobotTest, PdGravityServoHoldsAndMoves) {
+  SimulationConfig config;
+  config.servo_type = "pd_gravity";
+  const Eigen::VectorXd q0 = PumaConfiguration(ToolDown({0.22, 0.22, 0.45}));
+  auto robot = SimulatedRobot::Create(Puma(), config, q0);
+  ASSERT_TRUE(robot->Advance(1.0).ok());
+  EXPECT_LT((robot->q() - q0).norm(), 1e-6);
+  const MotionResult l = robot->MoveLinear(ToolDown({0.20, 0.25, 0.42}));
+  std::printf("pd_gravity MOVES: %.3g s, final error %.3g m\n", l.duration, l.position_error);
+  ASSERT_TRUE(l.ok()) << l.reason;
+  Eigen::VectorXd target(6);
+  target << 0.5, 0.4, -1.5, 0.3, 1.0, -0.2;
+  const MotionResult r = robot->MoveJoints(target);
+  std::printf("pd_gravity MOVE: %.3g s, final error %.3g m\n", r.duration, r.position_error);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_LT((robot->q() - target).norm(), 1e-3);
+}
+
+TEST(RobotSimulatedRobotTest, ResolvedRateAtOneKilohertzTracks) {
+  SimulationConfig config;
+  config.setpoint_rate_hz = 1000.0;
+  const Eigen::Isometry3d X0 = ToolDown({0.17, 0.22, 0.45});
+  auto robot = SimulatedRobot::Create(Puma(), config, PumaConfiguration(X0));
+  Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
+  V[3] = 0.1;
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const TeleopReport rep = robot->StepTeleop(V, 0.01);
+    ASSERT_EQ(rep.status, MotionStatus::kOk) << rep.reason;
+    EXPECT_FALSE(rep.limited);
+    worst = std::max(worst, rep.position_error);
+  }
+  const Eigen::Vector3d moved = robot->ToolPose().translation() - X0.translation();
+  std::printf("resolved rate at 1 kHz: worst tracking error %.3g m, moved %.4f m along x\n", worst,
+              moved.x());
+  EXPECT_LT(worst, 1.5e-3);
+  EXPECT_NEAR(moved.x(), 0.1, 3e-3);
+  EXPECT_NEAR(moved.y(), 0.0, 1e-3);
+  EXPECT_NEAR(moved.z(), 0.0, 1e-3);
+}
+
 TEST(RobotSimulatedRobotTest, ClosingOnNothingClosesFully) {
   auto robot = SimulatedRobot::Create(Puma());
   ASSERT_TRUE(robot->CloseGripper().ok());
