@@ -420,6 +420,7 @@ class SimulatedRobot::Impl {
     RPD_DEMAND(integ != nullptr, "unknown integrator survived validation");
     integ->setAccuracy(config_.accuracy);
     if (config_.fixed_step > 0.0) integ->setFixedStepSize(config_.fixed_step);
+    integ->setReturnEveryInternalStep(true);  // Integrate checks for NaN after every step
     return integ;
   }
 
@@ -457,13 +458,15 @@ class SimulatedRobot::Impl {
 
   // ----- stepping -----------------------------------------------------------------------------
 
-  // integrates to t_end; false (and failed_) on NaN or integrator failure
+  // integrates to t_end; false (and failed_) on NaN or integrator failure. The integrator returns
+  // after every internal step (setReturnEveryInternalStep), so q and u are checked after each.
   bool Integrate(double t_end) {
     if (failed_) return false;
     try {
       while (integ_->getTime() < t_end - 1e-12) {
+        const int taken = integ_->getNumStepsTaken();
         const auto status = integ_->stepTo(t_end, t_end);
-        ++steps_;
+        steps_ += std::max(0, integ_->getNumStepsTaken() - taken);
         if (status == SimTK::Integrator::EndOfSimulation || integ_->isSimulationOver()) {
           return Fail(fmt::format(
               "integrator stopped at t = {:.6f} s: {}", integ_->getTime(),

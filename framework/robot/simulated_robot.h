@@ -22,8 +22,9 @@
 // jaws.
 //
 // Errors: invalid configs throw rpd::ConfigError; expected failures (unreachable targets, a
-// simulation that produced NaN) are returned in MotionResult with a reason. After a NaN the robot
-// is marked failed() and every further motion returns kSimulationFailed.
+// simulation that produced NaN, checked after every internal integrator step) are returned in
+// MotionResult with a reason. After a NaN the robot is marked failed() and every further motion
+// returns kSimulationFailed.
 
 #include <functional>
 #include <memory>
@@ -275,7 +276,8 @@ class SimulatedRobot {
   bool failed() const;
   const std::string& failure() const;
 
-  /// Number of Simbody integrator steps taken so far (for benchmarks).
+  /// Number of Simbody integrator steps taken so far (internal steps; for benchmarks). q and u are
+  /// checked for NaN after every one of them.
   long long num_steps() const;
 
  private:

@@ -824,6 +824,44 @@ TEST(RobotSimulatedRobotTest, NanIsReportedNotPropagated) {
   EXPECT_EQ(robot->MoveJoints(Eigen::VectorXd::Zero(6)).status, MotionStatus::kSimulationFailed);
 }
 
+// num_steps counts the integrator's internal steps, after each of which q and u are checked: with
+// a fixed 1 ms step a 10 ms set-point period is ten steps, and a NaN is caught at the first step.
+TEST(RobotSimulatedRobotTest, EveryInternalStepIsCountedAndChecked) {
+  SimulationConfig config;
+  config.integrator = "SemiExplicitEuler";
+  config.fixed_step = 1e-3;
+  auto robot = SimulatedRobot::Create(Puma(), config);
+  ASSERT_TRUE(robot->Advance(0.1).ok());
+  EXPECT_EQ(robot->num_steps(), 100);
+  robot->SetState(robot->q(), Eigen::VectorXd::Constant(6, std::nan("")));
+  const MotionResult r = robot->Advance(0.01);
+  EXPECT_EQ(r.status, MotionStatus::kSimulationFailed);
+  std::printf("NaN: %s\n", r.reason.c_str());
+  EXPECT_THAT(r.reason, HasSubstr("NaN in the velocities at t = 0.100000 s"));
+  // unstable steps (20 ms on the 50 Hz stops) with 1 s set-point periods: the blow-up is reported
+  // at the step where it happens (here Simbody's own NaN check fires first), not a period later
+  SimulationConfig unstable = config;
+  unstable.fixed_step = 0.02;
+  unstable.setpoint_rate_hz = 1.0;
+  unstable.servo = false;
+  auto blowing_up =
+      SimulatedRobot::Create(Puma(), unstable, PumaConfiguration(ToolDown({0.22, 0.22, 0.45})));
+  const MotionResult b = blowing_up->Advance(60.0);
+  ASSERT_EQ(b.status, MotionStatus::kSimulationFailed);
+  std::printf("unstable: %s\n", b.reason.c_str());
+  const double t_fail = std::stod(b.reason.substr(b.reason.find("t = ") + 4));
+  EXPECT_NEAR(std::remainder(t_fail, 0.02), 0.0, 1e-9);
+  EXPECT_GT(std::abs(std::remainder(t_fail, 1.0)), 0.01);
+  // error-controlled: more steps than set-point periods where the dynamics are fast
+  SimulationConfig free;
+  free.servo = false;
+  auto falling =
+      SimulatedRobot::Create(Puma(), free, PumaConfiguration(ToolDown({0.22, 0.22, 0.45})));
+  ASSERT_TRUE(falling->Advance(0.5).ok());
+  std::printf("free arm, 0.5 s: %lld steps\n", falling->num_steps());
+  EXPECT_GT(falling->num_steps(), 50);
+}
+
 TEST(RobotSimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
   SimulationConfig c;
   c.integrator = "RungeKutta3";
