@@ -1,7 +1,11 @@
 #include "framework/language/json_format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -153,13 +157,261 @@ bool IsReserved(const std::string& s) {
   return k.count(s) > 0;
 }
 
+// ---- source locations in JSON text
+
+// 1-based line and byte column of byte `offset` of `text`.
+std::pair<int, int> LineColumn(std::string_view text, size_t offset) {
+  offset = std::min(offset, text.size());
+  int line = 1;
+  size_t line_start = 0;
+  for (size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  return {line, static_cast<int>(offset - line_start) + 1};
+}
+
+// Walks valid JSON text (json::parse accepted it) along a JSON pointer as the Reader builds them
+// ("/plans/0/body/2", keys unescaped) without building anything: the byte offset of the value the
+// pointer names, or of the key `key` in that object when `key` is not empty. Stops at the deepest
+// value it reaches when a segment does not resolve. Linear in the text.
+class JsonLocator {
+ public:
+  explicit JsonLocator(std::string_view text) : t_(text) {}
+
+  size_t Locate(std::string_view pointer, std::string_view key) {
+    i_ = 0;
+    SkipSpace();
+    size_t pos = 0;
+    while (pos < pointer.size() && pointer[pos] == '/') {
+      const size_t end = std::min(pointer.find('/', pos + 1), pointer.size());
+      if (!Enter(pointer.substr(pos + 1, end - pos - 1))) return i_;
+      pos = end;
+    }
+    if (!key.empty() && At('{')) {
+      const size_t value = i_;
+      const size_t found = FindMember(key, true);
+      return found == kNone ? value : found;
+    }
+    return i_;
+  }
+
+ private:
+  static constexpr size_t kNone = static_cast<size_t>(-1);
+
+  bool At(char c) const { return i_ < t_.size() && t_[i_] == c; }
+  void SkipSpace() {
+    while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r'))
+      ++i_;
+  }
+  void SkipString() {  // at the opening quote
+    for (++i_; i_ < t_.size() && t_[i_] != '"'; ++i_) {
+      if (t_[i_] == '\\') ++i_;
+    }
+    ++i_;
+  }
+  void SkipValue() {  // iterative: nesting depth is not bounded by the stack
+    if (At('"')) return SkipString();
+    if (At('{') || At('[')) {
+      int depth = 0;
+      do {
+        if (At('"')) {
+          SkipString();
+          continue;
+        }
+        if (At('{') || At('[')) ++depth;
+        if (At('}') || At(']')) --depth;
+        ++i_;
+      } while (depth > 0 && i_ < t_.size());
+      return;
+    }
+    while (i_ < t_.size() && std::string_view(",]} \t\n\r").find(t_[i_]) == std::string_view::npos)
+      ++i_;
+  }
+  // the decoded key at i_ (a string token)
+  std::string ReadKey() {
+    const size_t begin = i_;
+    SkipString();
+    const std::string_view token = t_.substr(begin, i_ - begin);
+    if (token.find('\\') == std::string_view::npos) {
+      return std::string(token.substr(1, token.size() - 2));
+    }
+    return json::parse(token).get<std::string>();
+  }
+  // In the object at i_: the offset of the last member named `name` (its key when `at_key`, else
+  // its value; the last, as json::parse keeps the last of duplicate keys), or kNone. Leaves i_
+  // after the object.
+  size_t FindMember(std::string_view name, bool at_key) {
+    size_t found = kNone;
+    ++i_;
+    for (SkipSpace(); At('"'); SkipSpace()) {
+      const size_t key_pos = i_;
+      const bool match = ReadKey() == name;
+      SkipSpace();
+      ++i_;  // ':'
+      SkipSpace();
+      if (match) found = at_key ? key_pos : i_;
+      SkipValue();
+      SkipSpace();
+      if (At(',')) ++i_;
+    }
+    return found;
+  }
+  // moves i_ to the member or element `segment` of the value at i_
+  bool Enter(std::string_view segment) {
+    if (At('{')) {
+      const size_t found = FindMember(segment, false);
+      if (found == kNone) return false;
+      i_ = found;
+      return true;
+    }
+    if (!At('[')) return false;
+    size_t index = 0;
+    for (char c : segment) {
+      if (c < '0' || c > '9') return false;
+      index = index * 10 + static_cast<size_t>(c - '0');
+    }
+    const size_t array = i_;
+    ++i_;
+    SkipSpace();
+    for (size_t k = 0; k < index; ++k) {
+      if (At(']') || i_ >= t_.size()) {
+        i_ = array;
+        return false;
+      }
+      SkipValue();
+      SkipSpace();
+      if (At(',')) ++i_;
+      SkipSpace();
+    }
+    if (At(']') || i_ >= t_.size()) {
+      i_ = array;
+      return false;
+    }
+    return true;
+  }
+
+  std::string_view t_;
+  size_t i_ = 0;
+};
+
+// Builds the DOM exactly as json::parse does, but reports a syntax error (and nlohmann's
+// out_of_range.406, a number that overflows a double, which carries no position of its own) with
+// the byte position where the parser stopped.
+class DomBuilder {
+ public:
+  explicit DomBuilder(json* root) : root_(root) {}
+
+  bool null() { return Put(nullptr) != nullptr; }
+  bool boolean(bool v) { return Put(v) != nullptr; }
+  bool number_integer(json::number_integer_t v) { return Put(v) != nullptr; }
+  bool number_unsigned(json::number_unsigned_t v) { return Put(v) != nullptr; }
+  bool number_float(json::number_float_t v, const json::string_t&) { return Put(v) != nullptr; }
+  bool string(json::string_t& v) { return Put(std::move(v)) != nullptr; }
+  bool binary(json::binary_t& v) { return Put(json::binary(std::move(v))) != nullptr; }
+  bool start_object(std::size_t) {
+    stack_.push_back(Put(json::object()));
+    return true;
+  }
+  bool key(json::string_t& k) {
+    key_ = std::move(k);
+    return true;
+  }
+  bool end_object() {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) {
+    stack_.push_back(Put(json::array()));
+    return true;
+  }
+  bool end_array() {
+    stack_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& last_token, const json::exception& e) {
+    // `position` counts the bytes read, the offending one included: a syntax error is located at
+    // that byte, a number overflow (406) at the start of the number
+    error_offset_ = position > 0 ? position - 1 : 0;
+    if (e.id == 406 && position >= last_token.size()) error_offset_ = position - last_token.size();
+    error_ = e.what();
+    return false;
+  }
+
+  /// The byte offset of the syntax error.
+  size_t error_offset() const { return error_offset_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  json* Put(json value) {
+    if (stack_.empty()) {
+      *root_ = std::move(value);
+      return root_;
+    }
+    json& parent = *stack_.back();
+    if (parent.is_array()) {
+      parent.push_back(std::move(value));
+      return &parent.back();
+    }
+    json& slot = parent[key_];
+    slot = std::move(value);
+    return &slot;
+  }
+
+  json* root_;
+  std::vector<json*> stack_;
+  std::string key_;
+  size_t error_offset_ = 0;
+  std::string error_;
+};
+
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 1, column
+// 2: " prefix (the location is given in FILE:LINE:COL form) and on one line
+std::string JsonErrorDetail(std::string_view what) {
+  if (!what.empty() && what[0] == '[') {
+    const size_t close = what.find("] ");
+    if (close != std::string_view::npos) what.remove_prefix(close + 2);
+  }
+  if (what.substr(0, 11) == "parse error") {
+    const size_t colon = what.find(": ");
+    if (colon != std::string_view::npos) what.remove_prefix(colon + 2);
+  }
+  std::string out;
+  for (char c : what) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 class Reader {
  public:
   explicit Reader(std::string_view file) : file_(file) {}
+  /// With the text the JSON value was parsed from: messages locate the offending value.
+  Reader(std::string_view file, std::string_view text)
+      : file_(file), text_(text), has_text_(true) {}
 
-  [[noreturn]] void Fail(const std::string& path, std::string_view expected,
-                         std::string_view got) const {
-    throw rpd::ParseError(fmt::format("{}: {}: expected {}; got {}", file_,
+  /// `key`: the offending key of the object at `path` (an unknown key), located instead of the
+  /// object.
+  [[noreturn]] void Fail(const std::string& path, std::string_view expected, std::string_view got,
+                         std::string_view key = {}) const {
+    std::string where = file_;
+    if (has_text_) {
+      const auto [line, column] = LineColumn(text_, JsonLocator(text_).Locate(path, key));
+      where = rpd::FormatLocation(file_, line, column);
+    }
+    throw rpd::ParseError(fmt::format("{}: {}: expected {}; got {}", where,
                                       path.empty() ? "/" : path, expected, got));
   }
 
@@ -170,7 +422,8 @@ class Reader {
       if (!allowed.count(it.key())) {
         std::string keys;
         for (const auto& k : allowed) keys += (keys.empty() ? "" : ", ") + k;
-        Fail(path, fmt::format("one of the keys [{}]", keys), fmt::format("'{}'", it.key()));
+        Fail(path, fmt::format("one of the keys [{}]", keys), fmt::format("'{}'", it.key()),
+             it.key());
       }
     }
     return j;
@@ -434,6 +687,8 @@ class Reader {
 
  private:
   std::string file_;
+  std::string_view text_;
+  bool has_text_ = false;
 };
 
 }  // namespace
@@ -453,16 +708,14 @@ Document DocumentFromJson(const json& j, std::string_view file_name) {
 
 Document ParseJson(std::string_view text, std::string_view file_name) {
   json j;
-  try {
-    j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    throw rpd::ParseError(
-        fmt::format("{}: invalid JSON at byte {}: {}", file_name, e.byte, e.what()));
-  } catch (const json::exception& e) {
-    // out_of_range.406: a number literal that overflows a double ("1e400").
-    throw rpd::ParseError(fmt::format("{}: invalid JSON: {}", file_name, e.what()));
+  DomBuilder builder(&j);
+  if (!json::sax_parse(text.begin(), text.end(), &builder)) {
+    const auto [line, column] = LineColumn(text, builder.error_offset());
+    throw rpd::ParseError(fmt::format("{}: invalid JSON: {}",
+                                      rpd::FormatLocation(file_name, line, column),
+                                      JsonErrorDetail(builder.error())));
   }
-  return DocumentFromJson(j, file_name);
+  return Reader(file_name, text).ReadDocument(j);
 }
 
 }  // namespace rpd::language

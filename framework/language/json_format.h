@@ -3,7 +3,10 @@
 // The JSON form of the planning language, for tools (schema in README.md). SI units: positions and
 // frames in metres (unlike the text format's millimetres), so a value -> JSON -> value round trip
 // is exact. Reading is strict: unknown keys, missing keys and wrong types throw rpd::ParseError
-// naming the file and the JSON path (`plan.json: /plans/0/body/2/bo: expected one of grip, ...`).
+// naming the file and the JSON pointer, and, when the text is at hand (ParseJson), the line and
+// byte column of the offending value, or key for an unknown key
+// (`plan.json:12:19: /plans/0/body/2/bo/bo: expected one of grip, ...`). Syntax errors:
+// `plan.json:3:7: invalid JSON: syntax error while parsing ...`.
 
 #include <string>
 #include <string_view>
@@ -33,8 +36,8 @@ Document DocumentFromJson(const nlohmann::json& j, std::string_view file_name = 
 
 /// DocumentToJson(document).dump(2) + "\n".
 std::string FormatJson(const Document& document);
-/// Parses JSON text (syntax errors become rpd::ParseError with the byte offset) then
-/// DocumentFromJson.
+/// Parses JSON text then reads it as DocumentFromJson does; every rpd::ParseError it throws starts
+/// with FILE:LINE:COL (1-based line, byte column).
 Document ParseJson(std::string_view text, std::string_view file_name = "<json>");
 
 }  // namespace rpd::language

@@ -46,6 +46,25 @@ TEST(PlanCheckTest, ParseErrorsExitTwoWithLocation) {
             "'('); got '^'\n");
 }
 
+TEST(PlanCheckTest, JsonErrorsExitTwoWithLocation) {
+  // a syntax error: nlohmann's byte offset as LINE:COL
+  CheckResult r =
+      CheckDocumentText("{\n  \"format\": \"rpd-language\",\n  \"version\": 1,,\n}", "bad.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "");
+  EXPECT_EQ(r.errors.rfind("bad.json:3:16: invalid JSON: syntax error while parsing object key", 0),
+            0u)
+      << r.errors;
+  // a structural error: the pointer and the location of the value it names
+  r = CheckDocumentText(
+      "{\"format\": \"rpd-language\",\n \"version\": 1,\n \"kind\": \"condition\",\n"
+      " \"condition\": [[{\"predicate\": \"p\", \"args\": [{\"number\": \"2\"}]}]]}\n",
+      "bad.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.errors,
+            "bad.json:4:56: /condition/0/0/args/0/number: expected a number; got string\n");
+}
+
 TEST(PlanCheckTest, ValidationProblemsExitTwoWithLocation) {
   const CheckResult r = CheckDocumentText(
       "plan main {\n  body:\n    OG1 ;\n    OG9(x)\n}\nplan OG1 { body: }\n", "p.plan");

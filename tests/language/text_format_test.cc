@@ -4,9 +4,11 @@
 
 #include "framework/language/text_format.h"
 
+#include <algorithm>
 #include <string>
 
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "framework/core/atomic_file.h"
@@ -275,42 +277,112 @@ TEST(JsonFormatTest, ErrorsNameThePath) {
   EXPECT_EQ(
       message(
           R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"basic","bo":{"bo":"grab"}}]}]})"),
-      "p.json: /plans/0/body/0/bo/bo: expected one of grip, ungrip, approach, depart, "
+      "p.json:1:123: /plans/0/body/0/bo/bo: expected one of grip, ungrip, approach, depart, "
       "transfer; got 'grab'");
   EXPECT_EQ(
       message(
           R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"p","args":[{"symbol":"a"}],"negatd":true}]]})"),
-      "p.json: /condition/0/0: expected one of the keys [args, negated, predicate]; got "
+      "p.json:1:112: /condition/0/0: expected one of the keys [args, negated, predicate]; got "
       "'negatd'");
   EXPECT_EQ(
       message(
           R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"p","args":[{"position":[1,2]}]}]]})"),
-      "p.json: /condition/0/0/args/0/position: expected 3 numbers; got 2");
+      "p.json:1:108: /condition/0/0/args/0/position: expected 3 numbers; got 2");
   // only what the text format can print is accepted
   EXPECT_EQ(
       message(
           R"({"format":"rpd-language","version":1,"kind":"condition","condition":[[{"predicate":"not","args":[]}]]})"),
-      "p.json: /condition/0/0/predicate: expected a name ([A-Za-z_][A-Za-z0-9_-]*, not a "
+      "p.json:1:84: /condition/0/0/predicate: expected a name ([A-Za-z_][A-Za-z0-9_-]*, not a "
       "reserved word); got 'not'");
   EXPECT_EQ(
       message(
           R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"plan","name":"y","body":[]}]}]})"),
-      "p.json: /plans/0/body/0/kind: expected a step (basic, if, while, repeat, call); got "
+      "p.json:1:104: /plans/0/body/0/kind: expected a step (basic, if, while, repeat, call); got "
       "'plan' (plans are defined at the top level and used by a call)");
   EXPECT_EQ(
       message(
           R"({"format":"rpd-language","version":1,"kind":"plans","plans":[{"kind":"plan","name":"x","body":[{"kind":"basic","bo":{"bo":"grip"}}]}]})"),
-      "p.json: /plans/0/body/0/bo: expected at least one of 'object', 'frame', "
+      "p.json:1:117: /plans/0/body/0/bo: expected at least one of 'object', 'frame', "
       "'width_counts'; got none");
   EXPECT_EQ(message("{"),
-            "p.json: invalid JSON at byte 2: [json.exception.parse_error.101] parse "
-            "error at line 1, column 2: syntax error while parsing object key - "
-            "unexpected end of input; expected string literal");
+            "p.json:1:2: invalid JSON: syntax error while parsing object key - unexpected end of "
+            "input; expected string literal");
   // a number that overflows a double is nlohmann's out_of_range, not a parse_error (found by the
-  // fuzzer); it must still be a ParseError naming the file
-  EXPECT_EQ(message("1e400"),
-            "p.json: invalid JSON: [json.exception.out_of_range.406] number overflow parsing "
-            "'1e400'");
+  // fuzzer); it must still be a ParseError naming the file, located at the number
+  EXPECT_EQ(message("1e400"), "p.json:1:1: invalid JSON: number overflow parsing '1e400'");
+  EXPECT_EQ(message("[1,\n  1e400]"), "p.json:2:3: invalid JSON: number overflow parsing '1e400'");
+}
+
+std::string JsonErrorOf(const std::string& text) {
+  try {
+    ParseJson(text, "p.json");
+  } catch (const rpd::ParseError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(JsonFormatTest, SyntaxErrorsGiveLineAndColumn) {
+  // the byte offset nlohmann reports becomes FILE:LINE:COL (1-based line, byte column), the
+  // message stays on one line (nlohmann prints a control character read as <U+000A>)
+  EXPECT_EQ(JsonErrorOf("{\n  \"format\": x\n}"),
+            "p.json:2:13: invalid JSON: syntax error while parsing value - invalid literal; last "
+            "read: '\"format\": x'");
+  EXPECT_EQ(JsonErrorOf("[1,\n2,,3]"),
+            "p.json:2:3: invalid JSON: syntax error while parsing value - unexpected ','; "
+            "expected '[', '{', or a literal");
+  EXPECT_EQ(JsonErrorOf("{\"a\": 1}\n\n  z"),
+            "p.json:3:3: invalid JSON: syntax error while parsing value - invalid literal; last "
+            "read: '1}<U+000A><U+000A>  z'; expected end of input");
+  EXPECT_EQ(JsonErrorOf(""),
+            "p.json:1:1: invalid JSON: syntax error while parsing value - unexpected end of "
+            "input; expected '[', '{', or a literal");
+}
+
+TEST(JsonFormatTest, StructuralErrorsLocateTheValueOfTheirPointer) {
+  // what rpd plan check --json prints, one error put in: the pointer is kept and the value it
+  // names is located in the text
+  const std::string good = FormatJson(ParseDocument(
+      "plan x {\n  body:\n    grip(cyl1) ;\n    transfer((1,2,3),(4,5,6))\n}", "x.plan"));
+  ASSERT_NO_THROW(ParseJson(good, "p.json"));
+  auto line_column = [](const std::string& text, size_t offset) {
+    const size_t line_start = text.rfind('\n', offset - 1) + 1;
+    return fmt::format("{}:{}",
+                       1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'),
+                       offset - line_start + 1);
+  };
+  std::string bad = good;
+  const size_t at = bad.find("\"transfer\"");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, 10, "\"teleport\"");
+  EXPECT_EQ(JsonErrorOf(bad),
+            fmt::format("p.json:{}: /plans/0/body/1/bo/bo: expected one of grip, ungrip, approach, "
+                        "depart, transfer; got 'teleport'",
+                        line_column(bad, at)));
+  // an unknown key is located at the key, not at its object
+  bad = good;
+  const size_t object = bad.find("\"object\"");
+  ASSERT_NE(object, std::string::npos);
+  bad.replace(object, 8, "\"objekt\"");
+  EXPECT_THAT(JsonErrorOf(bad), ::testing::StartsWith(fmt::format(
+                                    "p.json:{}: /plans/0/body/0/bo: expected one of the keys [",
+                                    line_column(bad, object))));
+  EXPECT_THAT(JsonErrorOf(bad), ::testing::EndsWith("; got 'objekt'"));
+  // a missing key: the object that lacks it
+  EXPECT_EQ(JsonErrorOf("{\n\"format\": \"rpd-language\",\n  \"version\": 1}"),
+            "p.json:1:1: /: expected key 'kind'; got none");
+  // escaped keys and duplicate keys (the last one counts, as for the reader)
+  EXPECT_EQ(JsonErrorOf(
+                "{\"format\": \"rpd-language\", \"version\": 1, \"kind\": \"plans\",\n"
+                " \"plans\": [1],\n \"pl\\u0061ns\": [{\"kind\": \"plan\", \"name\": \"y\"}, 7]}"),
+            "p.json:3:17: /plans/0: expected key 'body'; got none");
+  // without the text (a value already parsed), the pointer alone
+  try {
+    DocumentFromJson(nlohmann::json::parse(R"({"format":"rpd-language","version":2})"), "v.json");
+    FAIL();
+  } catch (const rpd::ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), "v.json: /version: expected 1; got 2");
+  }
 }
 
 }  // namespace
