@@ -60,6 +60,28 @@ TEST(TextFormatTest, Figure10AsPrintedBySeedNormalizes) {
   EXPECT_EQ(fixed.disjuncts()[0].size(), 15u);
 }
 
+TEST(TextFormatTest, Figure11AsPrintedBySeedNormalizes) {
+  // the seed's text as printed (one outer pair of parentheses, no typos): the parentheses are
+  // redundant and the document normalizes to the figure file
+  const std::string seed =
+      "(position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ type(cyl1,cylinder) ^ "
+      "position(cyl2,(-70 180 530)) ^ in(cyl2,shelf10) ^ type(cyl2,cylinder))";
+  const std::string expected = WithoutHeader(core::ReadFile(DataPath("fig11_intention.cond")));
+  const Document doc = ParseDocument(seed, "fig11_seed.cond");
+  ASSERT_EQ(doc.kind, Document::Kind::kCondition);
+  ASSERT_EQ(doc.condition.size(), 1u);
+  EXPECT_EQ(doc.condition.disjuncts()[0].size(), 6u);
+  EXPECT_EQ(FormatDocument(doc), expected);
+  // and it is the intended subpart of Figure 10's postcondition: every literal is one of them
+  const Condition fig10 =
+      ParseDocument(core::ReadFile(DataPath("fig10_demonstration_post.cond"))).condition;
+  for (const auto& literal : doc.condition.disjuncts()[0]) {
+    EXPECT_NE(std::find(fig10.disjuncts()[0].begin(), fig10.disjuncts()[0].end(), literal),
+              fig10.disjuncts()[0].end())
+        << FormatCondition(Condition::FromConjunction({literal}));
+  }
+}
+
 TEST(TextFormatTest, Figure13AsPrintedBySeedNormalizes) {
   // the seed's layout: outer parentheses, and '_' printed for 'v' by the PDF extraction is typed
   // as 'v'; space(cub1, ...) fixed
