@@ -609,13 +609,25 @@ class Parser {
     return !not_starts.count(t.text);
   }
 
+  // A plan is not a step: plans are defined at the top level only, and a body uses one by a call
+  // of its name. `plan` where a sequence could go on is that mistake (nothing else may follow a
+  // sequence with it), so it gets its own message.
+  void RejectNestedPlan() const {
+    if (PeekName("plan")) {
+      FailAt(Peek(), "a step (plans are defined at the top level and used by a call)");
+    }
+  }
+
   std::vector<Operator> ParseSequence() {
     std::vector<Operator> steps;
+    RejectNestedPlan();
     if (!StartsStep()) return steps;
     steps.push_back(ParseStep());
     while (true) {
+      RejectNestedPlan();
       if (PeekPunct(';')) {
         Next();
+        RejectNestedPlan();
         if (!StartsStep()) FailAt(Peek(), "a step after ';'");
         steps.push_back(ParseStep());
       } else if (StartsStep()) {

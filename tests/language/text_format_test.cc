@@ -259,6 +259,16 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"plan x { body: [pre: p(a)] }",
                   "x.plan:1:28: expected a step (a basic operation, a plan name, if, while or "
                   "repeat); got '}'"},
+        // a plan is not a step: plans are reused by a call of their name
+        ErrorCase{"plan x { body: grip(a) ; plan y { body: grip(b) } }",
+                  "x.plan:1:26: expected a step (plans are defined at the top level and used by "
+                  "a call); got 'plan'"},
+        ErrorCase{"plan x {\n  body:\n    plan inner { body: grip(cyl1) }\n}",
+                  "x.plan:3:5: expected a step (plans are defined at the top level and used by a "
+                  "call); got 'plan'"},
+        ErrorCase{"plan x { body: if p(a) { plan y { } } }",
+                  "x.plan:1:26: expected a step (plans are defined at the top level and used by "
+                  "a call); got 'plan'"},
         ErrorCase{"p((1,0,0,0,0.5,0,0))",
                   "x.plan:1:4: expected a unit quaternion (qw,qx,qy,qz); "
                   "got one of norm 0.5"}));
