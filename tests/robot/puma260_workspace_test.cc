@@ -1,6 +1,9 @@
 // Every location the seed uses (its Figures 8, 10 and 13, millimetres in the base frame) is
 // reachable by the PUMA 260 description with the tool pointing down, within the joint limits and
-// with margin, and so is the point 50 mm above each (approach / depart).
+// with margin, and so is the point 50 mm above each (approach / depart): what
+// robots/puma260/README.md claims, at least 40 deg to every joint limit (the worst is joint 4 at
+// q4 = 0, exactly 40 deg from its upper limit) and the Jacobian's smallest singular value >= 0.04
+// (the worst is 0.041, at (-68, 240, 530) + 50 mm).
 #include <cmath>
 #include <cstdio>
 
@@ -30,6 +33,7 @@ TEST(RobotPuma260WorkspaceTest, SeedLocationsAreReachableWithTheToolPointingDown
   const double seed_mm[][3] = {{220, 223, 429}, {220, 92, 378},  {220, 223, 402}, {-68, 240, 530},
                                {-70, 180, 530}, {-72, 170, 530}, {307, 65, 460},  {225, 205, 460},
                                {220, 225, 460}, {125, 245, 460}};
+  double worst_margin = 1e9, worst_sigma = 1e9;
   for (const auto& p : seed_mm) {
     for (double above : {0.0, 0.05}) {
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -54,13 +58,18 @@ TEST(RobotPuma260WorkspaceTest, SeedLocationsAreReachableWithTheToolPointingDown
         }
       }
       std::printf(
-          "(%4.0f, %4.0f, %4.0f) mm +%2.0f mm: limit margin %.1f deg, min singular value "
-          "%.3f, theta3 %.1f deg\n",
+          "(%4.0f, %4.0f, %4.0f) mm +%2.0f mm: limit margin %.4f deg, min singular value "
+          "%.4f, theta3 %.1f deg\n",
           p[0], p[1], p[2], above * 1000, best_margin / kDeg, best_sigma, best_elbow / kDeg);
-      EXPECT_GT(best_margin, 5.0 * kDeg) << p[0] << " " << p[1] << " " << p[2] << " +" << above;
-      EXPECT_GT(best_sigma, 0.01) << "near a singularity";
+      EXPECT_GE(best_margin, 40.0 * kDeg - 1e-9)
+          << p[0] << " " << p[1] << " " << p[2] << " +" << above;
+      EXPECT_GE(best_sigma, 0.04) << p[0] << " " << p[1] << " " << p[2] << " +" << above;
+      worst_margin = std::min(worst_margin, best_margin);
+      worst_sigma = std::min(worst_sigma, best_sigma);
     }
   }
+  std::printf("worst: limit margin %.6f deg, min singular value %.4f\n", worst_margin / kDeg,
+              worst_sigma);
 }
 
 }  // namespace
