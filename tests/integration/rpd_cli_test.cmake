@@ -25,3 +25,46 @@ execute_process(COMMAND "${RPD}" --log-level loud version RESULT_VARIABLE rc ERR
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "rpd --log-level loud exited ${rc}, expected 2")
 endif()
+
+# rpd plan check: a good plan file prints normalized (exit 0), a bad condition file and a call of
+# an undefined plan exit 2 with FILE:LINE:COL messages on stderr
+set(plan_dir "${CMAKE_CURRENT_BINARY_DIR}/rpd_cli_plan_check")
+file(MAKE_DIRECTORY "${plan_dir}")
+set(fig12 "${CMAKE_CURRENT_LIST_DIR}/../data/language/fig12_plan.plan")
+execute_process(COMMAND "${RPD}" plan check "${fig12}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+file(READ "${fig12}" expected)
+string(REGEX REPLACE "^(#[^\n]*\n)+" "" expected "${expected}")  # the file's header comment
+if(NOT rc EQUAL 0 OR NOT out STREQUAL expected OR NOT err STREQUAL "")
+  message(FATAL_ERROR "rpd plan check fig12_plan.plan (${rc}) did not print the file back:\n"
+                      "${out}\n--- stderr\n${err}")
+endif()
+# the seed's notation ((equal C nil), ;; comments, no 'then') normalized
+file(WRITE "${plan_dir}/seed.plan" "plan OG2 { body: grip(cub1) }\n"
+     "plan main { body: OG2 ;; put the cube away\n"
+     "  if (equal (space(cylinder, (-70 180 530))) nil) OG2 }\n")
+execute_process(COMMAND "${RPD}" plan check "${plan_dir}/seed.plan" RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(CONCAT expected "plan OG2 {\n  pre: true\n  post: true\n  body:\n    grip(cub1)\n}\n\n"
+       "plan main {\n  pre: true\n  post: true\n  body:\n    OG2 ;\n"
+       "    if not space(cylinder,(-70 180 530)) then OG2\n}\n")
+if(NOT rc EQUAL 0 OR NOT out STREQUAL expected)
+  message(FATAL_ERROR "rpd plan check seed.plan (${rc}) printed:\n${out}\n--- expected\n"
+                      "${expected}\n--- stderr\n${err}")
+endif()
+file(WRITE "${plan_dir}/bad.cond" "on(cyl1,tray) ^\n  in(cyl1 shelf9)\n")
+execute_process(COMMAND "${RPD}" plan check "${plan_dir}/bad.cond" RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT out STREQUAL "" OR
+   NOT err STREQUAL "${plan_dir}/bad.cond:2:11: expected ')'; got 'shelf9'\n")
+  message(FATAL_ERROR "rpd plan check bad.cond exited ${rc}, expected 2 and "
+                      "bad.cond:2:11: expected ')'; got 'shelf9'; stderr:\n${err}\nstdout:\n${out}")
+endif()
+file(WRITE "${plan_dir}/undefined.plan" "plan main {\n  body:\n    grip(cub1) ;\n    OG7\n}\n")
+execute_process(COMMAND "${RPD}" plan check "${plan_dir}/undefined.plan" RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT out STREQUAL "" OR
+   NOT err STREQUAL "${plan_dir}/undefined.plan:4:5: plan 'main': calls 'OG7', which is not defined\n")
+  message(FATAL_ERROR "rpd plan check undefined.plan exited ${rc}, expected 2 and "
+                      "undefined.plan:4:5: plan 'main': calls 'OG7', ...; stderr:\n${err}")
+endif()
