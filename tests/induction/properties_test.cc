@@ -6,15 +6,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include <gtest/gtest.h>
 
+#include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/random.h"
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
 #include "framework/induction/plan_check.h"
 #include "framework/language/text_format.h"
+#include "framework/world/relations.h"
 #include "oracles/accept_all_oracle.h"
 #include "oracles/noisy_oracle.h"
 #include "oracles/perfect_oracle.h"
@@ -48,14 +51,25 @@ BoSequence Jitter(BoSequence bos, core::RandomGenerator& rng) {
   return bos;
 }
 
+// `loop_may_overrun`: the oracle may accept a loop whose end condition does not stop it where the
+// demonstration stopped (accept_all takes the proposed condition, which in `stacking` still holds
+// for the tower's base block, so the loop goes on and moves it onto the top); the walk may then
+// fail, but only after iterations the demonstration lacks
 void ExpectProperties(const world::Scenario& s, const BoSequence& bos, dialog::Oracle& oracle,
-                      const std::string& label) {
+                      const std::string& label, bool loop_may_overrun = false,
+                      int* overruns = nullptr) {
   SCOPED_TRACE(label);
   dialog::Session session(oracle);
   const InductionResult r = Induce(s.world, bos, session);
   ASSERT_TRUE(r.ok) << r.reason;
   const PlanCheck check = CheckPlan(r.plan, s.world);
   EXPECT_TRUE(check.precondition_holds) << FormatPrecondition(r.plan);
+  // the demonstration without its dropped groups reaches the intention: none is needed
+  EXPECT_TRUE(check.reached_without_dropped) << check.without_dropped_reason;
+  if (loop_may_overrun && !check.ok && check.loop_iterations_beyond_demonstration > 0) {
+    if (overruns) ++*overruns;
+    return;
+  }
   EXPECT_TRUE(check.intention_reached)
       << check.reason << "\nplan: " << FormatPlanOutline(r.plan)
       << "\nintention: " << language::FormatConjunction(r.plan.intention);
@@ -71,6 +85,7 @@ TEST(InductionPropertiesTest, EveryScenarioManySeeds) {
   const std::uint64_t base = BaseSeed();
   const auto files = ScenarioFiles();
   ASSERT_GE(files.size(), 4u);
+  std::map<std::string, int> overruns;
   for (const auto& file : files) {
     const world::Scenario s = world::LoadScenario(file);
     const BoSequence truth = GroundTruthFromScenario(s);
@@ -82,16 +97,22 @@ TEST(InductionPropertiesTest, EveryScenarioManySeeds) {
       oracles::PerfectOracle perfect(s, {});
       ExpectProperties(s, bos, perfect, label + " perfect");
       oracles::AcceptAllOracle accept_all;
-      ExpectProperties(s, bos, accept_all, label + " accept_all");
+      ExpectProperties(s, bos, accept_all, label + " accept_all", true, &overruns[s.name()]);
       oracles::NoisyOracleOptions no;
       no.seed = seed;
       no.key = s.name();
       no.error_rate = 0.2;
       no.flip_variables = false;  // variables may change what a branch condition means
       oracles::NoisyOracle noisy(s, {}, no);
-      ExpectProperties(s, bos, noisy, label + " noisy");
+      ExpectProperties(s, bos, noisy, label + " noisy", true, &overruns[s.name()]);
     }
   }
+  for (const auto& [name, n] : overruns) {
+    std::cout << name << ": " << n << " plans whose loop ran past the demonstration and failed\n";
+  }
+  EXPECT_EQ(overruns["paper_case"], 0);
+  EXPECT_EQ(overruns["sorting"], 0);
+  EXPECT_EQ(overruns["pallet"], 0);
 }
 
 // The noisy oracle also turning constants into variables at random: a variable may change what a
@@ -170,6 +191,103 @@ TEST(InductionPropertiesTest, PalletGivesALoopWithTheOraclesEndCondition) {
   EXPECT_TRUE(grip_on_variable);
   EXPECT_EQ(r.plan.plans.plans.size(), 2u);  // the plan and the one generalized group
   EXPECT_TRUE(CheckPlan(r.plan, s.world).ok);
+}
+
+std::string Slot(const world::World& w, const std::string& object) {
+  for (const auto& c : w.Compartments()) {
+    if (world::IsIn(w, object, c.compartment->name)) return c.compartment->name;
+  }
+  return "";
+}
+
+// The pallet loop runs until its end condition stops it: in the demonstration's world a fourth
+// cube (cub4) is still on the tray, so the loop goes on past the three demonstrated iterations
+// and puts it into the next free slot; with exactly the demonstrated cubes it stops after three;
+// a bound below the iterations needed fails the check.
+TEST(PlanCheckTest, LoopsRunUntilTheirEndCondition) {
+  const std::string path = std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/pallet.yaml";
+  const world::Scenario s = world::LoadScenario(path);
+  oracles::PerfectOracle oracle(s, {});
+  dialog::Session session(oracle);
+  const InductionResult r = Induce(s.world, GroundTruthFromScenario(s), session);
+  ASSERT_TRUE(r.ok) << r.reason;
+  {
+    const PlanCheck check = CheckPlan(r.plan, s.world);
+    EXPECT_TRUE(check.ok) << check.reason;
+    EXPECT_EQ(check.loop_iterations, 4);
+    EXPECT_EQ(check.loop_iterations_beyond_demonstration, 1);
+    EXPECT_EQ(Slot(check.final_world, "cub1"), "slot1");
+    EXPECT_EQ(Slot(check.final_world, "cub3"), "slot3");
+    EXPECT_EQ(Slot(check.final_world, "cub4"), "slot4");
+  }
+  {
+    std::string text = core::ReadFile(path);
+    const std::string cub4 =
+        "    - {name: cub4, type: cube, box: [0.02, 0.02, 0.02], position: [0.22, 0.22, 0.46]}\n";
+    ASSERT_NE(text.find(cub4), std::string::npos);
+    text.erase(text.find(cub4), cub4.size());
+    const world::Scenario three = world::LoadScenarioString(text, "pallet_three.yaml");
+    const PlanCheck check = CheckPlan(r.plan, three.world);
+    EXPECT_TRUE(check.ok) << check.reason;
+    EXPECT_EQ(check.loop_iterations, 3);
+    EXPECT_EQ(check.loop_iterations_beyond_demonstration, 0);
+  }
+  {
+    PlanCheckOptions bounded;
+    bounded.max_loop_iterations = 3;
+    const PlanCheck check = CheckPlan(r.plan, s.world, bounded);
+    EXPECT_FALSE(check.ok);
+    EXPECT_EQ(check.reason,
+              "while on(?c,tray) ^ type(?c,cube) ^ type(?s,slot) ^ not in(?x,?s): the loop did "
+              "not end within 3 iterations");
+  }
+}
+
+// accept_all takes the proposed end condition of stacking's loop, "a block on the tray": it still
+// holds for the tower's base, so the loop goes on and puts b1 onto the tower's top; the check says
+// so (the perfect oracle's condition, "a free block on the tray", stops the loop)
+TEST(PlanCheckTest, AnEndConditionThatDoesNotStopTheLoopFailsTheCheck) {
+  const world::Scenario s =
+      world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/stacking.yaml");
+  oracles::AcceptAllOracle accept_all;
+  dialog::Session session(accept_all);
+  const InductionResult r = Induce(s.world, GroundTruthFromScenario(s), session);
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(r.plan.loops.size(), 1u);
+  const PlanCheck check = CheckPlan(r.plan, s.world);
+  EXPECT_FALSE(check.ok);
+  EXPECT_EQ(check.loop_iterations_beyond_demonstration, 1);
+  EXPECT_EQ(check.reason, "the intention does not hold at the end");
+  EXPECT_FALSE(world::IsOn(check.final_world, "b1", "tray"));
+  oracles::PerfectOracle perfect(s, {});
+  dialog::Session perfect_session(perfect);
+  const InductionResult p = Induce(s.world, GroundTruthFromScenario(s), perfect_session);
+  const PlanCheck good = CheckPlan(p.plan, s.world);
+  EXPECT_TRUE(good.ok) << good.reason;
+  EXPECT_EQ(good.loop_iterations_beyond_demonstration, 0);
+}
+
+// the dropped-group check replays the demonstration without the dropped groups: paper_case's
+// OG3 is not needed; OG2 is (it frees shelf 10 for OG4), so a plan that dropped it fails
+TEST(PlanCheckTest, DroppedGroupsAreNotNeededButANeededOneIs) {
+  const world::Scenario s =
+      world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/paper_case.yaml");
+  oracles::PerfectOracle oracle(s, {});
+  dialog::Session session(oracle);
+  InductionResult r = Induce(s.world, GroundTruthFromScenario(s), session);
+  ASSERT_TRUE(r.ok) << r.reason;
+  const PlanCheck check = CheckPlan(r.plan, s.world);
+  EXPECT_TRUE(check.ok) << check.reason;
+  EXPECT_TRUE(check.reached_without_dropped) << check.without_dropped_reason;
+  EXPECT_EQ(check.executed_groups, (std::vector<int>{0, 1, 3}));
+  r.plan.roles[1] = GroupRole::kSuperfluous;  // as if OG2 had been dropped
+  const PlanCheck without = CheckPlan(r.plan, s.world);
+  EXPECT_FALSE(without.reached_without_dropped);
+  EXPECT_FALSE(without.ok);
+  EXPECT_NE(without.without_dropped_reason.find("OG4: precondition"), std::string::npos)
+      << without.without_dropped_reason;
+  EXPECT_NE(without.without_dropped_reason.find("space(cylinder,(-70 180 530))"), std::string::npos)
+      << without.without_dropped_reason;
 }
 
 }  // namespace
