@@ -67,6 +67,15 @@ class Loader {
     return it == link_where_.end() ? file_ : FormatLocation(file_, it->second.row, it->second.col);
   }
 
+  // file:line:col just past the last character of xml (columns count bytes from 1, as TinyXML's)
+  std::string EndOfFile(const std::string& xml) const {
+    const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.end(), '\n'));
+    const size_t last_newline = xml.rfind('\n');
+    const size_t col =
+        last_newline == std::string::npos ? xml.size() + 1 : xml.size() - last_newline;
+    return FormatLocation(file_, line, static_cast<int>(col));
+  }
+
   static double ParseNumber(const std::string& where, const std::string& what, const char* text) {
     std::istringstream in(text);
     double v = 0.0;
@@ -82,12 +91,22 @@ class Loader {
     TiXmlDocument doc;
     doc.Parse(xml.c_str());
     if (doc.Error()) {
+      // TinyXML gives no position when the text ends inside a comment, a tag or an attribute
+      // value (a truncated file): name the end of the file
+      if (doc.ErrorRow() <= 0) {
+        throw ParseError(fmt::format("{}: malformed XML: unexpected end of file (truncated?): {}",
+                                     EndOfFile(xml), doc.ErrorDesc()));
+      }
       throw ParseError(fmt::format("{}: malformed XML: {}",
                                    FormatLocation(file_, doc.ErrorRow(), doc.ErrorCol()),
                                    doc.ErrorDesc()));
     }
     const TiXmlElement* robot = doc.RootElement();
-    if (!robot || std::string(robot->Value()) != "robot") {
+    if (!robot) {
+      throw ParseError(fmt::format("{}: no <robot> element before the end of the file (truncated?)",
+                                   EndOfFile(xml)));
+    }
+    if (std::string(robot->Value()) != "robot") {
       throw ParseError(fmt::format("{}: expected a <robot> root element; got <{}>", At(robot),
                                    robot ? robot->Value() : ""));
     }

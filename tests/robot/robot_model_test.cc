@@ -1,5 +1,7 @@
 #include <string>
 
+#include <regex>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -103,6 +105,38 @@ TEST(RobotModelTest, RejectsMalformedXml) {
   std::string xml = Arm();
   xml.replace(xml.find("</joint>"), 8, "</jiont>");
   ExpectThrows(xml, "arm.urdf:7:3: malformed XML: Error reading end tag.", true);
+}
+
+// A file cut short anywhere is an error naming a line and column: TinyXML's position where it
+// gives one, else the end of the file (inside a comment, a tag or an attribute value).
+TEST(RobotModelTest, TruncatedFilesNameALocation) {
+  const std::string xml = Arm();
+  const std::regex located("^arm\\.urdf:[0-9]+:[0-9]+: .+");
+  int at_end = 0;
+  for (size_t n = 0; n + 1 < xml.size(); ++n) {
+    const std::string cut = xml.substr(0, n);
+    try {
+      ParseRobotModel(cut, "arm.urdf");
+      ADD_FAILURE() << "no error for the first " << n << " characters";
+    } catch (const ParseError& e) {
+      EXPECT_TRUE(std::regex_match(std::string(e.what()), located)) << n << ": " << e.what();
+      if (std::string(e.what()).find("end of the file") != std::string::npos ||
+          std::string(e.what()).find("unexpected end of file") != std::string::npos) {
+        ++at_end;
+      }
+    }
+  }
+  EXPECT_GT(at_end, 0);
+  // inside a comment after the root's start (TinyXML gives no position): the end of the file
+  ExpectThrows("<robot name=\"arm\">\n  <link name=\"base\"/>\n  <!-- joint",
+               "arm.urdf:3:13: malformed XML: unexpected end of file (truncated?): Error reading "
+               "Element value.",
+               true);
+  // inside the comment before the root, or after the declaration: no root element
+  ExpectThrows("<?xml version=\"1.0\"?>\n<!-- a robot",
+               "arm.urdf:2:13: no <robot> element before the end of the file", true);
+  ExpectThrows("<?xml version=\"1.0\"?>\n",
+               "arm.urdf:2:1: no <robot> element before the end of the file", true);
 }
 
 TEST(RobotModelTest, RejectsAMissingLimit) {
