@@ -3,6 +3,9 @@
 // moved to its own place on a second grid of the same tray (N groups, N movable objects, every
 // group intended with the accept_all oracle, so the backward trace keeps all of them and the loop
 // search runs over the whole sequence). Floor (issue 7): 64 groups in under 50 ms.
+// BM_InduceDistractors grows the number of objects alone: 8 groups as above, and D cubes that are
+// never touched on a second tray (they enter the world's relations, the space checks and the
+// object selection criteria, but form no group).
 
 #include <cmath>
 
@@ -17,7 +20,7 @@
 namespace rpd::induction {
 namespace {
 
-world::Scenario SyntheticScenario(int n) {
+world::Scenario SyntheticScenario(int n, int distractors = 0) {
   world::Scenario s;
   s.config.name = "synthetic";
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
@@ -43,6 +46,28 @@ world::Scenario SyntheticScenario(int n) {
     m.to_position = c.X_WO.position + Eigen::Vector3d(width + 0.05, 0, 0);
     s.config.script.push_back(m);
   }
+  if (distractors > 0) {
+    const int dside = static_cast<int>(std::ceil(std::sqrt(distractors)));
+    const double dwidth = dside * pitch + 0.04;
+    world::Object shelf;
+    shelf.name = "tray2";
+    shelf.type = "tray";
+    shelf.role = world::ObjectRole::kSupport;
+    shelf.shape = world::Shape::Box(dwidth, dwidth, 0.01);
+    const Eigen::Vector3d centre(0.2, width / 2 + 0.1 + dwidth / 2, 0.45);
+    shelf.X_WO = world::Pose(centre);
+    s.world.AddObject(shelf);
+    const Eigen::Vector3d dcorner =
+        centre + Eigen::Vector3d(-dwidth / 2 + 0.04, -dwidth / 2 + 0.04, 0.01);
+    for (int i = 0; i < distractors; ++i) {
+      world::Object c;
+      c.name = fmt::format("d{}", i + 1);
+      c.type = "cube";
+      c.shape = world::Shape::Box(0.02, 0.02, 0.02);
+      c.X_WO = world::Pose(dcorner + Eigen::Vector3d((i % dside) * pitch, (i / dside) * pitch, 0));
+      s.world.AddObject(c);
+    }
+  }
   return s;
 }
 
@@ -64,6 +89,27 @@ void BM_InduceSynthetic(benchmark::State& state) {
 BENCHMARK(BM_InduceSynthetic)
     ->RangeMultiplier(2)
     ->Range(4, 256)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
+
+void BM_InduceDistractors(benchmark::State& state) {
+  const int d = static_cast<int>(state.range(0));
+  const world::Scenario s = SyntheticScenario(8, d);
+  const BoSequence bos = GroundTruthFromScenario(s);
+  for (auto _ : state) {
+    oracles::AcceptAllOracle oracle;
+    dialog::Session session(oracle);
+    const InductionResult r = Induce(s.world, bos, session);
+    if (!r.ok) state.SkipWithError(r.reason.c_str());
+    benchmark::DoNotOptimize(r.plan.precondition.size());
+  }
+  state.counters["groups"] = 8;
+  state.counters["objects"] = 8 + d;
+  state.SetComplexityN(8 + d);
+}
+BENCHMARK(BM_InduceDistractors)
+    ->RangeMultiplier(4)
+    ->Range(8, 1024)
     ->Unit(benchmark::kMillisecond)
     ->Complexity();
 
