@@ -2,11 +2,12 @@
 //  - FK, Jacobian, closed-form IK, numeric IK: ns per call (PUMA 260; numeric IK also on arm4);
 //  - the free arm (servo off, gravity and stops on) and resolved-rate teleoperation of the PUMA
 //    (a 0.1 m/s circle commanded every 10 ms for 2 s) at 100 Hz and 1 kHz set-point rates with
-//    each integrator: counter sim_x = simulated seconds per second of thread CPU time (single
-//    thread; the machine is shared, so CPU time stands for an idle core's wall time), err_mm =
+//    each integrator: counter sim_x = simulated seconds per wall-clock second (single thread;
+//    UseRealTime, so Google Benchmark's Time column is wall time too), sim_x_cpu = the same per
+//    second of thread CPU time (what an idle core would give on this shared machine), err_mm =
 //    largest tool-point distance from a reference run (RungeKuttaMerson, accuracy 1e-9, same rate),
 //    track_mm = largest distance from the commanded pose.
-// Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true for medians.
+// Run with --benchmark_repetitions=3 --benchmark_report_aggregates_only=true for medians.
 #include <time.h>
 
 #include <chrono>
@@ -33,11 +34,16 @@ const RobotModel& Arm4() {
   return m;
 }
 
-// thread CPU time, s: the machine is shared, so wall-clock time would measure the other processes
+// thread CPU time, s
 double CpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// wall-clock time, s (the issue asks for simulated seconds per wall-clock second)
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 Eigen::VectorXd Q0() {
@@ -184,18 +190,20 @@ const std::vector<Eigen::Vector3d>& Reference(double rate_hz) {
 void BM_Teleop(benchmark::State& state, Variant v, double rate_hz) {
   const SimulationConfig config = MakeConfig(v, rate_hz);
   const auto& reference = Reference(rate_hz);
-  double wall = 0.0, err = 0.0, track = 0.0;
+  double wall = 0.0, cpu = 0.0, err = 0.0, track = 0.0;
   int runs = 0;
   for (auto _ : state) {
-    const double t0 = CpuSeconds();
+    const double t0 = WallSeconds(), c0 = CpuSeconds();
     const auto points = RunTeleop(config, &track);
-    wall += CpuSeconds() - t0;
+    wall += WallSeconds() - t0;
+    cpu += CpuSeconds() - c0;
     ++runs;
     err = 0.0;
     for (size_t k = 0; k < points.size(); ++k)
       err = std::max(err, (points[k] - reference[k]).norm());
   }
   state.counters["sim_x"] = kTeleopSeconds * runs / wall;
+  state.counters["sim_x_cpu"] = kTeleopSeconds * runs / cpu;
   state.counters["err_mm"] = err * 1e3;
   state.counters["track_mm"] = track * 1e3;
 }
@@ -204,29 +212,33 @@ void BM_Teleop(benchmark::State& state, Variant v, double rate_hz) {
 void BM_FreeArm(benchmark::State& state, Variant v) {
   SimulationConfig config = MakeConfig(v, 100.0, true);
   config.servo = false;
-  double wall = 0.0;
+  double wall = 0.0, cpu = 0.0;
   int runs = 0;
   for (auto _ : state) {
     auto robot = SimulatedRobot::Create(Puma(), config, StartConfiguration());
-    const double t0 = CpuSeconds();
+    const double t0 = WallSeconds(), c0 = CpuSeconds();
     const MotionResult r = robot->Advance(1.0);
-    wall += CpuSeconds() - t0;
+    wall += WallSeconds() - t0;
+    cpu += CpuSeconds() - c0;
     ++runs;
     if (!r.ok()) state.SkipWithError(r.reason.c_str());
   }
   state.counters["sim_x"] = 1.0 * runs / wall;
+  state.counters["sim_x_cpu"] = 1.0 * runs / cpu;
 }
 
 const bool kRegistered = [] {
   for (const Variant& v : Variants()) {
     benchmark::RegisterBenchmark(("BM_FreeArm/" + v.name).c_str(), BM_FreeArm, v)
         ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
         ->Iterations(1);
     for (double rate : {100.0, 1000.0}) {
       benchmark::RegisterBenchmark(
           ("BM_Teleop/" + std::to_string(static_cast<int>(rate)) + "Hz/" + v.name).c_str(),
           BM_Teleop, v, rate)
           ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
           ->Iterations(1);
     }
   }
