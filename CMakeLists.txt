@@ -18,14 +18,29 @@ option(RPD_WERROR "Treat warnings in rpd's own code as errors" ON)
 set(RPD_ONLY_FOLDERS "" CACHE STRING
     "Semicolon list: build only these framework/, tests/ and bench/ folders (empty: all)")
 
+# framework libraries, in dependency order (DESIGN.md section 2); a folder joins the build once it
+# has a CMakeLists.txt
+set(RPD_FRAMEWORK_FOLDERS core trace world language dialog robot demo analysis induction execution experiment)
+
+# the rpd executable's commands use every framework folder and oracles/: with a subset that lacks
+# one of them it is not built (nor tests/integration, which runs it), and RpdDependencies looks
+# only for what the selected folders need
+set(RPD_BUILD_CLI ON)
+if(RPD_ONLY_FOLDERS)
+  foreach(folder IN LISTS RPD_FRAMEWORK_FOLDERS ITEMS oracles)
+    if(NOT folder IN_LIST RPD_ONLY_FOLDERS)
+      set(RPD_BUILD_CLI OFF)
+    endif()
+  endforeach()
+  if(NOT RPD_BUILD_CLI)
+    message(STATUS "rpd: RPD_ONLY_FOLDERS=${RPD_ONLY_FOLDERS}: no rpd executable, no tests/integration")
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(RpdDependencies)
 include(RpdTargets)
-
-# framework libraries, in dependency order (DESIGN.md section 2); a folder joins the build once it
-# has a CMakeLists.txt
-set(RPD_FRAMEWORK_FOLDERS core trace world language dialog robot demo analysis induction execution experiment)
 foreach(folder IN LISTS RPD_FRAMEWORK_FOLDERS)
   if(RPD_ONLY_FOLDERS AND NOT folder IN_LIST RPD_ONLY_FOLDERS)
     continue()
@@ -38,11 +53,24 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/oracles/CMakeLists.txt" AND
    (NOT RPD_ONLY_FOLDERS OR "oracles" IN_LIST RPD_ONLY_FOLDERS))
   add_subdirectory(oracles)
 endif()
-add_subdirectory(framework/cli)
+if(RPD_BUILD_CLI)
+  add_subdirectory(framework/cli)
+endif()
 
 if(RPD_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  if(RPD_BUILD_CLI)
+    add_subdirectory(tests)
+  else()
+    # what tests/CMakeLists.txt does, without tests/integration (it needs the rpd executable)
+    find_package(GTest REQUIRED CONFIG)
+    include(GoogleTest)
+    foreach(folder IN LISTS RPD_ONLY_FOLDERS)
+      if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/CMakeLists.txt")
+        add_subdirectory(tests/${folder})
+      endif()
+    endforeach()
+  endif()
 endif()
 if(RPD_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -4,3 +4,58 @@ rpd_add_test(language_text_format_test SOURCES text_format_test.cc DEPS rpd::lan
 rpd_add_test(language_translator_test SOURCES translator_test.cc DEPS rpd::language)
 rpd_add_test(language_plan_check_test SOURCES plan_check_test.cc DEPS rpd::language)
 rpd_add_test(language_world_integration_test SOURCES world_integration_test.cc DEPS rpd::language rpd::world)
+
+# Issue 4: world and language build and test without Simbody, SUNDIALS, urdfdom, NLopt and
+# SuiteSparse. A cheap guard in every build: the link closure of rpd_world and rpd_language (the
+# targets they link, recursively, as configured here) and the shared libraries the world/language
+# test executables need (readelf -d) name none of them. The full no-Simbody configuration is in
+# framework/language/README.md.
+function(rpd_link_closure target out)
+  set(_seen)
+  set(_queue ${target})
+  while(_queue)
+    list(POP_FRONT _queue _item)
+    # $<LINK_ONLY:x>, $<BUILD_INTERFACE:x> -> x; other generator expressions are dropped
+    string(REGEX REPLACE "^\\$<(LINK_ONLY|BUILD_INTERFACE):(.*)>$" "\\2" _item "${_item}")
+    if(_item MATCHES "^\\$<|^::@" OR _item STREQUAL "" OR _item IN_LIST _seen)
+      continue()
+    endif()
+    list(APPEND _seen "${_item}")
+    if(NOT TARGET "${_item}")
+      continue()
+    endif()
+    get_target_property(_aliased "${_item}" ALIASED_TARGET)
+    if(_aliased)
+      list(APPEND _queue "${_aliased}")
+      continue()
+    endif()
+    get_target_property(_libs "${_item}" INTERFACE_LINK_LIBRARIES)
+    get_target_property(_imported "${_item}" IMPORTED)
+    get_target_property(_type "${_item}" TYPE)
+    if(NOT _imported AND NOT _type STREQUAL "INTERFACE_LIBRARY")
+      get_target_property(_own "${_item}" LINK_LIBRARIES)
+      if(_own)
+        list(APPEND _libs ${_own})
+      endif()
+    endif()
+    if(_libs)
+      list(APPEND _queue ${_libs})
+    endif()
+  endwhile()
+  list(REMOVE_ITEM _seen "_libs-NOTFOUND" "_own-NOTFOUND")
+  set(${out} "${_seen}" PARENT_SCOPE)
+endfunction()
+rpd_link_closure(rpd_world _rpd_world_closure)
+rpd_link_closure(rpd_language _rpd_language_closure)
+set(_rpd_closure_file ${CMAKE_CURRENT_BINARY_DIR}/world_language_link_closure.txt)
+file(WRITE ${_rpd_closure_file}
+     "rpd_world: ${_rpd_world_closure}\nrpd_language: ${_rpd_language_closure}\n")
+if(CMAKE_READELF)
+  set(_rpd_readelf ${CMAKE_READELF})
+else()
+  find_program(_rpd_readelf readelf REQUIRED)
+endif()
+add_test(NAME language_world_without_heavy_dependencies
+         COMMAND ${CMAKE_COMMAND} -DCLOSURE=${_rpd_closure_file} -DREADELF=${_rpd_readelf}
+                 "-DEXECUTABLES=$<TARGET_FILE:language_text_format_test>;$<TARGET_FILE:language_world_integration_test>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/without_heavy_dependencies_test.cmake)
