@@ -2,12 +2,15 @@
 //
 // Properties checked on every input:
 //  - parsing either succeeds or throws rpd::ParseError (any other exception, a crash or a
-//    sanitizer report is a finding);
+//    sanitizer report is a finding), whose message is "FILE:LINE:COL: MESSAGE" with LINE and COL
+//    1-based and inside the input (COL at most one past the end of its line) and MESSAGE not
+//    empty;
 //  - what parses prints to text that parses again and prints identically (print is a fixpoint),
 //    and the JSON form reads back to the same text;
 //  - the condition parser and the step parser obey the same rules on the same bytes.
 // Built by tests/fuzz/run_fuzz.sh with clang-14 -fsanitize=fuzzer,address,undefined.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -26,12 +29,58 @@ namespace {
   std::abort();
 }
 
+// "FILE:LINE:COL: MESSAGE" as described above, for a rejection of `input` read as `file`
+void CheckRejection(const rpd::ParseError& e, std::string_view file, std::string_view input) {
+  const std::string message = e.what();
+  const std::string text(input);
+  std::string_view rest = message;
+  if (rest.substr(0, file.size()) != file || rest.substr(file.size(), 1) != ":") {
+    Finding("rejection does not start with FILE:", message, text);
+  }
+  rest.remove_prefix(file.size() + 1);
+  auto number = [&]() -> long {
+    size_t n = 0;
+    long value = 0;
+    while (n < rest.size() && n < 9 && rest[n] >= '0' && rest[n] <= '9') {
+      value = value * 10 + (rest[n] - '0');
+      ++n;
+    }
+    if (n == 0 || rest.substr(n, 1) != ":") Finding("rejection has no LINE:COL:", message, text);
+    rest.remove_prefix(n + 1);
+    return value;
+  };
+  const long line = number();
+  const long column = number();
+  if (rest.substr(0, 1) != " " || rest.size() < 2) {
+    Finding("rejection has an empty message after FILE:LINE:COL:", message, text);
+  }
+  // the line must exist and the column lie in it or one past its end
+  long current = 1;
+  size_t start = 0;
+  while (current < line && start <= input.size()) {
+    const size_t newline = input.find('\n', start);
+    if (newline == std::string_view::npos) {
+      start = input.size() + 1;
+      break;
+    }
+    start = newline + 1;
+    ++current;
+  }
+  if (line < 1 || start > input.size())
+    Finding("rejection names a line past the input", message, text);
+  const size_t end = std::min(input.find('\n', start), input.size());
+  if (column < 1 || static_cast<size_t>(column) > end - start + 1) {
+    Finding("rejection names a column outside its line", message, text);
+  }
+}
+
 void CheckDocument(std::string_view text) {
   using namespace rpd::language;
   Document doc;
   try {
     doc = ParseDocument(text, "fuzz");
-  } catch (const rpd::ParseError&) {
+  } catch (const rpd::ParseError& e) {
+    CheckRejection(e, "fuzz", text);
     return;
   }
   const std::string printed = FormatDocument(doc);
@@ -54,12 +103,19 @@ void CheckDocument(std::string_view text) {
 
 void CheckStep(std::string_view text) {
   using namespace rpd::language;
+  Operator op;
   try {
-    const Operator op = ParseStep(text, "fuzz");
-    const std::string printed = FormatStep(op);
+    op = ParseStep(text, "fuzz");
+  } catch (const rpd::ParseError& e) {
+    CheckRejection(e, "fuzz", text);
+    return;
+  }
+  const std::string printed = FormatStep(op);
+  try {
     const std::string reprinted = FormatStep(ParseStep(printed, "printed"));
     if (printed != reprinted) Finding("step print is not a fixpoint", printed, reprinted);
-  } catch (const rpd::ParseError&) {
+  } catch (const rpd::ParseError& e) {
+    Finding("printed step does not parse", printed, e.what());
   }
 }
 
@@ -83,7 +139,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } catch (const rpd::ParseError& e) {
       Finding("JSON document prints as text that does not parse", printed, e.what());
     }
-  } catch (const rpd::ParseError&) {
+  } catch (const rpd::ParseError& e) {
+    CheckRejection(e, "fuzz.json", text);
   }
   return 0;
 }
