@@ -2,7 +2,8 @@
 // 100 and 1,000 objects whose facts look like the world's relation extraction (type, position,
 // on/in, space per candidate place). Two conditions:
 //  - Enumerate: `type(?o,cylinder) ^ on(?o,?s) ^ not in(?o,shelf1)`: every cylinder on a support,
-//    so the output (and the cost) grows linearly with the world;
+//    so the output grows linearly with the world and the cost somewhat faster (the cost per
+//    binding rises with the state's size, framework/language/README.md);
 //  - Selective: `type(cyl7,?t) ^ position(cyl7,?p) ^ space(?t,?p)`-like lookups bound by a
 //    constant, which the argument index answers without scanning (cost ~flat with size).
 // Also a deliberately naive scan (every literal against every atom) as the baseline the index
