@@ -180,6 +180,14 @@ class Run {
     }
     robot_ = robot::SimulatedRobot::Create(model_, sim, ik.q);
     robot_button_ = false;
+    // the tray, the containers and their compartment floors catch released parts; every movable
+    // object is known to the robot from the start, so that a part released onto one lands on it
+    for (const world::SurfaceBox& s : world::FixedSurfaces(world_)) {
+      robot_->AddSupport(s.name, s.size, ToIsometry(s.X_WC));
+    }
+    for (const world::Object& o : world_.objects()) {
+      if (o.movable()) EnsureSimulated(o.name);
+    }
     return true;
   }
 
@@ -329,8 +337,8 @@ class Run {
     return top;
   }
 
-  // Objects enter the Simbody system when their first manipulation begins (each one costs
-  // integrator time; until it is touched an object rests where the scenario puts it).
+  // Adds a movable object to the simulated robot's scene (a resting object is not a Simbody body
+  // and costs no integrator time; the gripped one becomes one at the grasp).
   void EnsureSimulated(const std::string& name) {
     if (std::find(simulated_.begin(), simulated_.end(), name) != simulated_.end()) return;
     const world::Object& o = world_.GetObject(name);

@@ -293,4 +293,22 @@ std::optional<RestingPlace> DropObject(World& world, std::string_view object,
   return place;
 }
 
+std::vector<SurfaceBox> FixedSurfaces(const World& world) {
+  std::vector<SurfaceBox> out;
+  for (const Object& o : world.objects()) {
+    if (o.movable()) continue;
+    const double h = o.shape.Height();
+    const Eigen::Vector3d size = o.shape.kind == Shape::Kind::kBox
+                                     ? o.shape.size
+                                     : Eigen::Vector3d(2 * o.shape.radius, 2 * o.shape.radius, h);
+    out.push_back({o.name, size, o.X_WO * Pose(Eigen::Vector3d(0, 0, 0.5 * h))});
+    for (const Compartment& c : o.compartments) {
+      const Pose floor = CompartmentRef{&o, &c}.FloorPose();
+      out.push_back({c.name, Eigen::Vector3d(c.size.x(), c.size.y(), kFloorSlabThickness),
+                     floor * Pose(Eigen::Vector3d(0, 0, -0.5 * kFloorSlabThickness))});
+    }
+  }
+  return out;
+}
+
 }  // namespace rpd::world

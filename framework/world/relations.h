@@ -135,6 +135,20 @@ std::optional<RestingPlace> FindSupportBelow(const World& world, const Shape& sh
                                              const Pose& X_WO, const RelationOptions& options = {},
                                              std::string_view ignore = {});
 
+/// A static surface that catches released objects, as a box (for a simulator that knows boxes
+/// only): every fixed object (support or container) as its bounding box, and every compartment's
+/// floor as a slab kFloorSlabThickness thick whose top face is the floor. A box's frame X_WC sits
+/// at its centre with the object's orientation.
+struct SurfaceBox {
+  std::string name;      // the object or compartment
+  Eigen::Vector3d size;  // full lengths, metres
+  Pose X_WC;
+};
+inline constexpr double kFloorSlabThickness = 0.001;
+/// The surfaces of the fixed objects of `world`, in object order (a container before its
+/// compartments).
+std::vector<SurfaceBox> FixedSurfaces(const World& world);
+
 /// Lets a movable object that is not held fall onto its RestingPlace (World::MoveObject). Returns
 /// the place, or nullopt (object unchanged) when nothing is below. Throws rpd::DataError for an
 /// unknown, fixed or held object.

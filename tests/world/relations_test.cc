@@ -204,6 +204,30 @@ TEST(WorldRelationsTest, RestingPlaceInCompartmentOnTrayOrNowhere) {
   EXPECT_THROW(FindRestingPlace(world, "tray", Pose(Mm(0, 0, 0))), DataError);
 }
 
+// The boxes a simulator gets for the fixed objects: each box's top face is where FindSupportBelow
+// (the world model's own drop) lands a part released above the box's centre.
+TEST(WorldRelationsTest, FixedSurfacesAreTheFixedObjectsAndTheCompartmentFloors) {
+  const World world = PaperWorld();
+  const std::vector<SurfaceBox> surfaces = FixedSurfaces(world);
+  std::vector<std::string> names;
+  for (const SurfaceBox& s : surfaces) names.push_back(s.name);
+  EXPECT_THAT(names, ElementsAreArray({"tray", "case", "shelf9", "shelf10"}));
+  EXPECT_TRUE(surfaces[0].size.isApprox(Eigen::Vector3d(0.24, 0.30, 0.01)));
+  EXPECT_NEAR(surfaces[0].X_WC.position.z(), 0.455, 1e-12);
+  EXPECT_NEAR(surfaces[2].size.z(), kFloorSlabThickness, 1e-15);
+  const Shape part = *world.TypeShape("cylinder");
+  for (const SurfaceBox& s : surfaces) {
+    const double top = s.X_WC.position.z() + 0.5 * s.size.z();
+    const Eigen::Vector3d above(s.X_WC.position.x(), s.X_WC.position.y(), top + 0.01);
+    // cub1 sits in shelf10: a part released there lands on it, not on the floor
+    if (s.name == "shelf10") continue;
+    const auto place = FindSupportBelow(world, part, Pose(above));
+    ASSERT_TRUE(place) << s.name;
+    EXPECT_EQ(place->support, s.name);
+    EXPECT_NEAR(place->X_WO.position.z(), top, 1e-12) << s.name;
+  }
+}
+
 TEST(WorldRelationsTest, CaseWallsAndTraySlabAreObstacles) {
   const World world = PaperWorld();
   // a cylinder across the wall between shelf9 and shelf10
