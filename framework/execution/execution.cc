@@ -598,11 +598,55 @@ class Sequencer {
     return it == b.end() ? t : it->second;
   }
 
+  const ExecutablePlan* FindMacro(const std::string& name) const {
+    if (o_.macros == nullptr) return nullptr;
+    for (const ExecutablePlan& p : *o_.macros) {
+      if (!p.file.plans.empty() && p.main().name == name) return &p;
+    }
+    return nullptr;
+  }
+
+  // A stored plan called as a macro: its parameters from the call's arguments, its precondition
+  // unified with the world as it is now (one binding chosen as for a branch), then its body run
+  // with its own group data (the knowledge-base entry) on the same executor.
+  bool RunMacro(const ExecutablePlan& macro, const Operator& call, const Binding& b) {
+    if (depth_ >= o_.max_macro_depth) {
+      return ex_->Abort(
+          OutcomeClass::kGoalNotReached,
+          fmt::format("macro {}: calls nested deeper than {}", call.name, o_.max_macro_depth));
+    }
+    const Operator& main = macro.main();
+    Binding mb;
+    for (size_t i = 0; i < main.params.size() && i < call.args.size(); ++i) {
+      const Term t = Substitute(call.args[i], b);
+      if (!t.is_variable()) mb[main.params[i]] = t;
+    }
+    const Condition pre = language::Substitute(main.pre, mb);
+    const auto bs = Bindings(pre);
+    if (bs.empty()) {
+      return ex_->Abort(OutcomeClass::kGoalNotReached,
+                        fmt::format("macro {}: precondition {} does not hold when it is reached",
+                                    call.name, language::FormatCondition(pre)));
+    }
+    Merge(bs[Choose(bs.size(), o_.instantiation, rng_)], &mb);
+    Sequencer inner(macro, o_, ex_, rng_);
+    inner.depth_ = depth_ + 1;
+    const bool ok = inner.Run(mb);
+    const SequencedProgram& in = inner.out();
+    out_.groups.insert(out_.groups.end(), in.groups.begin(), in.groups.end());
+    out_.branches_taken += in.branches_taken;
+    out_.branches_skipped += in.branches_skipped;
+    out_.loop_iterations += in.loop_iterations;
+    return ok;
+  }
+
   bool RunCall(const Operator& call, const Binding& b, const Condition* loop,
                const Binding* loop_binding) {
     const Operator* group = plan_.file.Find(call.name);
     if (group == nullptr) {
-      return ex_->Abort(OutcomeClass::kGoalNotReached, "no plan named " + call.name);
+      if (const ExecutablePlan* macro = FindMacro(call.name)) return RunMacro(*macro, call, b);
+      return ex_->Abort(OutcomeClass::kGoalNotReached,
+                        "no plan named " + call.name + " in the plan's file or the knowledge base");
     }
     Binding gb;
     for (size_t i = 0; i < group->params.size() && i < call.args.size(); ++i) {
@@ -794,6 +838,7 @@ class Sequencer {
   Executor* ex_;
   core::RandomGenerator* rng_;
   SequencedProgram out_;
+  int depth_ = 0;  // of macro calls
 };
 
 // The bindings that make `goal` true in `state` and map distinct variables to distinct terms
@@ -917,7 +962,9 @@ double EstimateCost(const ExecutablePlan& plan, const Binding& b, const world::W
 // ---------------------------------------------------------------- selection
 
 Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::World& world,
-                     const Condition& goal, const ExecutionOptions& o) {
+                     const Condition& goal, const ExecutionOptions& options) {
+  ExecutionOptions o = options;
+  if (o.macros == nullptr) o.macros = &plans;
   Selection best;
   best.estimated_cost = std::numeric_limits<double>::infinity();
   const language::SymbolicState state = induction::StateOf(world, o.relations);
@@ -994,7 +1041,9 @@ ExecutionOutcome ExecuteInstantiated(const ExecutablePlan& plan, const Binding& 
 }
 
 ExecutionOutcome ExecuteInWorld(const std::vector<ExecutablePlan>& plans, const world::World& world,
-                                const Condition& goal, const ExecutionOptions& options) {
+                                const Condition& goal, const ExecutionOptions& given) {
+  ExecutionOptions options = given;
+  if (options.macros == nullptr) options.macros = &plans;
   const auto t0 = std::chrono::steady_clock::now();
   const Selection s = SelectPlan(plans, world, goal, options);
   if (!s.applicable) {

@@ -60,6 +60,8 @@ SelectionPolicy ParseSelectionPolicy(std::string_view name);
 /// "first" | "random" | "cheapest"; throws rpd::ConfigError otherwise.
 InstantiationPolicy ParseInstantiationPolicy(std::string_view name);
 
+struct ExecutablePlan;
+
 struct ExecutionOptions {
   SelectionPolicy selection = SelectionPolicy::kGreedy;
   InstantiationPolicy instantiation = InstantiationPolicy::kRandom;
@@ -87,6 +89,14 @@ struct ExecutionOptions {
   double max_reach_lowering = 0.03;
   /// Mass of a simulated object whose world entry gives none, kg.
   double default_object_mass = 0.05;
+  /// The knowledge base's plans, for calls of stored plans used as macros: a call whose name is
+  /// not a plan of the executed plan's own file runs the stored plan of that name (its parameters
+  /// bound from the call's arguments, its precondition unified with the world when the call is
+  /// reached). nullptr: SelectPlan, ExecuteInWorld and EvaluatePlans use their candidate list.
+  /// Must outlive the execution.
+  const std::vector<ExecutablePlan>* macros = nullptr;
+  /// Largest depth of macro calls within macro calls.
+  int max_macro_depth = 8;
 };
 
 /// A plan that can be executed: the stored plan file (plans[0] the plan, then its group plans)

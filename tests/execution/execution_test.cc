@@ -3,8 +3,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -150,6 +153,77 @@ TEST(ExecutionPaperCaseTest, DemonstrationWorldSucceedsAndRunsTheBranch) {
   EXPECT_NEAR(
       (r.final_world.GetObject("cyl1").X_WO.position - Eigen::Vector3d(-0.068, 0.24, 0.53)).norm(),
       0.0, 1e-3);
+}
+
+// A stored plan is an operator usable as a macro: a plan whose body calls the knowledge base's
+// paper_case plan (KnowledgeBase::Macro) runs it, with its own group data, when the execution has
+// the knowledge base's plans; without them the call cannot be resolved.
+TEST(ExecutionMacroTest, APlanCallingAKnowledgeBaseMacroExecutes) {
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("rpd_exec_macro_" + std::to_string(getpid())))
+          .string();
+  std::filesystem::remove_all(dir);
+  induction::KnowledgeBase kb(dir);
+  {
+    oracles::PerfectOracle perfect(Paper().s, {});
+    dialog::Session session(perfect);
+    const induction::InductionResult r =
+        induction::Induce(Paper().s.world, induction::GroundTruthFromScenario(Paper().s), session);
+    ASSERT_TRUE(r.ok) << r.reason;
+    kb.Store(induction::MakeStoredPlan(r.plan, Paper().s.world, "paper_case", "paper_case"));
+  }
+  const std::vector<ExecutablePlan> library = LoadPlans(kb);
+  ASSERT_EQ(library.size(), 1u);
+  const language::Operator call = kb.Macro("paper_case");
+  language::Operator outer_main = language::Operator::Plan("outer", {call});
+  outer_main.pre = call.pre;
+  outer_main.post = call.post;
+  ExecutablePlan outer;
+  outer.file.plans.push_back(outer_main);
+  outer.entry.name = "outer";
+  outer.entry.file = "outer.plan";
+  // the outer plan as text: one call of the macro with the stored plan's parameters
+  EXPECT_NE(language::FormatPlanFile(outer.file).find("paper_case(?cyl1"), std::string::npos)
+      << language::FormatPlanFile(outer.file);
+
+  ExecutionOptions o = Options(false);
+  o.macros = &library;
+  for (const world::World& w : {Paper().s.world, Shelf10Free(), CylindersMoved()}) {
+    const ExecutionOutcome r = ExecuteInWorld({outer}, w, Paper().goal, o);
+    ASSERT_EQ(r.outcome, OutcomeClass::kSucceeded) << r.reason;
+    EXPECT_EQ(r.plan, "outer");
+    ASSERT_GE(r.sequenced.groups.size(), 2u);
+    EXPECT_EQ(r.sequenced.groups.front().plan, "paper_case_OG1");
+    EXPECT_EQ(r.sequenced.groups.back().plan, "paper_case_OG4");
+  }
+  {
+    const ExecutionOutcome r = ExecuteInWorld({outer}, Paper().s.world, Paper().goal, o);
+    EXPECT_EQ(r.sequenced.branches_taken, 1);  // the macro's branch (cub1 out of shelf 10)
+    EXPECT_EQ(r.sequenced.groups.size(), 3u);
+  }
+  // ExecuteInWorld resolves macros among its candidates when not told otherwise
+  {
+    std::vector<ExecutablePlan> candidates = {outer, library[0]};
+    const ExecutionOutcome r =
+        ExecuteInWorld(candidates, Shelf10Free(), Paper().goal, Options(false));
+    ASSERT_EQ(r.outcome, OutcomeClass::kSucceeded) << r.reason;
+    EXPECT_EQ(r.plan, "outer");
+  }
+  // no knowledge base: the call names no plan
+  {
+    const ExecutionOutcome r =
+        ExecuteInWorld({outer}, Paper().s.world, Paper().goal, Options(false));
+    EXPECT_EQ(r.outcome, OutcomeClass::kGoalNotReached);
+    EXPECT_THAT(r.reason, HasSubstr("no plan named paper_case in the plan's file or the knowledge "
+                                    "base"));
+  }
+  // the macro's precondition is checked when the call is reached
+  {
+    const ExecutionOutcome r = ExecuteInstantiated(outer, {}, Shelf9Blocked(), Paper().goal, o);
+    EXPECT_EQ(r.outcome, OutcomeClass::kGoalNotReached);
+    EXPECT_THAT(r.reason, HasSubstr("macro paper_case: precondition"));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ExecutionPaperCaseTest, Shelf10FreeSucceedsAndSkipsTheBranch) {
