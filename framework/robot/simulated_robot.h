@@ -118,12 +118,16 @@ struct MotionLimits {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("linear_speed", &linear_speed);
-    a->Visit("linear_acceleration", &linear_acceleration);
-    a->Visit("angular_speed", &angular_speed);
-    a->Visit("angular_acceleration", &angular_acceleration);
-    a->Visit("joint_speed_fraction", &joint_speed_fraction);
-    a->Visit("joint_acceleration", &joint_acceleration);
+    using core::Doc;
+    using core::Range;
+    a->Visit("linear_speed", &linear_speed, Range{1e-6, 10.0}, Doc{"m/s, MOVES"});
+    a->Visit("linear_acceleration", &linear_acceleration, Range{1e-6, 100.0}, Doc{"m/s^2"});
+    a->Visit("angular_speed", &angular_speed, Range{1e-6, 100.0}, Doc{"rad/s, MOVES"});
+    a->Visit("angular_acceleration", &angular_acceleration, Range{1e-6, 1000.0}, Doc{"rad/s^2"});
+    a->Visit("joint_speed_fraction", &joint_speed_fraction, Range{1e-6, 1.0},
+             Doc{"of each URDF velocity limit, MOVE"});
+    a->Visit("joint_acceleration", &joint_acceleration, Range{1e-6, 1000.0},
+             Doc{"rad/s^2 or m/s^2, MOVE"});
   }
 };
 

@@ -883,6 +883,29 @@ TEST(RobotSimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
   }
 }
 
+TEST(RobotSimulatedRobotTest, MotionLimitsRoundTripAndAreValidated) {
+  MotionLimits m;
+  m.linear_speed = 0.125;
+  m.linear_acceleration = 0.75;
+  m.angular_speed = 1.25;
+  m.angular_acceleration = 5.5;
+  m.joint_speed_fraction = 0.375;
+  m.joint_acceleration = 3.25;
+  const std::string yaml = core::SaveYamlString(m);
+  const MotionLimits d = core::LoadYamlString<MotionLimits>(yaml, "limits.yaml");
+  EXPECT_EQ(core::SaveYamlString(d), yaml);
+  EXPECT_EQ(d.linear_speed, 0.125);
+  EXPECT_EQ(d.joint_acceleration, 3.25);
+  try {
+    core::LoadYamlString<MotionLimits>("linear_speed: -0.1\n", "limits.yaml");
+    FAIL() << "a negative speed was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("limits.yaml:1:15: linear_speed"));
+  }
+  EXPECT_THROW(core::LoadYamlString<MotionLimits>("joint_speed_fraction: 1.5\n", "limits.yaml"),
+               ConfigError);
+}
+
 TEST(RobotSimulatedRobotTest, AddObjectValidates) {
   auto robot = SimulatedRobot::Create(Puma());
   robot->AddObject("a", ObjectShape::kBox, Eigen::Vector3d(0.02, 0.02, 0.02), 0.1,
