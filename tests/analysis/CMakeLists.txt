@@ -7,3 +7,4 @@ rpd_add_test(analysis_segmenter_test SOURCES segmenter_test.cc DEPS rpd::analysi
 rpd_add_test(analysis_cli_test SOURCES cli_test.cc DEPS rpd::core)
 # runs the rpd executable
 add_dependencies(analysis_cli_test rpd)
+rpd_add_test(analysis_config_round_trip_test SOURCES config_round_trip_test.cc DEPS rpd::analysis)

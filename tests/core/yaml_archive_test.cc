@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/core/config_round_trip.h"
+
 namespace rpd::core {
 namespace {
 
@@ -132,6 +134,31 @@ TEST(YamlArchiveTest, RoundTripsEveryType) {
     FreeDistribution f{d};
     EXPECT_EQ(LoadYamlString<FreeDistribution>(SaveYamlString(f)).d, d);
   }
+}
+
+TEST(YamlArchiveTest, RoundTripHelperNamesTheFieldsLeftAtTheirDefaults) {
+  ExperimentConfig c;
+  c.name = "x";
+  c.trials = 4;
+  c.segmenter.kind = "foa";
+  c.jobs = 3;
+  const ExperimentConfig defaults;
+  EXPECT_EQ(
+      test::FieldsAtDefault(c, defaults),
+      (std::vector<std::string>{"seed", "verbose", "segmenter.zero_threshold", "segmenter.hidden",
+                                "weights", "origin", "points", "speed", "variants"}));
+  ExperimentConfig all = c;
+  all.seed = 2;
+  all.verbose = true;
+  all.segmenter.zero_threshold = 0.05;
+  all.segmenter.hidden = {1};
+  all.weights = {{"w", 1.0}};
+  all.origin = Eigen::Vector3d(0, 0, 1);
+  all.points = {Eigen::Vector3d::Ones()};
+  all.speed = Distribution::Uniform(0.0, 1.0);
+  all.variants = {SegmenterConfig{}};
+  EXPECT_EQ(test::FieldsAtDefault(all, defaults), std::vector<std::string>{});
+  test::ExpectFullRoundTrip(all);
 }
 
 TEST(YamlArchiveTest, WritesTheSeedsNotation) {
