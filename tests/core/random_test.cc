@@ -58,11 +58,11 @@ TEST(RandomGeneratorTest, Uniform01GoldenValues) {
 }
 
 // Golden values of every distribution (printed at %.17g). They were computed by an independent
-// Python port of the documented algorithms (xoshiro256**, SplitMix64 seeding, Box-Muller,
-// Robert 1995, rejection for UniformInt, the cumulative search of Categorical, Fisher-Yates from
-// the back); Python's math.log/cos/exp/sqrt are the same C library functions, so the values agree
-// bit for bit. A change of algorithm, of the number of draws per value or of their order fails
-// here.
+// Python port (tests/core/random_golden_values.py) of the documented algorithms (xoshiro256**,
+// SplitMix64 seeding, Box-Muller, Robert 1995, rejection for UniformInt, the cumulative search of
+// Categorical, Fisher-Yates from the back); Python's math.log/cos/exp/sqrt are the same C library
+// functions, so the values agree bit for bit. A change of algorithm, of the number of draws per
+// value or of their order fails here.
 
 TEST(DistributionGoldenTest, NormalIsBoxMullerOfTwoUniform01Draws) {
   RandomGenerator g(7);
