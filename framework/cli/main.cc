@@ -28,7 +28,12 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level,
                  "log verbosity: trace, debug, info, warn, error or off (default warn)")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  app.parse_complete_callback([&] { rpd::core::SetLogLevel(log_level); });
+  app.parse_complete_callback([&] {
+    rpd::core::SetLogLevel(log_level);
+    std::string command_line = argv[0];
+    for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
+    rpd::core::Logger().debug("command line: {}", command_line);
+  });
   for (auto adder : rpd::cli::CommandAdders()) adder(app);
 
   try {

@@ -26,6 +26,24 @@ if(NOT rc EQUAL 2)
   message(FATAL_ERROR "rpd --log-level loud exited ${rc}, expected 2")
 endif()
 
+# --log-level changes what is logged: the command line is logged at debug level only
+execute_process(COMMAND "${RPD}" --log-level debug version RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "\\[debug\\] command line: [^\n]*rpd --log-level debug version")
+  message(FATAL_ERROR "rpd --log-level debug version logged no debug line (${rc}):\n${err}")
+endif()
+foreach(level error warn)
+  execute_process(COMMAND "${RPD}" --log-level ${level} version RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR err MATCHES "debug")
+    message(FATAL_ERROR "rpd --log-level ${level} version logged at debug level (${rc}):\n${err}")
+  endif()
+endforeach()
+execute_process(COMMAND "${RPD}" version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
+  message(FATAL_ERROR "rpd version (default level warn) wrote to stderr (${rc}):\n${err}")
+endif()
+
 # rpd plan check: a good plan file prints normalized (exit 0), a bad condition file and a call of
 # an undefined plan exit 2 with FILE:LINE:COL messages on stderr
 set(plan_dir "${CMAKE_CURRENT_BINARY_DIR}/rpd_cli_plan_check")
