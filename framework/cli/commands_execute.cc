@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "framework/cli/command_registry.h"
+#include "framework/cli/world_labels.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/random.h"
@@ -29,27 +30,6 @@
 
 namespace rpd::cli {
 namespace {
-
-struct WorldLabel {
-  std::string file;
-  bool feasible = true;
-  std::string reason;
-  template <class Archive>
-  void Serialize(Archive* a) {
-    a->Visit("file", &file, core::Required{});
-    a->Visit("feasible", &feasible);
-    a->Visit("reason", &reason);
-  }
-};
-struct WorldLabels {
-  std::string scenario;
-  std::vector<WorldLabel> worlds;
-  template <class Archive>
-  void Serialize(Archive* a) {
-    a->Visit("scenario", &scenario);
-    a->Visit("worlds", &worlds);
-  }
-};
 
 std::vector<std::string> Blockers(const world::Scenario& s) {
   std::vector<std::string> out;
