@@ -1,5 +1,6 @@
 // `rpd induce` end to end: the seed's example from the command line, with the perfect, scripted
-// and console oracles (the console one through a pipe), and its errors.
+// and console oracles (the console one through a pipe), the noisy and accept_all oracles, input
+// from a trace's ground truth and from a segmented trace (the review first), and its errors.
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/atomic_file.h"
+#include "framework/dialog/transcript.h"
 #include "framework/induction/knowledge_base.h"
 #include "framework/language/text_format.h"
 
@@ -35,7 +37,8 @@ RunResult Rpd(const std::string& args) {
 }
 
 std::string Dir() {
-  const auto d = std::filesystem::temp_directory_path() / ("rpd_induce_cli_" + std::to_string(getpid()));
+  const auto d =
+      std::filesystem::temp_directory_path() / ("rpd_induce_cli_" + std::to_string(getpid()));
   std::filesystem::create_directories(d);
   return d.string();
 }
@@ -45,8 +48,8 @@ const std::string kScenario =
 
 TEST(InduceCliTest, PerfectOraclePrintsFigures12And13AndWritesFiles) {
   const std::string d = Dir();
-  const RunResult r = Rpd("induce" + kScenario + " --oracle perfect -o " + d + "/plan.txt --transcript " +
-                    d + "/t.yaml --kb " + d + "/kb");
+  const RunResult r = Rpd("induce" + kScenario + " --oracle perfect -o " + d +
+                          "/plan.txt --transcript " + d + "/t.yaml --kb " + d + "/kb");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("plan (Figure 12):\n  OG1 ; if not space(cylinder,(-70 180 530)) "
                                "then OG2 ; OG4\n"));
@@ -62,7 +65,7 @@ TEST(InduceCliTest, PerfectOraclePrintsFigures12And13AndWritesFiles) {
 TEST(InduceCliTest, ScriptedAndConsoleThroughAPipeGiveTheSamePlan) {
   const std::string d = Dir();
   const RunResult s = Rpd("induce" + kScenario + " --oracle scripted --answers " + RPD_SOURCE_DIR +
-                    "/tests/data/induction/paper_case_answers.yaml -o " + d + "/plan.txt");
+                          "/tests/data/induction/paper_case_answers.yaml -o " + d + "/plan.txt");
   ASSERT_EQ(s.status, 0) << s.out;
   EXPECT_THAT(s.out, HasSubstr("OG1 ; if not space(cylinder,(-70 180 530)) then OG2 ; OG4"));
   core::WriteFileAtomically(d + "/keys.txt",
@@ -80,11 +83,117 @@ TEST(InduceCliTest, ScriptedAndConsoleThroughAPipeGiveTheSamePlan) {
   }
   ASSERT_EQ(c.status, 0) << c.out;
   EXPECT_THAT(c.out, HasSubstr("OG1 ; if not space(cylinder,(-70 180 530)) then OG2 ; OG4"));
-  const RunResult eof = Rpd("induce" + kScenario + " --oracle console -o " + d + "/p3.txt < /dev/null");
+  const RunResult eof =
+      Rpd("induce" + kScenario + " --oracle console -o " + d + "/p3.txt < /dev/null");
   EXPECT_EQ(eof.status, 2);
   EXPECT_THAT(eof.out, HasSubstr("console oracle: end of input while waiting for the intention "
                                  "of OG1"));
   std::filesystem::remove_all(d);
+}
+
+// one simulated demonstration of paper_case (`rpd generate`, labelled) and a ground-truth
+// segmenter model (`rpd train`, an untrained kind), made once for the tests below
+struct Demonstration {
+  std::string dir, trace, model;
+  Demonstration() {
+    dir = Dir() + "/demo";
+    std::filesystem::create_directories(dir);
+    const RunResult g =
+        Rpd("generate --scenario " + std::string(RPD_SOURCE_DIR) +
+            "/datasets/scenarios/paper_case.yaml --count 1 --seed 3 --out " + dir + "/traces");
+    EXPECT_EQ(g.status, 0) << g.out;
+    trace = dir + "/traces/paper_case_0000.csv";
+    model = dir + "/model.json";
+    const RunResult t = Rpd("train --data " + dir + "/traces --segmenter ground_truth -o " + model);
+    EXPECT_EQ(t.status, 0) << t.out;
+  }
+};
+const Demonstration& Demo() {
+  static const Demonstration d;
+  return d;
+}
+
+// a simulated demonstration puts the objects a few millimetres off the script's numbers: the
+// structure of Figure 12 with the demonstrated place of cyl2
+void ExpectFigure12Structure(const std::string& out) {
+  EXPECT_THAT(out, HasSubstr("plan (Figure 12):\n  OG1 ; if not space(cylinder,(-")) << out;
+  EXPECT_THAT(out, HasSubstr(")) then OG2 ; OG4\n")) << out;
+  EXPECT_THAT(out, HasSubstr("OG1 intended (cyl1), OG2 conditioned (cub1), OG3 superfluous (cub2), "
+                             "OG4 intended (cyl2)"));
+  EXPECT_THAT(out, HasSubstr("precondition (Figure 13), 2 disjuncts:"));
+}
+
+TEST(InduceCliTest, GroundTruthOfATraceGivesTheSeedsPlan) {
+  const std::string d = Dir();
+  const RunResult r = Rpd("induce" + kScenario + " --ground-truth " + Demo().trace +
+                          " --oracle perfect -o " + d + "/gt.txt --transcript " + d + "/gt.yaml");
+  ASSERT_EQ(r.status, 0) << r.out;
+  ExpectFigure12Structure(r.out);
+  // no segmentation review for ground-truth input
+  EXPECT_THAT(core::ReadFile(d + "/gt.yaml"), ::testing::Not(HasSubstr("kind: segmentation")));
+  EXPECT_EQ(language::ParsePlanFile(core::ReadFile(d + "/gt.txt"), "gt.txt").plans.size(), 4u);
+  const RunResult missing = Rpd("induce" + kScenario + " --ground-truth " + d +
+                                "/none.csv --oracle perfect -o " + d + "/x.txt");
+  EXPECT_NE(missing.status, 0);
+  EXPECT_THAT(missing.out, HasSubstr("none.csv"));
+}
+
+TEST(InduceCliTest, SegmentedTraceIsReviewedFirst) {
+  const std::string d = Dir();
+  const RunResult r =
+      Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().model +
+          " --oracle perfect -o " + d + "/seg.txt --transcript " + d + "/seg.yaml");
+  ASSERT_EQ(r.status, 0) << r.out;
+  ExpectFigure12Structure(r.out);
+  const dialog::Transcript t = dialog::LoadTranscript(d + "/seg.yaml");
+  ASSERT_FALSE(t.entries.empty());
+  EXPECT_EQ(t.entries[0].kind, "segmentation");
+  for (size_t i = 1; i < t.entries.size(); ++i) EXPECT_NE(t.entries[i].kind, "segmentation");
+  // --model without --trace, and --trace without --model, are usage errors
+  EXPECT_NE(Rpd("induce" + kScenario + " --model " + Demo().model + " --oracle perfect -o " + d +
+                "/x.txt")
+                .status,
+            0);
+  const RunResult no_model = Rpd("induce" + kScenario + " --trace " + Demo().trace +
+                                 " --oracle perfect -o " + d + "/x.txt");
+  EXPECT_EQ(no_model.status, 2);
+  EXPECT_THAT(no_model.out, HasSubstr("--trace needs --model"));
+}
+
+TEST(InduceCliTest, NoisyOracleIsRepeatableForASeed) {
+  const std::string d = Dir();
+  auto run = [&](const std::string& seed, const std::string& name) {
+    const RunResult r =
+        Rpd("induce" + kScenario + " --oracle noisy --error-rate 0.3 --seed " + seed + " -o " + d +
+            "/" + name + ".txt --transcript " + d + "/" + name + ".yaml");
+    EXPECT_NE(r.status, 3) << r.out;  // a plan or an expected refusal, never a crash
+    return r.out + core::ReadFile(d + "/" + name + ".yaml");
+  };
+  const std::string a = run("11", "a"), b = run("11", "b");
+  EXPECT_EQ(a, b);
+  EXPECT_THAT(a, HasSubstr("oracle: noisy"));
+  // some other seed answers differently
+  bool differs = false;
+  for (int seed = 12; seed < 20 && !differs; ++seed) {
+    differs = run(std::to_string(seed), "c") != a;
+  }
+  EXPECT_TRUE(differs);
+  // error rate 0 is the perfect oracle's plan
+  const RunResult zero =
+      Rpd("induce" + kScenario + " --oracle noisy --error-rate 0 --seed 5 -o " + d + "/z.txt");
+  ASSERT_EQ(zero.status, 0) << zero.out;
+  EXPECT_THAT(zero.out, HasSubstr("plan (Figure 12):\n  OG1 ; if not space(cylinder,(-70 180 530)) "
+                                  "then OG2 ; OG4\n"));
+}
+
+TEST(InduceCliTest, AcceptAllKeepsEveryGroup) {
+  const std::string d = Dir();
+  const RunResult r = Rpd("induce" + kScenario + " --oracle accept_all -o " + d + "/all.txt");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("plan (Figure 12):\n  OG1 ; OG2 ; OG3 ; OG4\n"));
+  EXPECT_THAT(r.out, HasSubstr("precondition (Figure 13), 1 disjunct:\n"));
+  EXPECT_THAT(r.out, HasSubstr("dialog (accept_all): 8 questions"));
+  EXPECT_THAT(r.out, HasSubstr("0 corrections"));
 }
 
 TEST(InduceCliTest, UserErrorsExitTwoWithAMessage) {
