@@ -12,4 +12,6 @@ target_compile_definitions(rpd PRIVATE RPD_URDFDOM_VERSION="${RPD_URDFDOM_VERSIO
 if(TARGET rpd_robot)
   target_compile_definitions(rpd PRIVATE RPD_HAVE_ROBOT=1)
 endif()
+# the installed rpd finds the shared librpd_demo_ode.so beside it (PREFIX/lib), wherever PREFIX is
+set_target_properties(rpd PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS rpd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
