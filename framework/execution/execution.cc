@@ -17,6 +17,7 @@
 #include "framework/language/text_format.h"
 #include "framework/language/translator.h"
 #include "framework/robot/inverse_kinematics.h"
+#include "framework/world/relations.h"
 
 namespace rpd::execution {
 
@@ -233,6 +234,13 @@ class SimulationBackend final : public Backend {
       return {false, OutcomeClass::kIkUnreachable, "the initial tool pose: " + ik.reason, 0.0};
     }
     robot_ = robot::SimulatedRobot::Create(*o_.robot, o_.simulation, ik.q);
+    // the tray, the containers and their compartment floors catch released parts
+    for (const world::SurfaceBox& s : world::FixedSurfaces(w)) {
+      Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
+      X_WS.linear() = s.X_WC.rotation.toRotationMatrix();
+      X_WS.translation() = s.X_WC.position;
+      robot_->AddSupport(s.name, s.size, X_WS);
+    }
     for (const world::Object& obj : w.objects()) {
       if (!obj.movable()) continue;
       robot::ObjectSpec spec;
