@@ -48,6 +48,15 @@ Literal Space(const std::string& type, const Eigen::Vector3d& p) {
   return Pos("space", {Sym(type), Term::Position(p)});
 }
 
+// Where the held object comes to rest when released now: a part let go a few millimetres above
+// its support falls onto it, so the place it needs free (space) is the resting one; where nothing
+// is below, the release position itself.
+Eigen::Vector3d RestPosition(const world::World& w, const world::Object& held,
+                             const world::RelationOptions& ro) {
+  const auto place = world::FindRestingPlace(w, held.name, held.X_WO, ro);
+  return place ? place->X_WO.position : held.X_WO.position;
+}
+
 }  // namespace
 
 std::string GroupName(int index) { return fmt::format("OG{}", index + 1); }
@@ -264,7 +273,7 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
               }
             } else if (i + 1 <= span.last_bo && bos[i + 1].kind == BoKind::kUngrip) {
               const world::Object& o = w.GetObject(*w.manipulator().held);
-              e.pre.push_back(Space(o.type, o.X_WO.position));
+              e.pre.push_back(Space(o.type, RestPosition(w, o, ro)));
             }
             break;
           }
@@ -327,7 +336,7 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
             const world::Object& o = w.GetObject(name);
             e.pre.push_back(Pos("holds", {Sym(kManip), Sym(name)}));
             e.del.push_back(Pos("holds", {Sym(kManip), Sym(name)}));
-            e.del.push_back(Space(o.type, o.X_WO.position));
+            e.del.push_back(Space(o.type, RestPosition(w, o, ro)));
             w.Detach();
             world::DropObject(w, name, ro);
             w.SetOpening(w.manipulator().max_opening);

@@ -113,11 +113,13 @@ const Demonstration& Demo() {
   return d;
 }
 
-// a simulated demonstration puts the objects a few millimetres off the script's numbers: the
-// structure of Figure 12 with the demonstrated place of cyl2
+// a simulated demonstration puts the objects a few millimetres off the script's numbers in x and y:
+// the structure of Figure 12 with the demonstrated place of cyl2
 void ExpectFigure12Structure(const std::string& out) {
   EXPECT_THAT(out, HasSubstr("plan (Figure 12):\n  OG1 ; if not space(cylinder,(-")) << out;
-  EXPECT_THAT(out, HasSubstr(")) then OG2 ; OG4\n")) << out;
+  // the part released a few millimetres above shelf10's floor falls onto it: the place the branch
+  // asks to be free is the resting one, at the floor's height (530 mm)
+  EXPECT_THAT(out, HasSubstr(" 530)) then OG2 ; OG4\n")) << out;
   EXPECT_THAT(out, HasSubstr("OG1 intended (cyl1), OG2 conditioned (cub1), OG3 superfluous (cub2), "
                              "OG4 intended (cyl2)"));
   EXPECT_THAT(out, HasSubstr("precondition (Figure 13), 2 disjuncts:"));
