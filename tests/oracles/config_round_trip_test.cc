@@ -1,0 +1,233 @@
+// Full YAML round trips of the oracles' configs and of the scripted oracle's answers file: every
+// field set to a non-default value.
+
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "framework/core/error.h"
+#include "framework/core/yaml_archive.h"
+#include "oracles/noisy_oracle.h"
+#include "oracles/perfect_oracle.h"
+#include "oracles/registry.h"
+#include "oracles/scripted_oracle.h"
+#include "tests/core/config_round_trip.h"
+
+namespace rpd::oracles {
+namespace {
+
+PerfectOracleOptions NonDefaultPerfect() {
+  PerfectOracleOptions p;
+  p.position_tolerance = 0.0025;
+  return p;
+}
+
+NoisyOracleOptions NonDefaultNoisy() {
+  NoisyOracleOptions n;
+  n.error_rate = 0.125;
+  n.seed = 0xfedcba9876543210ULL;  // above 2^63: written and read as an unsigned integer
+  n.key = "trial: 3";              // needs quoting
+  n.position_tolerance = 1.0 / 3.0 * 0.01;
+  n.flip_variables = false;
+  return n;
+}
+
+ScriptedOracleOptions NonDefaultScriptedOptions() {
+  ScriptedOracleOptions s;
+  s.answers = RPD_SOURCE_DIR "/tests/data/induction/paper_case_answers.yaml";
+  s.position_tolerance = 0.004;
+  return s;
+}
+
+ScriptedVariable Variable(const std::string& constant, const std::string& name) {
+  ScriptedVariable v;
+  v.constant = constant;
+  v.name = name;
+  return v;
+}
+
+ScriptedIntention NonDefaultIntention() {
+  ScriptedIntention i;
+  i.group = "OG1";
+  i.select = {"position(cyl1,(-68 240 530))", "in(cyl1,shelf9)"};
+  i.reject = {"space(cylinder,(220 225 460))"};
+  i.variables = {Variable("cyl1", "c")};
+  return i;
+}
+
+ScriptedCriterion NonDefaultCriterion() {
+  ScriptedCriterion c;
+  c.group = "OG1";
+  c.keep = {"on(cyl1,tray)", "type(cyl1,cylinder)"};
+  c.drop = {"grip_counts(cyl1,2692)"};
+  c.variables = {Variable("(220 225 460)", "p1"), Variable("cyl1", "c")};
+  return c;
+}
+
+ScriptedLoop NonDefaultLoop() {
+  ScriptedLoop l;
+  l.groups = {"OG1", "OG2", "OG3"};
+  l.accept = false;
+  l.kind = "while";
+  l.condition = "not on(?x,tray)";
+  return l;
+}
+
+ScriptedReviewItem Item(const std::string& kind, int first, int last) {
+  ScriptedReviewItem r;
+  r.kind = kind;
+  r.first = first;
+  r.last = last;
+  return r;
+}
+
+ScriptedSegmentation NonDefaultSegmentation() {
+  ScriptedSegmentation s;
+  s.accept = false;  // then the corrected sequence is required
+  s.corrected = {Item("transfer", 0, 41), Item("approach", 42, 60), Item("grip", 61, 61)};
+  return s;
+}
+
+TEST(OraclesConfigRoundTripTest, PerfectOracleOptions) {
+  const PerfectOracleOptions p = NonDefaultPerfect();
+  const auto back = core::LoadYamlString<PerfectOracleOptions>(test::ExpectFullRoundTrip(p));
+  EXPECT_EQ(back.position_tolerance, 0.0025);
+}
+
+TEST(OraclesConfigRoundTripTest, NoisyOracleOptions) {
+  const NoisyOracleOptions n = NonDefaultNoisy();
+  const auto back = core::LoadYamlString<NoisyOracleOptions>(test::ExpectFullRoundTrip(n));
+  EXPECT_EQ(back.error_rate, n.error_rate);
+  EXPECT_EQ(back.seed, n.seed);
+  EXPECT_EQ(back.key, n.key);
+  EXPECT_EQ(back.position_tolerance, n.position_tolerance);
+  EXPECT_FALSE(back.flip_variables);
+}
+
+TEST(OraclesConfigRoundTripTest, ScriptedOracleOptions) {
+  const ScriptedOracleOptions s = NonDefaultScriptedOptions();
+  const auto back = core::LoadYamlString<ScriptedOracleOptions>(test::ExpectFullRoundTrip(s));
+  EXPECT_EQ(back.answers, s.answers);
+  EXPECT_EQ(back.position_tolerance, 0.004);
+}
+
+TEST(OraclesConfigRoundTripTest, OracleConfigWithEveryOraclesOptions) {
+  OracleConfig c;
+  c.kind = "scripted";  // needs scripted.answers, which is set
+  c.perfect = NonDefaultPerfect();
+  c.noisy = NonDefaultNoisy();
+  c.scripted = NonDefaultScriptedOptions();
+  const auto back = core::LoadYamlString<OracleConfig>(test::ExpectFullRoundTrip(c));
+  EXPECT_EQ(back.kind, "scripted");
+  EXPECT_EQ(back.perfect.position_tolerance, c.perfect.position_tolerance);
+  EXPECT_EQ(back.noisy.seed, c.noisy.seed);
+  EXPECT_EQ(back.noisy.key, c.noisy.key);
+  EXPECT_EQ(back.scripted.answers, c.scripted.answers);
+}
+
+TEST(OraclesConfigRoundTripTest, EachAnswersFileStruct) {
+  const auto v =
+      core::LoadYamlString<ScriptedVariable>(test::ExpectFullRoundTrip(Variable("cyl1", "c")));
+  EXPECT_EQ(v.constant, "cyl1");
+  EXPECT_EQ(v.name, "c");
+
+  const ScriptedIntention intention = NonDefaultIntention();
+  const auto i = core::LoadYamlString<ScriptedIntention>(test::ExpectFullRoundTrip(intention));
+  EXPECT_EQ(i.group, "OG1");
+  EXPECT_EQ(i.select, intention.select);
+  EXPECT_EQ(i.reject, intention.reject);
+  ASSERT_EQ(i.variables.size(), 1u);
+  EXPECT_EQ(i.variables[0].name, "c");
+
+  const ScriptedCriterion criterion = NonDefaultCriterion();
+  const auto c = core::LoadYamlString<ScriptedCriterion>(test::ExpectFullRoundTrip(criterion));
+  EXPECT_EQ(c.keep, criterion.keep);
+  EXPECT_EQ(c.drop, criterion.drop);
+  ASSERT_EQ(c.variables.size(), 2u);
+  EXPECT_EQ(c.variables[0].constant, "(220 225 460)");
+
+  const auto l = core::LoadYamlString<ScriptedLoop>(test::ExpectFullRoundTrip(NonDefaultLoop()));
+  EXPECT_EQ(l.groups, NonDefaultLoop().groups);
+  EXPECT_FALSE(l.accept);
+  EXPECT_EQ(l.kind, "while");
+  EXPECT_EQ(l.condition, "not on(?x,tray)");
+
+  // kind is required, so the defaults it is compared against carry another kind
+  ScriptedReviewItem item_defaults;
+  item_defaults.kind = "transfer";
+  const auto r = core::LoadYamlString<ScriptedReviewItem>(
+      test::ExpectFullRoundTrip(Item("depart", 7, 12), item_defaults));
+  EXPECT_EQ(r.kind, "depart");
+  EXPECT_EQ(r.first, 7);
+  EXPECT_EQ(r.last, 12);
+
+  const auto s = core::LoadYamlString<ScriptedSegmentation>(
+      test::ExpectFullRoundTrip(NonDefaultSegmentation()));
+  EXPECT_FALSE(s.accept);
+  ASSERT_EQ(s.corrected.size(), 3u);
+  EXPECT_EQ(s.corrected[2].kind, "grip");
+  EXPECT_EQ(s.corrected[2].first, 61);
+}
+
+TEST(OraclesConfigRoundTripTest, AnswersFileWithEverySection) {
+  AnswersFile f;
+  f.segmentation = NonDefaultSegmentation();
+  f.intention = {NonDefaultIntention()};
+  ScriptedIntention og2;
+  og2.group = "OG2";  // select: [] is written and read as an empty list
+  f.intention.push_back(og2);
+  f.criteria = {NonDefaultCriterion()};
+  f.loops = {NonDefaultLoop()};
+  const std::string text = test::ExpectFullRoundTrip(f);
+  const auto back = core::LoadYamlString<AnswersFile>(text);
+  ASSERT_TRUE(back.segmentation.has_value());
+  EXPECT_EQ(back.segmentation->corrected.size(), 3u);
+  ASSERT_EQ(back.intention.size(), 2u);
+  EXPECT_EQ(back.intention[1].group, "OG2");
+  EXPECT_TRUE(back.intention[1].select.empty());
+  ASSERT_EQ(back.criteria.size(), 1u);
+  EXPECT_EQ(back.criteria[0].drop, f.criteria[0].drop);
+  ASSERT_EQ(back.loops.size(), 1u);
+  EXPECT_EQ(back.loops[0].kind, "while");
+  // the written text is an answers file the scripted oracle reads
+  EXPECT_NO_THROW(ScriptedOracle(text, "written_answers.yaml"));
+  // without a segmentation section it stays absent
+  AnswersFile no_segmentation = f;
+  no_segmentation.segmentation.reset();
+  const auto again =
+      core::LoadYamlString<AnswersFile>(core::SaveYamlString(no_segmentation), "again.yaml");
+  EXPECT_FALSE(again.segmentation.has_value());
+}
+
+std::string OracleConfigErrorOf(const std::string& text) {
+  try {
+    core::LoadYamlString<OracleConfig>(text, "oracle.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(OraclesConfigRoundTripTest, MalformedOracleConfigsGiveLocatedMessages) {
+  EXPECT_EQ(OracleConfigErrorOf("kind: noisy\nnoisy: {error_rate: 0.2, sed: 7}\n"),
+            "oracle.yaml:2:26: noisy.sed: unknown key; expected one of [error_rate, seed, key, "
+            "position_tolerance, flip_variables]");
+  EXPECT_EQ(OracleConfigErrorOf("kind: noisy\nnoisy: {flip_variables: sometimes}\n"),
+            "oracle.yaml:2:25: noisy.flip_variables: expected true or false; got 'sometimes'");
+  EXPECT_EQ(OracleConfigErrorOf("kind: perfect\nperfect: {position_tolerance: 2}\n"),
+            "oracle.yaml:2:31: perfect.position_tolerance: expected a value in [0, 1]; got 2");
+}
+
+TEST(OraclesConfigRoundTripTest, MalformedAnswersFileGivesALocatedTypeError) {
+  try {
+    ScriptedOracle oracle("loops:\n  - {groups: [OG1], accept: maybe}\n", "answers.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "answers.yaml:2:29: loops[0].accept: expected true or false; got 'maybe'");
+  }
+}
+
+}  // namespace
+}  // namespace rpd::oracles
