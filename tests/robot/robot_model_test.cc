@@ -1,6 +1,5 @@
+#include <cctype>
 #include <string>
-
-#include <regex>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -111,7 +110,19 @@ TEST(RobotModelTest, RejectsMalformedXml) {
 // gives one, else the end of the file (inside a comment, a tag or an attribute value).
 TEST(RobotModelTest, TruncatedFilesNameALocation) {
   const std::string xml = Arm();
-  const std::regex located("^arm\\.urdf:[0-9]+:[0-9]+: .+");
+  // "arm.urdf:LINE:COL: message" (no std::regex: GCC 12 warns inside it under ASan)
+  const auto located = [](const std::string& m) {
+    const std::string prefix = "arm.urdf:";
+    if (m.rfind(prefix, 0) != 0) return false;
+    size_t i = prefix.size();
+    for (int field = 0; field < 2; ++field) {
+      const size_t digits = i;
+      while (i < m.size() && std::isdigit(static_cast<unsigned char>(m[i]))) ++i;
+      if (i == digits || i >= m.size() || m[i] != ':') return false;
+      ++i;
+    }
+    return m.size() > i + 1 && m[i] == ' ';
+  };
   int at_end = 0;
   for (size_t n = 0; n + 1 < xml.size(); ++n) {
     const std::string cut = xml.substr(0, n);
@@ -119,7 +130,7 @@ TEST(RobotModelTest, TruncatedFilesNameALocation) {
       ParseRobotModel(cut, "arm.urdf");
       ADD_FAILURE() << "no error for the first " << n << " characters";
     } catch (const ParseError& e) {
-      EXPECT_TRUE(std::regex_match(std::string(e.what()), located)) << n << ": " << e.what();
+      EXPECT_TRUE(located(e.what())) << n << ": " << e.what();
       if (std::string(e.what()).find("end of the file") != std::string::npos ||
           std::string(e.what()).find("unexpected end of file") != std::string::npos) {
         ++at_end;
