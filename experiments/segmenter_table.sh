@@ -22,10 +22,19 @@ table="${out}/table.md.partial"
   echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
 } > "${table}"
 for scenario in paper_case sorting; do
-  "${rpd}" generate --scenario "${scenario}" --count 10 --seed 101 --profile novice \
-    --out "${work}/${scenario}-train" > /dev/null
-  "${rpd}" generate --scenario "${scenario}" --count 20 --seed 202 --profile novice \
-    --out "${work}/${scenario}-test" > /dev/null
+  # a demonstration the simulated novice fails (rpd generate exits 1 and names it) is left out;
+  # the table's traces column counts the held-out traces used
+  for batch in "train 10 101" "test 20 202"; do
+    read -r part count seed <<< "${batch}"
+    rc=0
+    "${rpd}" generate --scenario "${scenario}" --count "${count}" --seed "${seed}" \
+      --profile novice --out "${work}/${scenario}-${part}" > /dev/null || rc=$?
+    if [ "${rc}" -eq 1 ]; then
+      echo "segmenter_table: ${scenario} ${part}: failed demonstrations left out (above)" >&2
+    elif [ "${rc}" -ne 0 ]; then
+      exit "${rc}"
+    fi
+  done
   for kind in tdnn tdnn_viterbi tdnn_multiclass foa rules ground_truth; do
     model="${work}/${scenario}-${kind}.json"
     start=$(date +%s.%N)
