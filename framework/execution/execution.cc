@@ -486,42 +486,6 @@ std::vector<Literal> AllLiterals(const Condition& c) {
   return out;
 }
 
-// Maps the variables of a loop condition onto the variables of a group plan by literals of the
-// same predicate whose constants agree (see README.md): on(?c,tray) ~ on(?v5,tray) maps c -> v5.
-std::map<std::string, std::string> MapLoopVariables(const Condition& loop, const Operator& group) {
-  std::vector<Literal> loop_lits = AllLiterals(loop);
-  std::stable_partition(loop_lits.begin(), loop_lits.end(),
-                        [](const Literal& l) { return !l.negated; });
-  std::vector<Literal> group_lits = AllLiterals(group.pre);
-  for (const Literal& l : AllLiterals(group.post)) group_lits.push_back(l);
-  std::map<std::string, std::string> map;
-  std::set<std::string> used;
-  for (const Literal& l : loop_lits) {
-    for (const Literal& g : group_lits) {
-      if (g.atom.predicate != l.atom.predicate || g.atom.args.size() != l.atom.args.size()) {
-        continue;
-      }
-      bool compatible = true;
-      for (size_t i = 0; i < l.atom.args.size() && compatible; ++i) {
-        const Term& a = l.atom.args[i];
-        const Term& b = g.atom.args[i];
-        if (a.is_variable() != b.is_variable()) compatible = false;
-        if (!a.is_variable() && !language::TermsMatch(a, b)) compatible = false;
-      }
-      if (!compatible) continue;
-      for (size_t i = 0; i < l.atom.args.size(); ++i) {
-        const Term& a = l.atom.args[i];
-        const Term& b = g.atom.args[i];
-        if (!a.is_variable()) continue;
-        if (map.count(a.name()) || used.count(b.name())) continue;
-        map[a.name()] = b.name();
-        used.insert(b.name());
-      }
-    }
-  }
-  return map;
-}
-
 class Sequencer {
  public:
   Sequencer(const ExecutablePlan& plan, const ExecutionOptions& o, Executor* ex,
@@ -662,7 +626,7 @@ class Sequencer {
       if (!t.is_variable()) gb[group->params[i]] = t;
     }
     if (loop != nullptr && loop_binding != nullptr) {
-      for (const auto& [lv, gv] : MapLoopVariables(*loop, *group)) {
+      for (const auto& [lv, gv] : induction::MapLoopVariables(*loop, *group)) {
         auto it = loop_binding->find(lv);
         if (it != loop_binding->end()) gb.emplace(gv, it->second);
       }

@@ -35,41 +35,6 @@ std::vector<language::Literal> AllLiterals(const language::Condition& c) {
   return out;
 }
 
-// the variables of a loop condition mapped onto the body plan's by positive literals of the same
-// predicate whose constants agree: on(?c,tray) ~ on(?v5,tray) maps c -> v5 (as execution does)
-std::map<std::string, std::string> MapLoopVariables(const language::Condition& loop,
-                                                    const language::Operator& body) {
-  std::vector<language::Literal> body_literals = AllLiterals(body.pre);
-  for (const auto& l : AllLiterals(body.post)) body_literals.push_back(l);
-  std::map<std::string, std::string> map;
-  std::set<std::string> used;
-  for (const auto& l : AllLiterals(loop)) {
-    if (l.negated) continue;
-    for (const auto& g : body_literals) {
-      if (g.negated || g.atom.predicate != l.atom.predicate ||
-          g.atom.args.size() != l.atom.args.size()) {
-        continue;
-      }
-      bool compatible = true;
-      for (size_t i = 0; i < l.atom.args.size() && compatible; ++i) {
-        const auto& a = l.atom.args[i];
-        const auto& b = g.atom.args[i];
-        if (a.is_variable() != b.is_variable()) compatible = false;
-        if (!a.is_variable() && !language::TermsMatch(a, b)) compatible = false;
-      }
-      if (!compatible) continue;
-      for (size_t i = 0; i < l.atom.args.size(); ++i) {
-        const auto& a = l.atom.args[i];
-        const auto& b = g.atom.args[i];
-        if (!a.is_variable() || map.count(a.name()) || used.count(b.name())) continue;
-        map[a.name()] = b.name();
-        used.insert(b.name());
-      }
-    }
-  }
-  return map;
-}
-
 struct Walker {
   const InducedPlan& plan;
   const world::RelationOptions& options;
@@ -305,6 +270,40 @@ void CollectPositions(const std::vector<language::Operator>& body,
   }
 }
 }  // namespace
+
+std::map<std::string, std::string> MapLoopVariables(const language::Condition& loop,
+                                                    const language::Operator& body) {
+  std::vector<language::Literal> loop_lits = AllLiterals(loop);
+  std::stable_partition(loop_lits.begin(), loop_lits.end(),
+                        [](const language::Literal& l) { return !l.negated; });
+  std::vector<language::Literal> body_lits = AllLiterals(body.pre);
+  for (const auto& l : AllLiterals(body.post)) body_lits.push_back(l);
+  std::map<std::string, std::string> map;
+  std::set<std::string> used;
+  for (const auto& l : loop_lits) {
+    for (const auto& g : body_lits) {
+      if (g.atom.predicate != l.atom.predicate || g.atom.args.size() != l.atom.args.size()) {
+        continue;
+      }
+      bool compatible = true;
+      for (size_t i = 0; i < l.atom.args.size() && compatible; ++i) {
+        const language::Term& a = l.atom.args[i];
+        const language::Term& b = g.atom.args[i];
+        if (a.is_variable() != b.is_variable()) compatible = false;
+        if (!a.is_variable() && !language::TermsMatch(a, b)) compatible = false;
+      }
+      if (!compatible) continue;
+      for (size_t i = 0; i < l.atom.args.size(); ++i) {
+        const language::Term& a = l.atom.args[i];
+        const language::Term& b = g.atom.args[i];
+        if (!a.is_variable() || map.count(a.name()) || used.count(b.name())) continue;
+        map[a.name()] = b.name();
+        used.insert(b.name());
+      }
+    }
+  }
+  return map;
+}
 
 PlanCheck CheckPlan(const InducedPlan& plan, const world::World& initial,
                     const world::RelationOptions& relation_options) {

@@ -12,6 +12,7 @@
 // precondition holds initially, the plan reaches the intention, dropped groups are never needed);
 // plan execution proper (instantiating variables in a new world) belongs to framework/execution.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,14 @@ namespace rpd::induction {
 /// from the geometry on demand. `world` must outlive the state.
 language::SymbolicState StateOf(const world::World& world,
                                 const world::RelationOptions& options = {});
+
+/// Maps the variables of a loop condition onto the variables of the loop's body (group) plan by
+/// literals of the same predicate whose constants agree: on(?c,tray) ~ on(?v5,tray) maps c -> v5.
+/// The loop's positive literals are matched first, against the body's precondition, then its
+/// postcondition; each variable on either side is mapped once. Execution binds a loop's body by
+/// it, and CheckPlan its iterations beyond the demonstrated ones.
+std::map<std::string, std::string> MapLoopVariables(const language::Condition& loop,
+                                                    const language::Operator& body);
 
 struct PlanCheck {
   bool ok = false;
