@@ -148,6 +148,14 @@ Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p) {
   return X;
 }
 
+// the pose as an isometry (ToIsometry above is the tool pointing down at a point)
+Eigen::Isometry3d IsometryOf(const world::Pose& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = X.rotation.toRotationMatrix();
+  out.translation() = X.position;
+  return out;
+}
+
 world::Pose ToolPose(const Eigen::Vector3d& p) {
   return world::Pose(p, language::ToolDownOrientation());
 }
@@ -236,10 +244,7 @@ class SimulationBackend final : public Backend {
     robot_ = robot::SimulatedRobot::Create(*o_.robot, o_.simulation, ik.q);
     // the tray, the containers and their compartment floors catch released parts
     for (const world::SurfaceBox& s : world::FixedSurfaces(w)) {
-      Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
-      X_WS.linear() = s.X_WC.rotation.toRotationMatrix();
-      X_WS.translation() = s.X_WC.position;
-      robot_->AddSupport(s.name, s.size, X_WS);
+      robot_->AddSupport(s.name, s.size, IsometryOf(s.X_WC));
     }
     for (const world::Object& obj : w.objects()) {
       if (!obj.movable()) continue;
@@ -254,10 +259,9 @@ class SimulationBackend final : public Backend {
         spec.size = Eigen::Vector3d(2 * obj.shape.radius, 2 * obj.shape.radius, h);
       }
       spec.mass = obj.mass > 0.0 ? obj.mass : o_.default_object_mass;
-      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.linear() = obj.X_WO.rotation.toRotationMatrix();
-      X.translation() = obj.X_WO * Eigen::Vector3d(0, 0, h / 2);
-      robot_->AddObject(spec, X);
+      // the robot's object frame is the shape's centre, the world's its base centre
+      robot_->AddObject(spec, IsometryOf(world::Pose(obj.X_WO * Eigen::Vector3d(0, 0, h / 2),
+                                                     obj.X_WO.rotation)));
     }
     return {};
   }
