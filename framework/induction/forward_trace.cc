@@ -336,9 +336,10 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
             const world::Object& o = w.GetObject(name);
             e.pre.push_back(Pos("holds", {Sym(kManip), Sym(name)}));
             e.del.push_back(Pos("holds", {Sym(kManip), Sym(name)}));
-            e.del.push_back(Space(o.type, RestPosition(w, o, ro)));
             w.Detach();
             world::DropObject(w, name, ro);
+            // the place it now occupies: where it came to rest (RestPosition's prediction)
+            e.del.push_back(Space(o.type, o.X_WO.position));
             w.SetOpening(w.manipulator().max_opening);
             const Conjunction relations = ObjectRelations(w, name, ro);
             // the place depends on what it rests on when that is a movable object (stacking)
