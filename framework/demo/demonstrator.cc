@@ -186,7 +186,7 @@ class Run {
       robot_->AddSupport(s.name, s.size, ToIsometry(s.X_WC));
     }
     for (const world::Object& o : world_.objects()) {
-      if (o.movable()) EnsureSimulated(o.name);
+      if (o.movable()) AddToRobot(o);
     }
     return true;
   }
@@ -339,9 +339,7 @@ class Run {
 
   // Adds a movable object to the simulated robot's scene (a resting object is not a Simbody body
   // and costs no integrator time; the gripped one becomes one at the grasp).
-  void EnsureSimulated(const std::string& name) {
-    if (std::find(simulated_.begin(), simulated_.end(), name) != simulated_.end()) return;
-    const world::Object& o = world_.GetObject(name);
+  void AddToRobot(const world::Object& o) {
     robot::ObjectSpec spec;
     spec.name = o.name;
     if (o.shape.kind == world::Shape::Kind::kBox) {
@@ -353,14 +351,11 @@ class Run {
     }
     spec.mass = config_.object_mass;
     robot_->AddObject(spec, CentreFromBase(o.X_WO, o.shape.Height()));
-    simulated_.push_back(name);
   }
 
-  // the pose of a movable object: simulated, or where the scenario put it
+  // the pose of a movable object: simulated, or where the scenario put it (before the robot)
   world::Pose ObjectPose(const world::Object& o) const {
-    if (std::find(simulated_.begin(), simulated_.end(), o.name) == simulated_.end()) {
-      return scenario_.world.GetObject(o.name).X_WO;
-    }
+    if (!robot_) return scenario_.world.GetObject(o.name).X_WO;
     return BaseFromCentre(robot_->ObjectPose(o.name), o.shape.Height());
   }
 
@@ -382,7 +377,6 @@ class Run {
     const double tol = params_.arrival_tolerance;
     switch (step) {
       case 0: {  // transfer to above the object
-        EnsureSimulated(manip.object);
         SyncWorld();
         const world::Object& o = world_.GetObject(manip.object);
         geometry_.object = manip.object;
@@ -641,7 +635,6 @@ class Run {
   world::World world_;
   std::unique_ptr<robot::SimulatedRobot> robot_;
   std::unique_ptr<OperatorDynamics> dynamics_;
-  std::vector<std::string> simulated_;  // objects in the Simbody system
   OdeStatistics ode_;
 
   std::vector<Eigen::Vector3d> positions_;         // tool position at every period start
