@@ -107,8 +107,8 @@ class Loader {
                                    EndOfFile(xml)));
     }
     if (std::string(robot->Value()) != "robot") {
-      throw ParseError(fmt::format("{}: expected a <robot> root element; got <{}>", At(robot),
-                                   robot ? robot->Value() : ""));
+      throw ParseError(
+          fmt::format("{}: expected a <robot> root element; got <{}>", At(robot), robot->Value()));
     }
     if (!robot->Attribute("name")) {
       throw ParseError(fmt::format("{}: <robot> lacks the 'name' attribute", At(robot)));

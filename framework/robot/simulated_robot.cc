@@ -600,6 +600,21 @@ class SimulatedRobot::Impl {
     Rebuild();
   }
 
+  // why `name` cannot name a new `kind` ("object" or "support"; objects and supports share one
+  // name space): "object 'x' exists already", "'x' is the name of a support"; empty when free
+  std::string NameClash(const std::string& name, const std::string& kind) const {
+    std::string taken;
+    for (const ObjectRecord& rec : objects_) {
+      if (rec.spec.name == name) taken = "object";
+    }
+    for (const SupportRecord& s : supports_) {
+      if (s.name == name) taken = "support";
+    }
+    if (taken.empty()) return {};
+    if (taken == kind) return fmt::format("{} '{}' exists already", kind, name);
+    return fmt::format("'{}' is the name of {} {}", name, taken == "object" ? "an" : "a", taken);
+  }
+
   // the gripped object leaves the multibody system and drops onto what is below it (Release)
   void Detach() {
     if (!gripped_) return;
@@ -981,15 +996,8 @@ double SimulatedRobot::TotalEnergy() const {
 void SimulatedRobot::AddObject(const ObjectSpec& spec, const Eigen::Isometry3d& X_WO) {
   Impl& m = *impl_;
   if (spec.name.empty()) throw DataError("AddObject: the object needs a name");
-  for (const ObjectRecord& rec : m.objects_) {
-    if (rec.spec.name == spec.name) {
-      throw DataError(fmt::format("AddObject: object '{}' exists already", spec.name));
-    }
-  }
-  for (const SupportRecord& s : m.supports_) {
-    if (s.name == spec.name) {
-      throw DataError(fmt::format("AddObject: '{}' is the name of a support", spec.name));
-    }
+  if (const std::string clash = m.NameClash(spec.name, "object"); !clash.empty()) {
+    throw DataError("AddObject: " + clash);
   }
   if (!(spec.mass > 0.0) || !(spec.size.minCoeff() > 0.0)) {
     throw DataError(
@@ -1042,14 +1050,8 @@ void SimulatedRobot::AddSupport(const std::string& name, const Eigen::Vector3d& 
                                 const Eigen::Isometry3d& X_WS) {
   Impl& m = *impl_;
   if (name.empty()) throw DataError("AddSupport: the support needs a name");
-  for (const SupportRecord& s : m.supports_) {
-    if (s.name == name)
-      throw DataError(fmt::format("AddSupport: support '{}' exists already", name));
-  }
-  for (const ObjectRecord& rec : m.objects_) {
-    if (rec.spec.name == name) {
-      throw DataError(fmt::format("AddSupport: '{}' is the name of an object", name));
-    }
+  if (const std::string clash = m.NameClash(name, "support"); !clash.empty()) {
+    throw DataError("AddSupport: " + clash);
   }
   if (!(size.minCoeff() > 0.0) || !size.allFinite()) {
     throw DataError(fmt::format("AddSupport: support '{}' needs positive sizes", name));
