@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/core/text_position.h"
 
 namespace rpd::language {
 
@@ -158,20 +159,6 @@ bool IsReserved(const std::string& s) {
 }
 
 // ---- source locations in JSON text
-
-// 1-based line and byte column of byte `offset` of `text`.
-std::pair<int, int> LineColumn(std::string_view text, size_t offset) {
-  offset = std::min(offset, text.size());
-  int line = 1;
-  size_t line_start = 0;
-  for (size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  return {line, static_cast<int>(offset - line_start) + 1};
-}
 
 // Walks valid JSON text (json::parse accepted it) along a JSON pointer as the Reader builds them
 // ("/plans/0/body/2", keys unescaped) without building anything: the byte offset of the value the
@@ -408,7 +395,7 @@ class Reader {
                          std::string_view key = {}) const {
     std::string where = file_;
     if (has_text_) {
-      const auto [line, column] = LineColumn(text_, JsonLocator(text_).Locate(path, key));
+      const auto [line, column] = core::LineColumnAt(text_, JsonLocator(text_).Locate(path, key));
       where = rpd::FormatLocation(file_, line, column);
     }
     throw rpd::ParseError(fmt::format("{}: {}: expected {}; got {}", where,
@@ -710,7 +697,7 @@ Document ParseJson(std::string_view text, std::string_view file_name) {
   json j;
   DomBuilder builder(&j);
   if (!json::sax_parse(text.begin(), text.end(), &builder)) {
-    const auto [line, column] = LineColumn(text, builder.error_offset());
+    const auto [line, column] = core::LineColumnAt(text, builder.error_offset());
     throw rpd::ParseError(fmt::format("{}: invalid JSON: {}",
                                       rpd::FormatLocation(file_name, line, column),
                                       JsonErrorDetail(builder.error())));

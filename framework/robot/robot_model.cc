@@ -17,6 +17,7 @@
 
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
+#include "framework/core/text_position.h"
 #include "framework/robot/inverse_kinematics.h"
 
 namespace rpd::robot {
@@ -69,11 +70,8 @@ class Loader {
 
   // file:line:col just past the last character of xml (columns count bytes from 1, as TinyXML's)
   std::string EndOfFile(const std::string& xml) const {
-    const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.end(), '\n'));
-    const size_t last_newline = xml.rfind('\n');
-    const size_t col =
-        last_newline == std::string::npos ? xml.size() + 1 : xml.size() - last_newline;
-    return FormatLocation(file_, line, static_cast<int>(col));
+    const auto [line, column] = core::LineColumnAt(xml, xml.size());
+    return FormatLocation(file_, line, column);
   }
 
   static double ParseNumber(const std::string& where, const std::string& what, const char* text) {
