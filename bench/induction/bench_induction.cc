@@ -8,6 +8,8 @@
 // object selection criteria, but form no group).
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -20,26 +22,43 @@
 namespace rpd::induction {
 namespace {
 
+// n 20 mm cubes named prefix1 ... prefixn, row by row on a square grid of `pitch` from `corner`
+std::vector<world::Object> CubeGrid(const std::string& prefix, int n, const Eigen::Vector3d& corner,
+                                    double pitch) {
+  const int side = static_cast<int>(std::ceil(std::sqrt(n)));
+  std::vector<world::Object> cubes;
+  for (int i = 0; i < n; ++i) {
+    world::Object c;
+    c.name = fmt::format("{}{}", prefix, i + 1);
+    c.type = "cube";
+    c.shape = world::Shape::Box(0.02, 0.02, 0.02);
+    c.X_WO = world::Pose(corner + Eigen::Vector3d((i % side) * pitch, (i / side) * pitch, 0));
+    cubes.push_back(c);
+  }
+  return cubes;
+}
+
+// a 10 mm thick tray of size_x by size_y with its base centre at `position`
+world::Object Tray(const std::string& name, double size_x, double size_y,
+                   const Eigen::Vector3d& position) {
+  world::Object tray;
+  tray.name = name;
+  tray.type = "tray";
+  tray.role = world::ObjectRole::kSupport;
+  tray.shape = world::Shape::Box(size_x, size_y, 0.01);
+  tray.X_WO = world::Pose(position);
+  return tray;
+}
+
 world::Scenario SyntheticScenario(int n, int distractors = 0) {
   world::Scenario s;
   s.config.name = "synthetic";
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
   const double pitch = 0.04;
   const double width = side * pitch + 0.04;
-  world::Object tray;
-  tray.name = "tray";
-  tray.type = "tray";
-  tray.role = world::ObjectRole::kSupport;
-  tray.shape = world::Shape::Box(2 * width + 0.1, width, 0.01);
-  tray.X_WO = world::Pose(Eigen::Vector3d(0.2, 0.0, 0.45));
-  s.world.AddObject(tray);
+  s.world.AddObject(Tray("tray", 2 * width + 0.1, width, Eigen::Vector3d(0.2, 0.0, 0.45)));
   const Eigen::Vector3d corner(0.2 - width - 0.05 + 0.04, -width / 2 + 0.04, 0.46);
-  for (int i = 0; i < n; ++i) {
-    world::Object c;
-    c.name = fmt::format("c{}", i + 1);
-    c.type = "cube";
-    c.shape = world::Shape::Box(0.02, 0.02, 0.02);
-    c.X_WO = world::Pose(corner + Eigen::Vector3d((i % side) * pitch, (i / side) * pitch, 0));
+  for (const world::Object& c : CubeGrid("c", n, corner, pitch)) {
     s.world.AddObject(c);
     world::ManipulationConfig m;
     m.object = c.name;
@@ -49,22 +68,11 @@ world::Scenario SyntheticScenario(int n, int distractors = 0) {
   if (distractors > 0) {
     const int dside = static_cast<int>(std::ceil(std::sqrt(distractors)));
     const double dwidth = dside * pitch + 0.04;
-    world::Object shelf;
-    shelf.name = "tray2";
-    shelf.type = "tray";
-    shelf.role = world::ObjectRole::kSupport;
-    shelf.shape = world::Shape::Box(dwidth, dwidth, 0.01);
     const Eigen::Vector3d centre(0.2, width / 2 + 0.1 + dwidth / 2, 0.45);
-    shelf.X_WO = world::Pose(centre);
-    s.world.AddObject(shelf);
+    s.world.AddObject(Tray("tray2", dwidth, dwidth, centre));
     const Eigen::Vector3d dcorner =
         centre + Eigen::Vector3d(-dwidth / 2 + 0.04, -dwidth / 2 + 0.04, 0.01);
-    for (int i = 0; i < distractors; ++i) {
-      world::Object c;
-      c.name = fmt::format("d{}", i + 1);
-      c.type = "cube";
-      c.shape = world::Shape::Box(0.02, 0.02, 0.02);
-      c.X_WO = world::Pose(dcorner + Eigen::Vector3d((i % dside) * pitch, (i / dside) * pitch, 0));
+    for (const world::Object& c : CubeGrid("d", distractors, dcorner, pitch)) {
       s.world.AddObject(c);
     }
   }
