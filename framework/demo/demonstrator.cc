@@ -93,6 +93,15 @@ class Run {
     out.trace.metadata = Metadata();
     if (!Setup(&out.reason)) return Finish(std::move(out), false);
     dynamics_ = std::make_unique<OperatorDynamics>(params_, h_, config_.ode);
+    if (config_.record_state) {
+      // the state columns: the robot's joints and the movable objects, in world order
+      for (const robot::ChainJoint& j : robot_->model().chain.joints()) {
+        out.trace.joint_names.push_back(j.name);
+      }
+      for (const world::Object& o : world_.objects()) {
+        if (o.movable()) out.trace.object_names.push_back(o.name);
+      }
+    }
 
     const double record_ratio = config_.setpoint_rate_hz / config_.sample_rate_hz;
     long long next_sample = 0;
@@ -241,6 +250,19 @@ class Run {
     s.grip_counts = robot_->GripperCounts();
     s.label = label_;
     s.group = group_;
+    if (!trace->joint_names.empty() || !trace->object_names.empty()) {
+      const Eigen::VectorXd q = robot_->q();
+      s.joint_positions.assign(q.data(), q.data() + q.size());
+      s.object_poses.reserve(7 * trace->object_names.size());
+      for (const std::string& name : trace->object_names) {
+        const world::Pose p = ObjectPose(world_.GetObject(name));
+        const Eigen::Quaterniond r = p.rotation.normalized();
+        for (double v :
+             {p.position.x(), p.position.y(), p.position.z(), r.w(), r.x(), r.y(), r.z()}) {
+          s.object_poses.push_back(v);
+        }
+      }
+    }
     trace->samples.push_back(s);
   }
 

@@ -85,6 +85,9 @@ struct DemonstratorConfig {
   double jaw_alignment = 0.0003;
   /// m: travel heights stay this far below the highest TCP the arm reaches with the tool down
   double workspace_margin = 0.01;
+  /// record the state columns: the robot's joint positions and every movable object's pose per
+  /// sample (trace.h; what `rpd export --format robomimic` needs)
+  bool record_state = true;
 
   template <class Archive>
   void Serialize(Archive* a);
@@ -159,6 +162,8 @@ void DemonstratorConfig::Serialize(Archive* a) {
   a->Visit("nudge_speed", &nudge_speed, Range{1e-5, 0.1}, Doc{"m/s"});
   a->Visit("jaw_alignment", &jaw_alignment, Range{1e-5, 0.05}, Doc{"m"});
   a->Visit("workspace_margin", &workspace_margin, Range{0.0, 0.2}, Doc{"m"});
+  a->Visit("record_state", &record_state,
+           Doc{"write joint positions and object poses as trace state columns"});
   if (a->reading() && sample_rate_hz > setpoint_rate_hz) {
     a->Fail("sample_rate_hz", fmt::format("expected at most setpoint_rate_hz ({}); got {}",
                                           setpoint_rate_hz, sample_rate_hz));

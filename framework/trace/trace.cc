@@ -24,7 +24,8 @@ bool TraceSample::operator==(const TraceSample& other) const {
   for (int i = 0; i < 4; ++i) {
     if (!SameValue(q_WT[i], other.q_WT[i])) return false;
   }
-  return label == other.label && group == other.group;
+  return label == other.label && group == other.group && joint_positions == other.joint_positions &&
+         object_poses == other.object_poses;
 }
 
 bool TraceMetadata::operator==(const TraceMetadata& other) const {
@@ -43,7 +44,8 @@ bool Trace::HasLabels() const {
 }
 
 bool Trace::operator==(const Trace& other) const {
-  return form == other.form && samples == other.samples && metadata == other.metadata;
+  return form == other.form && samples == other.samples && metadata == other.metadata &&
+         joint_names == other.joint_names && object_names == other.object_names;
 }
 
 const std::vector<std::string>& TraceColumns(TraceForm form) {
@@ -55,6 +57,20 @@ const std::vector<std::string>& TraceColumns(TraceForm form) {
                                                     "bowl_rx", "bowl_ry", "bowl_rz",    "tcp_x",
                                                     "tcp_y",   "tcp_z",   "grip_counts"};
   return form == TraceForm::kFull ? kFull : kMinimal;
+}
+
+const std::vector<std::string>& ObjectPoseSuffixes() {
+  static const std::vector<std::string> kSuffixes = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  return kSuffixes;
+}
+
+std::vector<std::string> TraceColumnsOf(const Trace& trace) {
+  std::vector<std::string> columns = TraceColumns(trace.form);
+  for (const std::string& j : trace.joint_names) columns.push_back("q_" + j);
+  for (const std::string& o : trace.object_names) {
+    for (const std::string& s : ObjectPoseSuffixes()) columns.push_back("obj_" + o + "_" + s);
+  }
+  return columns;
 }
 
 }  // namespace rpd::trace

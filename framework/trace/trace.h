@@ -45,6 +45,12 @@ struct TraceSample {
   std::optional<BoKind> label;
   /// Ground-truth object-group index (empty in a trace without ground truth).
   std::optional<int> group;
+  /// The simulator's state at this sample (optional state columns, see Trace::joint_names):
+  /// joint positions in radians (metres for prismatic joints), one per Trace::joint_names.
+  std::vector<double> joint_positions;
+  /// Poses of the movable objects, seven numbers per Trace::object_names: the reference point
+  /// (base centre) x, y, z in metres in the world frame, then the orientation qw, qx, qy, qz.
+  std::vector<double> object_poses;
 
   bool operator==(const TraceSample& other) const;
 };
@@ -73,14 +79,29 @@ struct Trace {
   TraceForm form = TraceForm::kFull;
   std::vector<TraceSample> samples;
   TraceMetadata metadata;
+  /// The optional state columns of a full trace (written by `rpd generate`): the robot's joints,
+  /// columns q_NAME, and the movable objects, columns obj_NAME_x .. obj_NAME_qz. Every sample then
+  /// holds joint_names.size() joint positions and 7 * object_names.size() pose numbers. Both empty:
+  /// a trace without state (recorded traces, older files).
+  std::vector<std::string> joint_names;
+  std::vector<std::string> object_names;
 
   /// True when every sample has a label (and the trace has at least one sample).
   bool HasLabels() const;
+  /// True when the trace carries state columns.
+  bool HasState() const { return !joint_names.empty() || !object_names.empty(); }
 
   bool operator==(const Trace& other) const;
 };
 
-/// The column names of `form`, in file order.
+/// The column names of `form`, in file order (without state columns).
 const std::vector<std::string>& TraceColumns(TraceForm form);
+
+/// The suffixes of an object's seven state columns, in order: x, y, z, qw, qx, qy, qz.
+const std::vector<std::string>& ObjectPoseSuffixes();
+
+/// Every column of `trace`: TraceColumns(trace.form), then q_JOINT per joint name, then
+/// obj_OBJECT_x .. obj_OBJECT_qz per object name.
+std::vector<std::string> TraceColumnsOf(const Trace& trace);
 
 }  // namespace rpd::trace

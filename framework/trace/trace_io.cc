@@ -103,22 +103,81 @@ std::optional<BoKind> ParseLabel(std::string_view field, const std::string& file
   return kind;
 }
 
-// Checks the header and returns the form it declares.
-TraceForm ParseHeader(const std::vector<std::string_view>& names, const std::string& file) {
+bool IsStateColumn(std::string_view name) {
+  return name.rfind("q_", 0) == 0 || name.rfind("obj_", 0) == 0;
+}
+
+// Checks the state columns (after the base columns of the full form) and returns their joint and
+// object names: q_JOINT columns first, then seven obj_OBJECT_{x,y,z,qw,qx,qy,qz} per object.
+void ParseStateColumns(const std::vector<std::string_view>& names, size_t first,
+                       const std::string& file, std::vector<std::string>* joints,
+                       std::vector<std::string>* objects) {
+  const std::vector<std::string>& suffixes = ObjectPoseSuffixes();
+  size_t i = first;
+  for (; i < names.size() && names[i].rfind("q_", 0) == 0; ++i) {
+    if (names[i].size() == 2) {
+      throw ParseError(fmt::format("{}: column {} is 'q_'; expected q_JOINT (a joint's name)",
+                                   Where(file, 1), i + 1));
+    }
+    joints->emplace_back(names[i].substr(2));
+  }
+  while (i < names.size()) {
+    const std::string first_name(names[i]);
+    if (first_name.rfind("q_", 0) == 0) {
+      throw ParseError(fmt::format(
+          "{}: column {} is '{}'; the joint columns q_JOINT come before the object columns",
+          Where(file, 1), i + 1, first_name));
+    }
+    const std::string tail = "_x";
+    if (first_name.rfind("obj_", 0) != 0 || first_name.size() <= 4 + tail.size() ||
+        first_name.compare(first_name.size() - tail.size(), tail.size(), tail) != 0) {
+      throw ParseError(fmt::format(
+          "{}: column {} is '{}'; expected obj_OBJECT_x, the first of an object's seven columns "
+          "obj_OBJECT_x, _y, _z, _qw, _qx, _qy, _qz",
+          Where(file, 1), i + 1, first_name));
+    }
+    const std::string object = first_name.substr(4, first_name.size() - 4 - tail.size());
+    for (size_t k = 0; k < suffixes.size(); ++k, ++i) {
+      const std::string expected = "obj_" + object + "_" + suffixes[k];
+      if (i >= names.size() || names[i] != expected) {
+        throw ParseError(fmt::format(
+            "{}: column {} is '{}'; expected '{}' (an object's seven columns obj_OBJECT_x, _y, "
+            "_z, _qw, _qx, _qy, _qz)",
+            Where(file, 1), i + 1, i < names.size() ? std::string(names[i]) : "nothing", expected));
+      }
+    }
+    objects->push_back(object);
+  }
+}
+
+// Checks the header and returns the form it declares; the state columns' names go to `trace`.
+TraceForm ParseHeader(const std::vector<std::string_view>& names, const std::string& file,
+                      Trace* trace) {
   const std::vector<std::string>& full = TraceColumns(TraceForm::kFull);
   const std::vector<std::string>& minimal = TraceColumns(TraceForm::kMinimal);
   const std::set<std::string> full_set(full.begin(), full.end());
   const std::set<std::string> minimal_set(minimal.begin(), minimal.end());
   std::set<std::string> seen;
   bool has_full_only = false;
-  for (std::string_view name_view : names) {
-    const std::string name(name_view);
+  size_t first_state = names.size();
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string name(names[i]);
+    if (!seen.insert(name).second) {
+      throw ParseError(fmt::format("{}: duplicate column '{}'", Where(file, 1), name));
+    }
+    if (IsStateColumn(name)) {
+      first_state = std::min(first_state, i);
+      continue;
+    }
     if (!full_set.contains(name)) {
       throw ParseError(fmt::format("{}: unknown column '{}'; expected the columns {}",
                                    Where(file, 1), name, fmt::join(full, ",")));
     }
-    if (!seen.insert(name).second) {
-      throw ParseError(fmt::format("{}: duplicate column '{}'", Where(file, 1), name));
+    if (i > first_state) {
+      throw ParseError(fmt::format(
+          "{}: column {} is '{}'; the state columns (q_JOINT, obj_OBJECT_*) follow the columns "
+          "of the full form",
+          Where(file, 1), i + 1, name));
     }
     if (!minimal_set.contains(name)) has_full_only = true;
   }
@@ -136,6 +195,14 @@ TraceForm ParseHeader(const std::vector<std::string_view>& names, const std::str
                                    Where(file, 1), i + 1, names[i], expected[i],
                                    fmt::join(expected, ",")));
     }
+  }
+  if (first_state < names.size()) {
+    if (form != TraceForm::kFull) {
+      throw ParseError(fmt::format(
+          "{}: column {} is '{}'; state columns need the full form (a minimal trace has none)",
+          Where(file, 1), first_state + 1, names[first_state]));
+    }
+    ParseStateColumns(names, first_state, file, &trace->joint_names, &trace->object_names);
   }
   return form;
 }
@@ -174,7 +241,11 @@ std::string FormatNumber(double value) {
 }
 
 std::string FormatTraceCsv(const Trace& trace) {
-  const std::vector<std::string>& columns = TraceColumns(trace.form);
+  if (trace.HasState() && trace.form != TraceForm::kFull) {
+    throw DataError("cannot write trace: state columns need the full form");
+  }
+  const std::vector<std::string> columns = TraceColumnsOf(trace);
+  const size_t base_columns = TraceColumns(trace.form).size();
   std::string out = fmt::format("{}\n", fmt::join(columns, ","));
   out.reserve(out.size() + trace.samples.size() * 160);
   const bool full = trace.form == TraceForm::kFull;
@@ -215,6 +286,23 @@ std::string FormatTraceCsv(const Trace& trace) {
       if (s.label) out += BoName(*s.label);
       out += ',';
       if (s.group) out += std::to_string(*s.group);
+    }
+    if (s.joint_positions.size() != trace.joint_names.size() ||
+        s.object_poses.size() != 7 * trace.object_names.size()) {
+      throw DataError(fmt::format(
+          "cannot write trace: sample {} has {} joint positions and {} object pose numbers; the "
+          "trace names {} joints and {} objects (7 numbers each)",
+          i, s.joint_positions.size(), s.object_poses.size(), trace.joint_names.size(),
+          trace.object_names.size()));
+    }
+    size_t column = base_columns;
+    for (double v : s.joint_positions) {
+      out += ',';
+      put(v, columns[column++].c_str());
+    }
+    for (double v : s.object_poses) {
+      out += ',';
+      put(v, columns[column++].c_str());
     }
     out += '\n';
   }
@@ -264,8 +352,8 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
         throw ParseError(fmt::format("{}: empty header line; expected the column names",
                                      Where(file_name, line_number)));
       }
-      trace.form = ParseHeader(SplitFields(line), file_name);
-      columns = TraceColumns(trace.form);
+      trace.form = ParseHeader(SplitFields(line), file_name, &trace);
+      columns = TraceColumnsOf(trace);
       field_count = columns.size();
       have_header = true;
       continue;
@@ -296,6 +384,17 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
     } else {
       for (int k = 0; k < 3; ++k) s.p_WT[k] = number(7 + k);
       s.grip_counts = number(10);
+    }
+    if (trace.HasState()) {
+      int column = static_cast<int>(TraceColumns(trace.form).size());
+      s.joint_positions.reserve(trace.joint_names.size());
+      for (size_t k = 0; k < trace.joint_names.size(); ++k) {
+        s.joint_positions.push_back(number(column++));
+      }
+      s.object_poses.reserve(7 * trace.object_names.size());
+      for (size_t k = 0; k < 7 * trace.object_names.size(); ++k) {
+        s.object_poses.push_back(number(column++));
+      }
     }
     if (!trace.samples.empty() && !(s.t > trace.samples.back().t)) {
       throw DataError(fmt::format("{}: column 't': time not increasing: {} after {}",

@@ -131,6 +131,83 @@ TEST(TraceIoTest, MinimalRecordedFormReadsWithAbsentColumns) {
                                        "0.1,1,2,3,4,5,6,0.22,0.095,0.379,4939\n");
 }
 
+// the grip trace with state columns: two joints and one object
+Trace MakeStateTrace() {
+  Trace trace = MakeGripTrace();
+  trace.joint_names = {"joint1", "joint2"};
+  trace.object_names = {"cyl1"};
+  for (size_t i = 0; i < trace.samples.size(); ++i) {
+    trace.samples[i].joint_positions = {0.1 * static_cast<double>(i), -1.5707963267948966};
+    trace.samples[i].object_poses = {0.22, 0.223, 0.41 + 0.004 * static_cast<double>(i), 1, 0,
+                                     0,    0};
+  }
+  return trace;
+}
+
+const char* kStateColumns =
+    ",q_joint1,q_joint2,obj_cyl1_x,obj_cyl1_y,obj_cyl1_z,obj_cyl1_qw,obj_cyl1_qx,obj_cyl1_qy,"
+    "obj_cyl1_qz";
+
+TEST(TraceIoTest, StateColumnsRoundTripExactly) {
+  const Trace trace = MakeStateTrace();
+  EXPECT_TRUE(trace.HasState());
+  const std::string text = FormatTraceCsv(trace);
+  std::string header = kFullHeader;
+  header.pop_back();
+  EXPECT_EQ(text.substr(0, text.find('\n')), header + kStateColumns);
+  EXPECT_NE(text.find(",grip,0,0.1,-1.5707963267948966,0.22,0.223,0.414,1,0,0,0\n"),
+            std::string::npos)
+      << text;
+  const Trace back = ParseTraceCsv(text, "s.csv");
+  EXPECT_EQ(back.joint_names, trace.joint_names);
+  EXPECT_EQ(back.object_names, trace.object_names);
+  EXPECT_EQ(back.samples, trace.samples);
+  EXPECT_EQ(FormatTraceCsv(back), text);
+  // a trace without them reads without them
+  EXPECT_FALSE(ParseTraceCsv(FormatTraceCsv(MakeGripTrace()), "g.csv").HasState());
+}
+
+TEST(TraceIoTest, RejectsMalformedStateColumns) {
+  std::string full = kFullHeader;
+  full.pop_back();
+  std::string minimal = kMinimalHeader;
+  minimal.pop_back();
+  EXPECT_EQ(ParseErrorOf(minimal + ",q_joint1\n"),
+            "f.csv:1: column 12 is 'q_joint1'; state columns need the full form (a minimal trace "
+            "has none)");
+  EXPECT_EQ(ParseErrorOf("t,q_joint1,bowl_x\n"),
+            "f.csv:1: column 3 is 'bowl_x'; the state columns (q_JOINT, obj_OBJECT_*) follow the "
+            "columns of the full form");
+  EXPECT_EQ(ParseErrorOf(full + ",q_\n"),
+            "f.csv:1: column 20 is 'q_'; expected q_JOINT (a joint's name)");
+  EXPECT_EQ(ParseErrorOf(full + ",obj_cyl1_x,obj_cyl1_y,obj_cyl1_z,obj_cyl1_qw,q_joint1\n"),
+            "f.csv:1: column 24 is 'q_joint1'; expected 'obj_cyl1_qx' (an object's seven columns "
+            "obj_OBJECT_x, _y, _z, _qw, _qx, _qy, _qz)");
+  EXPECT_EQ(ParseErrorOf(full + ",obj_cyl1_y\n"),
+            "f.csv:1: column 20 is 'obj_cyl1_y'; expected obj_OBJECT_x, the first of an object's "
+            "seven columns obj_OBJECT_x, _y, _z, _qw, _qx, _qy, _qz");
+  EXPECT_EQ(ParseErrorOf(full + ",obj_cyl1_x,obj_cyl1_y\n"),
+            "f.csv:1: column 22 is 'nothing'; expected 'obj_cyl1_z' (an object's seven columns "
+            "obj_OBJECT_x, _y, _z, _qw, _qx, _qy, _qz)");
+  EXPECT_EQ(ParseErrorOf(full + ",q_joint1,q_joint1\n"), "f.csv:1: duplicate column 'q_joint1'");
+  // a state value is a number like any other
+  const std::string text = FormatTraceCsv(MakeStateTrace());
+  std::string bad = text;
+  bad.replace(bad.find(",-1.5707963267948966,"), 21, ",x,");
+  EXPECT_EQ(ParseErrorOf(bad), "f.csv:2: column 'q_joint2': expected a number; got 'x'");
+  // writing checks the sizes
+  Trace t = MakeStateTrace();
+  t.samples[1].object_poses.pop_back();
+  try {
+    FormatTraceCsv(t);
+    FAIL();
+  } catch (const rpd::DataError& e) {
+    EXPECT_STREQ(e.what(),
+                 "cannot write trace: sample 1 has 2 joint positions and 6 object pose numbers; "
+                 "the trace names 2 joints and 1 objects (7 numbers each)");
+  }
+}
+
 TEST(TraceIoTest, MissingSidecarGivesDefaultMetadata) {
   const std::string path = TempPath("no_sidecar.csv");
   std::filesystem::remove(TempPath("no_sidecar.json"));
