@@ -1,6 +1,8 @@
 #include "framework/language/translator.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -67,6 +69,53 @@ void CheckValIIName(std::string_view name) {
   }
 }
 
+// a number rounded to an integer, never "-0"
+std::string Rounded(double x) {
+  std::string s = fmt::format("{:.0f}", x);
+  if (s == "-0") s = "0";
+  return s;
+}
+
+// a term for a comment: frames and positions rounded (mm, degrees), anything else as the text
+// format prints it
+std::string CommentTerm(const Term& t) {
+  if (t.kind() == Term::Kind::kFrame) {
+    const Frame& f = t.frame();
+    std::string out = fmt::format("({},{},{}", Rounded(f.p_WT.x() * 1000.0),
+                                  Rounded(f.p_WT.y() * 1000.0), Rounded(f.p_WT.z() * 1000.0));
+    if (f.q_WT) {
+      const Eigen::Vector3d oat = ValIIAnglesFromRotation(*f.q_WT) * 180.0 / M_PI;
+      out += fmt::format(",{},{},{}", Rounded(oat.x()), Rounded(oat.y()), Rounded(oat.z()));
+    }
+    out += ")";
+    return out;
+  }
+  if (t.kind() == Term::Kind::kPosition) {
+    return fmt::format("({} {} {})", Rounded(t.position().x() * 1000.0),
+                       Rounded(t.position().y() * 1000.0), Rounded(t.position().z() * 1000.0));
+  }
+  return FormatTerm(t);
+}
+
+// a BO as the seed's Figure 8 prints it: transfer((220,92,378),(220,223,402)),
+// grip((220,223,429),(2692)); the object of a grip/ungrip by name (its selection condition left
+// out: the program is instantiated)
+std::string CommentOf(const BasicOperation& bo) {
+  std::string out(BoName(bo.kind));
+  out += "(";
+  if (bo.is_motion()) {
+    out += fmt::format("{},{}", CommentTerm(bo.source), CommentTerm(bo.destination));
+  } else {
+    std::vector<std::string> parts;
+    if (bo.object) parts.push_back(CommentTerm(*bo.object));
+    if (bo.frame) parts.push_back(CommentTerm(*bo.frame));
+    if (bo.width_counts) parts.push_back(fmt::format("({})", Rounded(*bo.width_counts)));
+    out += fmt::format("{}", fmt::join(parts, ","));
+  }
+  out += ")";
+  return out;
+}
+
 }  // namespace
 
 Eigen::Vector3d ValIIAnglesFromRotation(const Eigen::Quaterniond& q) {
@@ -127,7 +176,7 @@ std::string ValIITranslator::Translate(const Program& program,
   std::vector<std::string> body;
   for (size_t i = 0; i < program.size(); ++i) {
     const BasicOperation& bo = program[i];
-    body.push_back(fmt::format("    ; {} {}", i + 1, FormatBasicOperation(bo)));
+    body.push_back(fmt::format("    ; {} {}", i + 1, CommentOf(bo)));
     switch (bo.kind) {
       case BoKind::kTransfer: {
         const Frame& d = DestinationFrame(bo, i);

@@ -62,7 +62,9 @@ class ProgramTranslator {
 ///   transfer(s,a) followed by approach(a,g) with a straight above g by h: `APPRO lg, h` then
 ///   `MOVES lg`; any other transfer: `MOVE ld`; approach: `MOVES ld`; depart(s,d) with d straight
 ///   above s by h: `DEPARTS h`, otherwise `MOVES ld`; grip: `CLOSEI`; ungrip: `OPENI`.
-/// Each BO is preceded by a comment with its text form.
+/// Each BO is preceded by a comment that prints it as the seed's Figure 8 does: positions in whole
+/// millimetres, a frame's orientation (when it has one) as O, A, T in whole degrees, grip widths
+/// in whole encoder counts, objects by name: `; 3 grip(cyl1,(220,223,429,0,180,30),(2692))`.
 class ValIITranslator : public ProgramTranslator {
  public:
   explicit ValIITranslator(TranslationOptions options = {}) : options_(options) {}

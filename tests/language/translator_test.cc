@@ -31,6 +31,27 @@ TEST(ValIITranslatorTest, MatchesGoldenFile) {
   EXPECT_EQ(out, core::ReadFile(golden_path));
 }
 
+TEST(ValIITranslatorTest, CommentsPrintPosesAsTheSeed) {
+  // an instantiated program as execution makes it: frames at micrometre precision with the tool
+  // pointing down and turned by 30 degrees (17-digit quaternions); the comments round them to
+  // millimetres and degrees (the seed's Figure 8), the SET lines keep three decimals
+  const Program p = ParseProgram(
+      "transfer((220.0134,92.4871,560.0004,0,-0.25881904510252074,0.96592582628906831,0),"
+      "(220.0134,223.4871,520.0004,0,-0.25881904510252074,0.96592582628906831,0)) ; "
+      "approach((220.0134,223.4871,520.0004,0,-0.25881904510252074,0.96592582628906831,0),"
+      "(220.0134,223.4871,429.4999,0,-0.25881904510252074,0.96592582628906831,0)) ; "
+      "grip(cyl1,(220.0134,223.4871,429.4999,0,-0.25881904510252074,0.96592582628906831,0),"
+      "(2692.4)) ; "
+      "depart((220.0134,223.4871,429.4999,0,-0.25881904510252074,0.96592582628906831,0),"
+      "(220.0134,223.4871,479.4999,0,-0.25881904510252074,0.96592582628906831,0))");
+  const std::string out = ValIITranslator().Translate(p, "oriented");
+  const std::string golden_path = DataPath("oriented.v2");
+  if (std::getenv("RPD_UPDATE_GOLDEN")) core::WriteFileAtomically(golden_path, out);
+  EXPECT_EQ(out, core::ReadFile(golden_path));
+  EXPECT_NE(out.find("    ; 3 grip(cyl1,(220,223,429,"), std::string::npos) << out;
+  EXPECT_EQ(out.find("0.2588"), std::string::npos) << out;
+}
+
 TEST(ValIITranslatorTest, MovesWithoutApproachIdiom) {
   // transfer not followed by an approach, and a sideways depart: plain MOVE / MOVES
   const Program p = ParseProgram(
