@@ -1,8 +1,10 @@
-// rpd run CONFIG, rpd table RESULTS, rpd plot RESULTS, rpd merge RESULTS, rpd list ...
+// rpd run CONFIG, rpd table RESULTS, rpd plot RESULTS, rpd report RESULTS, rpd merge RESULTS,
+// rpd list ...
 //
 // rpd run exit codes: 0 every trial ran (failed outcomes are results); 3 some trial crashed
 // unexpectedly (recorded with its error); 2 a bad config or usage (nothing written).
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -18,6 +20,7 @@
 #include "framework/experiment/pipeline.h"
 #include "framework/experiment/plot.h"
 #include "framework/experiment/report.h"
+#include "framework/experiment/report_html.h"
 #include "framework/experiment/results_db.h"
 #include "framework/experiment/runner.h"
 #include "oracles/registry.h"
@@ -42,21 +45,46 @@ CLI::App* PlotCommand(CLI::App& app) {
   return app.add_subcommand("plot", "draw figures");
 }
 
-// results/NAME/results.sqlite -> the table on stdout, results/NAME/table.{md,csv,tex}, plots
-void WriteReports(const std::string& results_dir, const std::string& title,
-                  const experiment::ReportSettings& report, bool print) {
+// results/NAME/results.sqlite -> the headline table on stdout, results/NAME/table.{md,csv,tex}
+// (every metric), headline.{md,tex}, plots/METRIC.{png,svg} (the headline metrics) and report.html
+void WriteReports(const std::string& results_dir, bool print) {
+  namespace fs = std::filesystem;
   const experiment::ResultsDb db(DatabaseIn(results_dir), true);
-  const experiment::Table table = experiment::BuildTable(db, report.group_by, report.metrics);
+  const experiment::ReportSettings report = experiment::StoredReportSettings(db);
+  const experiment::Table full = experiment::BuildTable(db, report.group_by, report.metrics);
+  const experiment::Table headline =
+      experiment::BuildTable(db, report.group_by, experiment::HeadlineMetrics(db, report));
   for (const auto& [format, ext] :
        {std::pair<std::string, std::string>{"md", "md"}, {"csv", "csv"}, {"latex", "tex"}}) {
-    const std::string text = experiment::FormatTable(table, format);
-    core::WriteFileAtomically(
-        (std::filesystem::path(results_dir) / fmt::format("table.{}", ext)).string(), text);
+    core::WriteFileAtomically((fs::path(results_dir) / fmt::format("table.{}", ext)).string(),
+                              experiment::FormatTable(full, format));
+    if (format == "csv") continue;
+    const std::string text =
+        experiment::FormatTable(headline, format, experiment::TableStyle::kHeadline);
+    core::WriteFileAtomically((fs::path(results_dir) / fmt::format("headline.{}", ext)).string(),
+                              text);
     if (print && format == "md") std::fputs(text.c_str(), stdout);
   }
-  if (experiment::PlottingAvailable() && !table.rows.empty() && !table.metrics.empty()) {
-    experiment::PlotTable(table, (std::filesystem::path(results_dir) / "plots").string(), title);
+  std::vector<experiment::HtmlFigure> figures;
+  if (experiment::PlottingAvailable() && !headline.rows.empty() && !headline.metrics.empty()) {
+    const fs::path plots = fs::path(results_dir) / "plots";
+    const auto files = experiment::PlotTable(headline, plots.string(), db.Meta("experiment"));
+    // figures of an earlier run (other metrics) would look current: remove them
+    for (const auto& entry : fs::directory_iterator(plots)) {
+      const auto ext = entry.path().extension();
+      if ((ext == ".png" || ext == ".svg") &&
+          std::find(files.begin(), files.end(), entry.path().string()) == files.end()) {
+        fs::remove(entry.path());
+      }
+    }
+    for (const auto& f : files) {
+      if (fs::path(f).extension() == ".svg") {
+        figures.push_back({fs::path(f).stem().string(), core::ReadFile(f)});
+      }
+    }
   }
+  core::WriteFileAtomically((fs::path(results_dir) / "report.html").string(),
+                            experiment::FormatHtmlReport(db, figures));
 }
 
 void AddExperimentCommands(CLI::App& app) {
@@ -69,7 +97,9 @@ void AddExperimentCommands(CLI::App& app) {
   };
   auto run_args = std::make_shared<RunArgs>();
   auto* run = app.add_subcommand(
-      "run", "run an experiment: every cell and trial of the config, results in results/NAME/");
+      "run",
+      "run an experiment: every cell and trial of the config into results/NAME/results.sqlite "
+      "(resumable), then print its headline table and write its tables, figures and report.html");
   run->add_option("config", run_args->config, "experiment config (experiments/NAME.yaml)")
       ->required();
   run->add_option("--jobs", run_args->jobs, "trials run in parallel (default: the machine's cores)")
@@ -110,45 +140,93 @@ void AddExperimentCommands(CLI::App& app) {
     if (experiment::MpiContext::Get().rank != 0) return;
     std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed: %s\n", summary.ran,
                  summary.skipped, summary.crashed, summary.database.c_str());
-    if (options.shard_count == 1) WriteReports(options.results_dir, e.base.name, e.base.report, true);
+    if (options.shard_count == 1) WriteReports(options.results_dir, true);
     if (summary.crashed > 0) throw ExitCode{3};
   });
 
   struct TableArgs {
     std::string dir;
     std::string format = "md";
+    bool all = false;
     std::vector<std::string> group_by;
     std::vector<std::string> metrics;
   };
   auto args = std::make_shared<TableArgs>();
   auto* table = app.add_subcommand(
-      "table", "print the results table: mean ± 95 % CI per cell and system, failure counts");
+      "table",
+      "print the results table from stored results: the headline metrics (report.headline), "
+      "--all for every metric; rates with 95 % Wilson intervals, other metrics mean ± 95 % t");
   table->add_option("results", args->dir, "results folder (results/NAME)")->required();
   table->add_option("--format", args->format, "md (default), csv or latex")
       ->check(CLI::IsMember({"md", "csv", "latex"}));
-  table->add_option("--group-by", args->group_by, "config paths naming a row (default: the sweep)");
-  table->add_option("--metrics", args->metrics, "metric columns (default: all)");
+  table->add_flag("--all", args->all,
+                  "every metric (report.metrics), with crashed trials, failure counts and the "
+                  "failures by class");
+  table->add_option("--group-by", args->group_by,
+                    "swept config paths naming a row (default: report.group_by, else the sweep)");
+  table->add_option("--metrics", args->metrics,
+                    "metric columns (default: the headline, or with --all every metric)");
   table->callback([args] {
     const experiment::ResultsDb db(DatabaseIn(args->dir), true);
-    std::fputs(experiment::FormatTable(experiment::BuildTable(db, args->group_by, args->metrics),
-                                       args->format)
-                   .c_str(),
-               stdout);
+    const experiment::ReportSettings report = experiment::StoredReportSettings(db);
+    const auto group_by = args->group_by.empty() ? report.group_by : args->group_by;
+    std::vector<std::string> metrics = args->metrics;
+    if (metrics.empty()) {
+      metrics = args->all ? report.metrics : experiment::HeadlineMetrics(db, report);
+    }
+    const auto style =
+        args->all ? experiment::TableStyle::kFull : experiment::TableStyle::kHeadline;
+    std::fputs(
+        experiment::FormatTable(experiment::BuildTable(db, group_by, metrics), args->format, style)
+            .c_str(),
+        stdout);
   });
 
-  auto plot_dir = std::make_shared<std::string>();
+  struct PlotArgs {
+    std::string dir;
+    bool all = false;
+  };
+  auto plot_args = std::make_shared<PlotArgs>();
   auto* plot = PlotCommand(app);
   plot->require_subcommand(0, 1);
-  plot->add_option("results", *plot_dir,
-                   "results folder: writes results/NAME/plots/METRIC.{png,svg} (or: plot trace)");
-  plot->callback([plot, plot_dir] {
+  plot->add_option("results", plot_args->dir,
+                   "results folder: draws results/NAME/plots/METRIC.{png,svg} for the headline "
+                   "metrics (lines with 95 % bands over a numeric sweep, bars otherwise)");
+  plot->add_flag("--all", plot_args->all, "a figure for every metric, not only the headline");
+  plot->callback([plot, plot_args] {
     if (!plot->get_subcommands().empty()) return;  // `rpd plot trace ...`
-    if (plot_dir->empty()) throw ConfigError("rpd plot: expected RESULTS_DIR or `trace TRACE.csv`");
-    const experiment::ResultsDb db(DatabaseIn(*plot_dir), true);
-    const auto files = experiment::PlotTable(experiment::BuildTable(db),
-                                             (std::filesystem::path(*plot_dir) / "plots").string(),
-                                             db.Meta("experiment"));
+    if (plot_args->dir.empty()) {
+      throw ConfigError("rpd plot: expected RESULTS_DIR or `trace TRACE.csv`");
+    }
+    const experiment::ResultsDb db(DatabaseIn(plot_args->dir), true);
+    const experiment::ReportSettings report = experiment::StoredReportSettings(db);
+    const auto metrics = plot_args->all ? report.metrics : experiment::HeadlineMetrics(db, report);
+    const auto files = experiment::PlotTable(
+        experiment::BuildTable(db, report.group_by, metrics),
+        (std::filesystem::path(plot_args->dir) / "plots").string(), db.Meta("experiment"));
     for (const auto& f : files) std::printf("%s\n", f.c_str());
+  });
+
+  struct ReportArgs {
+    std::string dir;
+    std::string out;
+    bool all = false;
+  };
+  auto report_args = std::make_shared<ReportArgs>();
+  auto* report = app.add_subcommand(
+      "report",
+      "write one self-contained HTML page of stored results: config, provenance, headline "
+      "table, figures, failure classes linked to the trials");
+  report->add_option("results", report_args->dir, "results folder (results/NAME)")->required();
+  report->add_option("-o,--output", report_args->out, "the page to write (report.html)")
+      ->required();
+  report->add_flag("--all", report_args->all, "a figure for every metric, not only the headline");
+  report->callback([report_args] {
+    const experiment::ResultsDb db(DatabaseIn(report_args->dir), true);
+    experiment::HtmlReportOptions options;
+    options.all_figures = report_args->all;
+    experiment::WriteHtmlReport(db, report_args->out, options);
+    std::printf("wrote %s\n", report_args->out.c_str());
   });
 
   auto* list = app.add_subcommand("list", "list what a config can name, with typed options");

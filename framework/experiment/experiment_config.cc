@@ -133,6 +133,13 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
   core::LoadYamlNode(base_node, file_name, "", &experiment.base);
 
   const std::vector<std::string> sweepable = SweepablePaths();
+  for (const std::string& path : experiment.base.report.group_by) {
+    if (std::find(sweepable.begin(), sweepable.end(), path) == sweepable.end()) {
+      core::internal::ThrowAt(
+          file_name, MarkOf(base_node, "report.group_by"), "report.group_by",
+          fmt::format("expected config paths (see `rpd list config`); got '{}'", path));
+    }
+  }
   std::vector<YAML::Node> sweep_values;  // per path, the sequence node
   if (sweep_node && !sweep_node.IsNull()) {
     if (!sweep_node.IsMap()) {

@@ -13,6 +13,7 @@
 
 #include "framework/analysis/segmenter.h"
 #include "framework/core/yaml_archive.h"
+#include "framework/experiment/metric_catalogue.h"
 
 namespace rpd::experiment {
 
@@ -87,13 +88,21 @@ struct EvaluationSettings {
 };
 
 struct ReportSettings {
+  std::vector<std::string> headline;  // default: DefaultHeadline (metric_catalogue.h)
   std::vector<std::string> group_by;  // config paths; default: the sweep's paths
   std::vector<std::string> metrics;   // default: every metric recorded
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("group_by", &group_by, core::Doc{"config paths that name a table row"});
-    a->Visit("metrics", &metrics, core::Doc{"metric columns (default: all)"});
+    a->Visit("headline", &headline, core::OneOf{MetricNames()},
+             core::Doc{"metrics of the compact table (rpd run, rpd table) and of the figures "
+                       "(rpd plot, rpd report); default: segmentation_frame_accuracy (with a "
+                       "trained segmenter), success_rate_feasible, correct_refusal_rate, "
+                       "dialog_questions"});
+    a->Visit("group_by", &group_by,
+             core::Doc{"swept config paths that name a table row (default: the sweep's paths)"});
+    a->Visit("metrics", &metrics, core::OneOf{MetricNames()},
+             core::Doc{"metric columns of the full table (rpd table --all; default: all)"});
   }
 };
 

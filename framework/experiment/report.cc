@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/core/logging.h"
+#include "framework/experiment/metric_catalogue.h"
 
 namespace rpd::experiment {
 
@@ -96,6 +98,107 @@ double StudentT975(int dof) {
   return 0.5 * (lo + hi);
 }
 
+namespace {
+
+constexpr const char* kDialogMetrics[] = {"dialog_questions", "dialog_items", "dialog_corrections"};
+
+// a system's metrics in one trial, with the dialog cost of systems that ran an induction
+std::map<std::string, double> TrialMetrics(const SystemResult& s) {
+  std::map<std::string, double> m = s.metrics;
+  if (m.contains("induced")) {
+    m[kDialogMetrics[0]] = s.dialog_cost.questions;
+    m[kDialogMetrics[1]] = s.dialog_cost.items;
+    m[kDialogMetrics[2]] = s.dialog_cost.corrections;
+  }
+  return m;
+}
+
+std::string FormatRateNumber(double x) { return fmt::format("{:.2f}", x); }
+
+std::string IntervalName(IntervalKind k) {
+  switch (k) {
+    case IntervalKind::kNone:
+      return "";
+    case IntervalKind::kStudentT:
+      return "t";
+    case IntervalKind::kWilson:
+      return "wilson";
+    case IntervalKind::kWilsonOverTrials:
+      return "wilson_trials";
+  }
+  return "";
+}
+
+// greedy word wrap at `width` columns, every line starting with `prefix`; a "%" stays with the
+// number before it
+std::string Wrap(const std::string& text, std::size_t width, const std::string& prefix = "") {
+  std::vector<std::string> words;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    std::string word = text.substr(start, end - start);
+    if (!word.empty() && (word[0] == '%' || word.rfind("\\%", 0) == 0) && !words.empty()) {
+      words.back() += " " + word;
+    } else if (!word.empty()) {
+      words.push_back(word);
+    }
+    start = end + 1;
+  }
+  std::string out, line = prefix;
+  for (const std::string& word : words) {
+    if (line.size() > prefix.size() && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line = prefix;
+    }
+    if (line.size() > prefix.size()) line += ' ';
+    line += word;
+  }
+  if (line.size() > prefix.size()) out += line + "\n";
+  return out;
+}
+
+// "Rates (a, b): ...; values (c): ..." for the metrics of `table`
+std::string Legend(const Table& table, TableStyle style, bool* over_trials) {
+  std::vector<std::string> rates, values;
+  *over_trials = false;
+  for (const auto& m : table.metrics) {
+    bool rate = false;
+    for (const auto& row : table.rows) {
+      const Summary& s = row.metrics.at(m);
+      rate = rate || s.rate;
+      *over_trials = *over_trials || s.interval == IntervalKind::kWilsonOverTrials;
+    }
+    if (!rate) {
+      const MetricInfo* info = FindMetric(m);
+      rate = info && info->kind == MetricKind::kRate;
+    }
+    (rate ? rates : values).push_back(style == TableStyle::kHeadline ? MetricLabel(m) : m);
+  }
+  std::string out;
+  if (!rates.empty()) {
+    out += fmt::format(
+        "Rates ({}): pooled proportion of their events over the trials [95 % Wilson score "
+        "interval].",
+        fmt::join(rates, ", "));
+  }
+  if (!values.empty()) {
+    if (!out.empty()) out += " ";
+    out += fmt::format(
+        "Values ({}): mean ± half-width of the 95 % Student-t interval over the "
+        "trials.",
+        fmt::join(values, ", "));
+  }
+  if (*over_trials) {
+    out +=
+        " *: the results do not record the rate's events per trial; each trial counts as one "
+        "event (approximate).";
+  }
+  return out;
+}
+
+}  // namespace
+
 Summary Summarize(const std::vector<double>& values) {
   Summary s;
   s.n = static_cast<int>(values.size());
@@ -103,12 +206,90 @@ Summary Summarize(const std::vector<double>& values) {
   double sum = 0.0;
   for (double v : values) sum += v;
   s.mean = sum / s.n;
+  s.lo = s.hi = s.mean;
   if (s.n < 2) return s;
   double ss = 0.0;
   for (double v : values) ss += (v - s.mean) * (v - s.mean);
   const double sd = std::sqrt(ss / (s.n - 1));
   s.ci95 = StudentT975(s.n - 1) * sd / std::sqrt(static_cast<double>(s.n));
+  s.lo = s.mean - s.ci95;
+  s.hi = s.mean + s.ci95;
+  s.interval = IntervalKind::kStudentT;
   return s;
+}
+
+Summary SummarizeRate(const std::vector<double>& rates, const std::vector<double>& events,
+                      bool one_per_trial) {
+  RPD_DEMAND(events.empty() || events.size() == rates.size(),
+             "SummarizeRate: one event count per trial");
+  Summary s;
+  s.rate = true;
+  s.n = static_cast<int>(rates.size());
+  if (one_per_trial || events.empty()) {
+    for (double r : rates) s.successes += std::clamp(r, 0.0, 1.0);
+    s.events = s.n;
+  } else {
+    for (std::size_t i = 0; i < rates.size(); ++i) {
+      const double e = std::max(0.0, events[i]);
+      s.successes += std::clamp(std::round(rates[i] * e), 0.0, e);
+      s.events += e;
+    }
+  }
+  if (s.events <= 0.0) return s;
+  s.mean = s.successes / s.events;
+  const WilsonInterval w = Wilson95(s.successes, s.events);
+  s.lo = w.lo;
+  s.hi = w.hi;
+  s.interval =
+      one_per_trial || !events.empty() ? IntervalKind::kWilson : IntervalKind::kWilsonOverTrials;
+  return s;
+}
+
+std::vector<std::string> RecordedMetrics(const ResultsDb& db) {
+  std::set<std::string> names;
+  for (const auto& t : db.Trials()) {
+    for (const auto& s : t.result.systems) {
+      for (const auto& [name, value] : TrialMetrics(s)) names.insert(name);
+    }
+  }
+  std::vector<std::string> out;
+  for (const MetricInfo& m : MetricCatalogue()) {
+    if (names.erase(m.name)) out.push_back(m.name);
+  }
+  out.insert(out.end(), names.begin(), names.end());
+  return out;
+}
+
+ReportSettings StoredReportSettings(const ResultsDb& db) {
+  const auto cells = db.Cells();
+  if (cells.empty()) return {};
+  try {
+    return core::LoadYamlString<ExperimentConfig>(cells.front().config, db.path()).report;
+  } catch (const Error& e) {
+    core::Logger().warn("{}: the stored config does not read ({}); default report settings",
+                        db.path(), e.what());
+    return {};
+  }
+}
+
+std::vector<std::string> HeadlineMetrics(const ResultsDb& db, const ReportSettings& report) {
+  const std::vector<std::string> recorded = RecordedMetrics(db);
+  if (report.headline.empty()) return DefaultHeadline(recorded);
+  std::vector<std::string> out;
+  for (const auto& m : report.headline) {
+    if (std::find(recorded.begin(), recorded.end(), m) != recorded.end()) {
+      out.push_back(m);
+    } else {
+      core::Logger().warn("{}: report.headline: metric '{}' is not in the results; left out",
+                          db.path(), m);
+    }
+  }
+  return out;
+}
+
+std::string MetricLabel(const std::string& metric) {
+  const MetricInfo* info = FindMetric(metric);
+  return info ? info->label : metric;
 }
 
 Table BuildTable(const ResultsDb& db, std::vector<std::string> group_by,
@@ -118,14 +299,16 @@ Table BuildTable(const ResultsDb& db, std::vector<std::string> group_by,
     for (const auto& [path, value] : cells.front().parameters) group_by.push_back(path);
   }
   const auto trials = db.Trials();
+  const std::vector<std::string> recorded = RecordedMetrics(db);
   if (metrics.empty()) {
-    std::set<std::string> names;
-    for (const auto& t : trials) {
-      for (const auto& s : t.result.systems) {
-        for (const auto& [name, value] : s.metrics) names.insert(name);
+    metrics = recorded;
+  } else {
+    for (const auto& m : metrics) {
+      if (std::find(recorded.begin(), recorded.end(), m) == recorded.end()) {
+        throw ConfigError(fmt::format("{}: metric '{}' is not in the results; they hold [{}]",
+                                      db.path(), m, fmt::join(recorded, ", ")));
       }
     }
-    metrics.assign(names.begin(), names.end());
   }
   Table table;
   table.group_by = group_by;
@@ -159,39 +342,78 @@ Table BuildTable(const ResultsDb& db, std::vector<std::string> group_by,
       row.system = system;
       row.trials = cell_trials;
       row.crashed = cell_crashed;
-      std::map<std::string, std::vector<double>> values;
+      // each trial's metrics of this system
+      std::vector<std::map<std::string, double>> per_trial;
       for (const auto& t : trials) {
         if (t.cell != cell.index) continue;
         for (const auto& s : t.result.systems) {
           if (s.system != system) continue;
-          for (const auto& [name, value] : s.metrics) values[name].push_back(value);
+          per_trial.push_back(TrialMetrics(s));
           row.failures += static_cast<int>(s.failures.size());
           for (const auto& f : s.failures) ++row.failure_classes[f.kind];
         }
       }
-      for (const auto& name : metrics) row.metrics[name] = Summarize(values[name]);
+      for (const auto& name : metrics) {
+        const MetricInfo* info = FindMetric(name);
+        std::vector<double> values, events;
+        bool events_known = info && info->kind == MetricKind::kRate && !info->denominator.empty();
+        for (const auto& m : per_trial) {
+          const auto it = m.find(name);
+          if (it == m.end()) continue;
+          values.push_back(it->second);
+          if (!events_known) continue;
+          const auto d = m.find(info->denominator);
+          if (d == m.end()) {
+            events_known = false;
+          } else {
+            events.push_back(d->second);
+          }
+        }
+        if (info && info->kind == MetricKind::kRate) {
+          if (!events_known) events.clear();
+          row.metrics[name] = SummarizeRate(values, events, info->denominator.empty());
+        } else {
+          row.metrics[name] = Summarize(values);
+        }
+      }
       table.rows.push_back(std::move(row));
     }
   }
   return table;
 }
 
-std::string FormatTable(const Table& table, const std::string& format) {
+std::string FormatSummary(const Summary& s) {
+  if (s.n == 0) return "-";
+  if (s.rate) {
+    if (s.interval == IntervalKind::kNone) return "-";
+    return fmt::format("{} [{}, {}]{}", FormatRateNumber(s.mean), FormatRateNumber(s.lo),
+                       FormatRateNumber(s.hi),
+                       s.interval == IntervalKind::kWilsonOverTrials ? "*" : "");
+  }
+  if (s.n == 1) return FormatNumber(s.mean);
+  return fmt::format("{} ± {}", FormatNumber(s.mean), FormatNumber(s.ci95));
+}
+
+std::string FormatTable(const Table& table, const std::string& format, TableStyle style) {
   if (format != "md" && format != "csv" && format != "latex") {
     throw ConfigError(fmt::format("--format: expected one of [md, csv, latex]; got '{}'", format));
   }
+  const bool full = style == TableStyle::kFull;
+  bool any_crashed = false;
+  for (const auto& row : table.rows) any_crashed = any_crashed || row.crashed > 0;
   std::vector<std::string> header = table.group_by;
   header.push_back("system");
   header.push_back("trials");
-  header.push_back("crashed");
-  header.push_back("failures");
+  if (full || any_crashed) header.push_back("crashed");
+  if (full) header.push_back("failures");
+  const std::size_t text_columns = table.group_by.size() + 1;
   for (const auto& m : table.metrics) {
     if (format == "csv") {
-      header.push_back(m + "_mean");
-      header.push_back(m + "_ci95");
-      header.push_back(m + "_n");
+      for (const char* suffix : {"_mean", "_lo", "_hi", "_n", "_events", "_interval"}) {
+        header.push_back(m + suffix);
+      }
     } else {
-      header.push_back(m);
+      header.push_back(full ? m : MetricLabel(m));
     }
   }
   std::vector<std::vector<std::string>> body;
@@ -199,25 +421,32 @@ std::string FormatTable(const Table& table, const std::string& format) {
     std::vector<std::string> cells = row.group;
     cells.push_back(row.system);
     cells.push_back(std::to_string(row.trials));
-    cells.push_back(std::to_string(row.crashed));
-    cells.push_back(std::to_string(row.failures));
+    if (full || any_crashed) cells.push_back(std::to_string(row.crashed));
+    if (full) cells.push_back(std::to_string(row.failures));
     for (const auto& m : table.metrics) {
       const Summary& s = row.metrics.at(m);
       if (format == "csv") {
-        cells.push_back(s.n ? fmt::format("{}", s.mean) : "");
-        cells.push_back(s.n > 1 ? fmt::format("{}", s.ci95) : "");
+        const bool defined = s.n > 0 && (!s.rate || s.events > 0);
+        const bool interval = s.interval != IntervalKind::kNone;
+        cells.push_back(defined ? fmt::format("{}", s.mean) : "");
+        cells.push_back(interval ? fmt::format("{}", s.lo) : "");
+        cells.push_back(interval ? fmt::format("{}", s.hi) : "");
         cells.push_back(std::to_string(s.n));
-      } else if (s.n == 0) {
-        cells.push_back("-");
-      } else if (s.n == 1) {
-        cells.push_back(FormatNumber(s.mean));
+        cells.push_back(s.rate ? fmt::format("{}", s.events) : "");
+        cells.push_back(IntervalName(s.interval));
       } else {
-        cells.push_back(fmt::format("{} {} {}", FormatNumber(s.mean),
-                                    format == "latex" ? "$\\pm$" : "±", FormatNumber(s.ci95)));
+        std::string text = FormatSummary(s);
+        if (format == "latex") {
+          const auto pm = text.find("±");
+          if (pm != std::string::npos) text.replace(pm, std::string("±").size(), "$\\pm$");
+        }
+        cells.push_back(text);
       }
     }
     body.push_back(std::move(cells));
   }
+  bool over_trials = false;
+  const std::string legend = Legend(table, style, &over_trials);
   std::string out;
   if (format == "md") {
     const auto line = [&](const std::vector<std::string>& cells) {
@@ -231,10 +460,10 @@ std::string FormatTable(const Table& table, const std::string& format) {
     };
     out += line(header);
     out += "|";
-    for (std::size_t i = 0; i < header.size(); ++i)
-      out += i < table.group_by.size() + 1 ? "---|" : "---:|";
+    for (std::size_t i = 0; i < header.size(); ++i) out += i < text_columns ? "---|" : "---:|";
     out += "\n";
     for (const auto& r : body) out += line(r);
+    if (!legend.empty()) out += "\n" + Wrap(legend, 100);
   } else if (format == "csv") {
     const auto line = [&](const std::vector<std::string>& cells) {
       std::string l;
@@ -248,8 +477,7 @@ std::string FormatTable(const Table& table, const std::string& format) {
     for (const auto& r : body) out += line(r);
   } else {
     out += "\\begin{tabular}{";
-    for (std::size_t i = 0; i < header.size(); ++i)
-      out += i < table.group_by.size() + 1 ? "l" : "r";
+    for (std::size_t i = 0; i < header.size(); ++i) out += i < text_columns ? "l" : "r";
     out += "}\n\\hline\n";
     const auto line = [&](const std::vector<std::string>& cells) {
       std::string l;
@@ -263,15 +491,21 @@ std::string FormatTable(const Table& table, const std::string& format) {
     out += "\\hline\n";
     for (const auto& r : body) out += line(r);
     out += "\\hline\n\\end{tabular}\n";
+    if (!legend.empty()) {
+      std::string text = Escape(legend, format);
+      for (std::size_t p = text.find("±"); p != std::string::npos; p = text.find("±", p)) {
+        text.replace(p, std::string("±").size(), "$\\pm$");
+      }
+      out += "\n\\par\\smallskip\n{\\footnotesize\n" + Wrap(text, 100) + "}\n";
+    }
   }
   // failures by class, when there are any
   std::set<std::string> classes;
   for (const auto& row : table.rows) {
     for (const auto& [k, n] : row.failure_classes) classes.insert(k);
   }
-  if (!classes.empty() && format != "csv") {
+  if (full && !classes.empty() && format != "csv") {
     out += format == "md" ? "\nFailures by class:\n\n" : "\n% failures by class\n";
-    Table f;
     std::vector<std::string> h = table.group_by;
     h.push_back("system");
     for (const auto& c : classes) h.push_back(c);

@@ -44,7 +44,8 @@ EvaluationSettings NonDefaultEvaluation() {
 ReportSettings NonDefaultReport() {
   ReportSettings r;
   r.group_by = {"oracle.error_rate", "segmenter.kind"};
-  r.metrics = {"success_rate", "questions"};
+  r.headline = {"success_rate_feasible", "dialog_questions"};
+  r.metrics = {"success_rate", "dialog_questions"};
   return r;
 }
 
@@ -79,6 +80,7 @@ TEST(ExperimentConfigRoundTripTest, EachSettingsStruct) {
       core::LoadYamlString<ReportSettings>(test::ExpectFullRoundTrip(NonDefaultReport()));
   EXPECT_EQ(r.group_by, NonDefaultReport().group_by);
   EXPECT_EQ(r.metrics, NonDefaultReport().metrics);
+  EXPECT_EQ(r.headline, NonDefaultReport().headline);
 }
 
 ExperimentConfig NonDefaultExperiment() {

@@ -1,5 +1,5 @@
 # The same experiment with 1 job, 2 jobs, 2 shards merged and (when mpirun exists) 2 MPI ranks
-# gives identical stored metrics (compared through `rpd table --format csv`, which holds every
+# gives identical stored metrics (compared through `rpd table --all --format csv`, which holds every
 # metric's mean, CI and count per cell and system, and the failure counts).
 set(config "${SOURCE_DIR}/tests/data/experiment/tiny_sweep.yaml")
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -10,7 +10,7 @@ function(run_rpd dir)
   endif()
 endfunction()
 function(table dir var)
-  execute_process(COMMAND "${RPD}" table "${WORK_DIR}/${dir}/tiny_sweep" --format csv
+  execute_process(COMMAND "${RPD}" table "${WORK_DIR}/${dir}/tiny_sweep" --all --format csv
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "rpd table ${dir} exited ${rc}: ${err}")

@@ -9,11 +9,19 @@ execute_process(COMMAND "${RPD}" run "${SOURCE_DIR}/tests/data/experiment/tiny_p
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rpd run exited ${rc}:\n${out}\n${err}")
 endif()
-# one trial of the full system: induced, OG3 dropped, OG2 a branch, two precondition disjuncts
-if(NOT out MATCHES "\\| full \\| 1 \\| 0 \\| [0-9]+ \\| 1.000 \\| 1.000 \\| 1.000 \\| 2.000 \\|")
+# the headline table (report.headline of the config): one trial of the full system, induced (a
+# rate: Wilson interval of 1 of 1), OG3 dropped, OG2 a branch, two precondition disjuncts; every
+# line fits 100 columns
+if(NOT out MATCHES "\\| full \\| 1 \\| 1.00 \\[0.21, 1.00\\] \\| 1.000 \\| 1.000 \\| 2.000 \\|")
   message(FATAL_ERROR "unexpected table:\n${out}")
 endif()
-foreach(f results.sqlite table.md table.csv table.tex config.yaml cells/0.yaml)
+string(REPLACE "±" "+" narrow "${out}")
+string(REGEX MATCH "[^\n]{101,}" long "${narrow}")
+if(long)
+  message(FATAL_ERROR "a line of the table is wider than 100 columns:\n${long}")
+endif()
+foreach(f results.sqlite table.md table.csv table.tex headline.md headline.tex report.html
+          plots/induced.svg config.yaml cells/0.yaml)
   if(NOT EXISTS "${results}/tiny_paper_case/${f}")
     message(FATAL_ERROR "rpd run did not write ${f}")
   endif()

@@ -8,4 +8,4 @@ segmenter: {kind: ground_truth}
 oracle: {kind: perfect}
 evaluation: {worlds: 2, simulate: false}
 baselines: [full]
-report: {metrics: [induced, groups_dropped, groups_conditioned, precondition_disjuncts]}
+report: {headline: [induced, groups_dropped, groups_conditioned, precondition_disjuncts]}

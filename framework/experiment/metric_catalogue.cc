@@ -1,0 +1,100 @@
+#include "framework/experiment/metric_catalogue.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/core/error.h"
+
+namespace rpd::experiment {
+
+const std::vector<MetricInfo>& MetricCatalogue() {
+  using K = MetricKind;
+  static const std::vector<MetricInfo> kCatalogue = {
+      {"demonstrated", K::kRate, "", "demonstrated",
+       "the trial's test demonstration completed on the simulated robot"},
+      {"segmentation_frame_accuracy", K::kValue, "", "frame accuracy",
+       "fraction of filtered samples the segmenter labelled right (trained segmenters)"},
+      {"segmentation_exact", K::kRate, "", "exact segmentation",
+       "the segmented BO sequence equals the true one"},
+      {"segmentation_edit_score", K::kValue, "", "edit score",
+       "segmental edit score of the BO sequence, 0 to 100"},
+      {"induced", K::kRate, "", "induced", "induction returned a plan"},
+      {"groups", K::kValue, "", "groups", "object groups of the demonstration"},
+      {"groups_kept", K::kValue, "", "groups kept", "groups the plan keeps"},
+      {"groups_conditioned", K::kValue, "", "branches", "groups kept under a branch condition"},
+      {"groups_dropped", K::kValue, "", "groups dropped", "groups dropped as needless"},
+      {"loops", K::kValue, "", "loops", "loops of the plan"},
+      {"precondition_disjuncts", K::kValue, "", "disjuncts",
+       "disjuncts of the plan's precondition"},
+      {"reproduces_demonstration", K::kRate, "", "reproduces demo",
+       "the plan, run on the demonstration's initial world, reaches its goal"},
+      {"worlds", K::kValue, "", "worlds", "test worlds the system ran in"},
+      {"worlds_feasible", K::kValue, "", "feasible worlds",
+       "test worlds labelled feasible (the goal can be reached)"},
+      {"worlds_infeasible", K::kValue, "", "infeasible worlds",
+       "test worlds labelled infeasible (refusing is right)"},
+      {"applicable_rate", K::kRate, "worlds", "applicable",
+       "test worlds in which the system found an applicable plan"},
+      {"success_rate", K::kRate, "worlds", "success", "test worlds whose goal was reached"},
+      {"success_rate_feasible", K::kRate, "worlds_feasible", "success (feasible)",
+       "feasible test worlds whose goal was reached"},
+      {"correct_refusal_rate", K::kRate, "worlds_infeasible", "correct refusals",
+       "infeasible test worlds the system refused"},
+      {"needless_per_world", K::kValue, "", "needless/world",
+       "needless manipulations executed per test world"},
+      {"path_length_m", K::kValue, "", "path (m)",
+       "tool path length of the successful executions, metres"},
+      {"execution_time_s", K::kValue, "", "exec. time (s)",
+       "simulated execution time of the successful executions, seconds"},
+      {"dialog_questions", K::kValue, "", "questions", "questions the dialog asked"},
+      {"dialog_items", K::kValue, "", "items", "items the user answered"},
+      {"dialog_corrections", K::kValue, "", "corrections", "corrections the user made"},
+  };
+  return kCatalogue;
+}
+
+std::vector<std::string> MetricNames() {
+  std::vector<std::string> names;
+  for (const MetricInfo& m : MetricCatalogue()) names.push_back(m.name);
+  return names;
+}
+
+const MetricInfo* FindMetric(std::string_view name) {
+  for (const MetricInfo& m : MetricCatalogue()) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> DefaultHeadline(const std::vector<std::string>& recorded) {
+  const auto has = [&](const char* name) {
+    return std::find(recorded.begin(), recorded.end(), name) != recorded.end();
+  };
+  std::vector<std::string> out;
+  for (const char* name : {"segmentation_frame_accuracy", "success_rate_feasible",
+                           "correct_refusal_rate", "dialog_questions"}) {
+    if (has(name)) out.push_back(name);
+  }
+  // results without any of them (a hand-made database): every recorded metric
+  if (out.empty()) out = recorded;
+  return out;
+}
+
+WilsonInterval Wilson95(double successes, double events) {
+  RPD_DEMAND(events > 0.0, "Wilson95: events must be positive");
+  RPD_DEMAND(successes >= 0.0 && successes <= events,
+             "Wilson95: successes must lie in [0, events]");
+  const double n = events;
+  const double p = successes / n;
+  const double z2 = kZ975 * kZ975;
+  const double denominator = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denominator;
+  const double half = kZ975 / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  WilsonInterval w;
+  // the bounds are exactly 0 and 1 at the ends (the formula gives them up to rounding)
+  w.lo = successes == 0.0 ? 0.0 : std::clamp(centre - half, 0.0, p);
+  w.hi = successes == events ? 1.0 : std::clamp(centre + half, p, 1.0);
+  return w;
+}
+
+}  // namespace rpd::experiment
