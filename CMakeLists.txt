@@ -20,7 +20,8 @@ set(RPD_ONLY_FOLDERS "" CACHE STRING
 
 # framework libraries, in dependency order (DESIGN.md section 2); a folder joins the build once it
 # has a CMakeLists.txt
-set(RPD_FRAMEWORK_FOLDERS core trace world language dialog robot demo analysis induction execution experiment)
+set(RPD_FRAMEWORK_FOLDERS core trace world language dialog robot demo analysis induction execution experiment
+                          interop)
 
 # the rpd executable's commands use every framework folder and oracles/: with a subset that lacks
 # one of them it is not built (nor tests/integration, which runs it), and RpdDependencies looks

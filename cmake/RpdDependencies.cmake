@@ -19,12 +19,14 @@ find_package(Threads REQUIRED)
 #   NLopt:            robot, analysis and what links them
 #   SUNDIALS:         demo (the CVODE wrapper) and experiment
 #   SuiteSparse:      demo (SUNDIALS' KLU), analysis, experiment
+#   HDF5:             interop (robomimic datasets)
 # The rpd executable (framework/cli) needs all of them; the top-level CMakeLists.txt builds it only
 # when every folder it uses is selected (RPD_BUILD_CLI).
 set(_rpd_need_simbody TRUE)
 set(_rpd_need_nlopt TRUE)
 set(_rpd_need_sundials TRUE)
 set(_rpd_need_suitesparse TRUE)
+set(_rpd_need_hdf5 TRUE)
 if(PROJECT_NAME STREQUAL "rpd" AND RPD_ONLY_FOLDERS AND NOT RPD_BUILD_CLI)
   function(_rpd_folders_need out)
     set(_need FALSE)
@@ -39,11 +41,12 @@ if(PROJECT_NAME STREQUAL "rpd" AND RPD_ONLY_FOLDERS AND NOT RPD_BUILD_CLI)
   _rpd_folders_need(_rpd_need_nlopt robot demo analysis execution experiment)
   _rpd_folders_need(_rpd_need_sundials demo experiment)
   _rpd_folders_need(_rpd_need_suitesparse demo analysis experiment)
+  _rpd_folders_need(_rpd_need_hdf5 interop)
   set(_rpd_skipped)
   if(NOT _rpd_need_simbody)
     list(APPEND _rpd_skipped Simbody urdfdom)
   endif()
-  foreach(_dep NLopt SUNDIALS SuiteSparse)
+  foreach(_dep NLopt SUNDIALS SuiteSparse HDF5)
     string(TOLOWER ${_dep} _lower)
     if(NOT _rpd_need_${_lower})
       list(APPEND _rpd_skipped ${_dep})
@@ -93,6 +96,13 @@ if(_rpd_need_suitesparse)
   endif()
   file(STRINGS "${RPD_SUITESPARSE_INCLUDE_DIR}/SuiteSparse_config.h" _ss_version_lines
        REGEX "#define SUITESPARSE_MAIN_VERSION|#define SUITESPARSE_SUB_VERSION|#define SUITESPARSE_SUBSUB_VERSION")
+endif()
+
+if(_rpd_need_hdf5)
+  # HDF5: the serial C library of libhdf5-dev by its own pkg-config name (Debian also ships an
+  # OpenMPI build, which the generic hdf5.pc may point to)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(RPD_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 endif()
 
 # SUNDIALS static, with its symbols kept out of any dynamic symbol table
