@@ -177,8 +177,9 @@ void AddEvaluateCommand(CLI::App& app) {
 void AddSynthesizeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "synthesize-traces",
-      "write kinematic synthetic pick&place traces with ground truth (test data until "
-      "`rpd generate` exists)");
+      "write kinematic synthetic pick&place traces with ground-truth labels: no robot, no "
+      "operator model, fast test data for the segmenters (`rpd generate` simulates real "
+      "demonstrations)");
   static int count = 10, manipulations = 2;
   static std::uint64_t seed = 1;
   static std::string out;
