@@ -7,8 +7,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -21,10 +21,18 @@ std::string ReadFile(const std::string& path) {
   if (!in) {
     throw IoError(fmt::format("{}: cannot open for reading: {}", path, std::strerror(errno)));
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // one allocation for a regular file (a stringstream copies and regrows: 40 % of reading a
+  // trace folder went there)
+  std::string out;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) out.reserve(size);
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    out.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw IoError(fmt::format("{}: read failed", path));
-  return ss.str();
+  return out;
 }
 
 void WriteFileAtomically(const std::string& path, std::string_view contents) {

@@ -1,5 +1,6 @@
 #include "framework/trace/trace_io.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -354,6 +355,8 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
       }
       trace.form = ParseHeader(SplitFields(line), file_name, &trace);
       columns = TraceColumnsOf(trace);
+      trace.samples.reserve(static_cast<size_t>(std::count(text.begin() + pos, text.end(), '\n')) +
+                            1);
       field_count = columns.size();
       have_header = true;
       continue;
