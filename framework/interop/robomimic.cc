@@ -71,12 +71,6 @@ void CheckTraces(const std::vector<RobomimicTrace>& traces) {
       }
     }
   }
-  for (const std::string& o : first.object_names) {
-    if (o == kObject || o.rfind("robot0_", 0) == 0) {
-      throw DataError(fmt::format("{}: object name '{}' collides with robomimic's observation keys",
-                                  TraceLabel(traces.front(), 0), o));
-    }
-  }
 }
 
 // the observations of sample k, key by key (RobomimicObservationKeys order)
@@ -90,12 +84,7 @@ Observations MakeObservations(const trace::Trace& t) {
   const std::size_t joints = t.joint_names.size();
   const std::size_t objects = t.object_names.size();
   Observations o;
-  o.widths = {3, 4, 2, joints};
-  for (std::size_t m = 0; m < objects; ++m) {
-    o.widths.push_back(3);
-    o.widths.push_back(4);
-  }
-  o.widths.push_back(7 * objects);
+  o.widths = {3, 4, 2, joints, 7 * objects};
   o.values.resize(o.widths.size());
   for (std::size_t k = 0; k < o.widths.size(); ++k) o.values[k].reserve(n * o.widths[k]);
   for (const trace::TraceSample& s : t.samples) {
@@ -103,12 +92,9 @@ Observations MakeObservations(const trace::Trace& t) {
     o.values[1].insert(o.values[1].end(), {s.q_WT[1], s.q_WT[2], s.q_WT[3], s.q_WT[0]});
     o.values[2].insert(o.values[2].end(), {0.5 * s.grip_width, -(0.5 * s.grip_width)});
     o.values[3].insert(o.values[3].end(), s.joint_positions.begin(), s.joint_positions.end());
-    std::vector<double>& all = o.values.back();
     for (std::size_t m = 0; m < objects; ++m) {
       const double* p = s.object_poses.data() + 7 * m;  // x y z qw qx qy qz
-      o.values[4 + 2 * m].insert(o.values[4 + 2 * m].end(), {p[0], p[1], p[2]});
-      o.values[5 + 2 * m].insert(o.values[5 + 2 * m].end(), {p[4], p[5], p[6], p[3]});
-      all.insert(all.end(), {p[0], p[1], p[2], p[4], p[5], p[6], p[3]});
+      o.values[4].insert(o.values[4].end(), {p[0], p[1], p[2], p[4], p[5], p[6], p[3]});
     }
   }
   return o;
@@ -141,7 +127,7 @@ void WriteDemo(const hdf5::Group& data, int index, const RobomimicTrace& rt, dou
   demo.WriteDoubles("rewards", rewards, n);
   demo.WriteIntegers("dones", dones, 64);
 
-  const std::vector<std::string> keys = RobomimicObservationKeys(t.object_names);
+  const std::vector<std::string> keys = RobomimicObservationKeys();
   const Observations o = MakeObservations(t);
   const hdf5::Group obs = demo.CreateGroup("obs");
   const hdf5::Group next = demo.CreateGroup("next_obs");
@@ -199,14 +185,8 @@ nlohmann::json EnvArgs(const std::vector<RobomimicTrace>& traces, double full_sc
 
 }  // namespace
 
-std::vector<std::string> RobomimicObservationKeys(const std::vector<std::string>& objects) {
-  std::vector<std::string> keys = {kEefPos, kEefQuat, kGripperQpos, kJointPos};
-  for (const std::string& o : objects) {
-    keys.push_back(o + "_pos");
-    keys.push_back(o + "_quat");
-  }
-  keys.push_back(kObject);
-  return keys;
+std::vector<std::string> RobomimicObservationKeys() {
+  return {kEefPos, kEefQuat, kGripperQpos, kJointPos, kObject};
 }
 
 void WriteRobomimic(const std::vector<RobomimicTrace>& traces, const std::string& path,
@@ -339,11 +319,7 @@ RobomimicTrace ReadDemo(const hdf5::Group& demo, const std::vector<std::string>&
   const std::vector<double> quat = obs.ReadDoubles(kEefQuat, {n, 4});
   const std::vector<double> qpos = obs.ReadDoubles(kGripperQpos, {n, 2});
   const std::vector<double> q = obs.ReadDoubles(kJointPos, {n, joints.size()});
-  std::vector<std::vector<double>> object_pos, object_quat;
-  for (const std::string& o : objects) {
-    object_pos.push_back(obs.ReadDoubles(o + "_pos", {n, 3}));
-    object_quat.push_back(obs.ReadDoubles(o + "_quat", {n, 4}));
-  }
+  const std::vector<double> poses = obs.ReadDoubles(kObject, {n, 7 * objects.size()});
   const hdf5::Group extra = demo.OpenGroup("rpd");
   const std::vector<double> times = extra.ReadDoubles("t", {n});
   const std::vector<double> counts = extra.ReadDoubles("grip_counts", {n});
@@ -381,9 +357,8 @@ RobomimicTrace ReadDemo(const hdf5::Group& demo, const std::vector<std::string>&
                              q.begin() + static_cast<std::ptrdiff_t>((k + 1) * joints.size()));
     s.object_poses.reserve(7 * objects.size());
     for (std::size_t m = 0; m < objects.size(); ++m) {
-      const double* p = object_pos[m].data() + 3 * k;
-      const double* r = object_quat[m].data() + 4 * k;  // x y z w
-      for (double v : {p[0], p[1], p[2], r[3], r[0], r[1], r[2]}) s.object_poses.push_back(v);
+      const double* p = poses.data() + 7 * (k * objects.size() + m);  // x y z qx qy qz qw
+      for (double v : {p[0], p[1], p[2], p[6], p[3], p[4], p[5]}) s.object_poses.push_back(v);
     }
   }
   return out;

@@ -21,9 +21,9 @@
 //     dones     (n,)          0, and 1 at the last sample
 //     obs/      robot0_eef_pos (n, 3) TCP position, m; robot0_eef_quat (n, 4) TCP orientation
 //               (x, y, z, w, robosuite's order); robot0_gripper_qpos (n, 2) the two jaws'
-//               positions (+width/2, -width/2), m; robot0_joint_pos (n, J), rad; per movable
-//               object OBJECT_pos (n, 3) and OBJECT_quat (n, 4, x y z w); object (n, 7M) all
-//               objects' (pos, quat) concatenated (robosuite's "object" key)
+//               positions (+width/2, -width/2), m; robot0_joint_pos (n, J), rad; object (n, 7M)
+//               the movable objects' poses, per object (in env_kwargs.objects order) x, y, z,
+//               qx, qy, qz, qw (robomimic's low-dimensional "object" key)
 //     next_obs/ the same keys one sample later (the last sample repeated)
 //     rpd/      t (n,) s; grip_counts (n,) encoder counts; bo_label (n,) int8, the ground-truth
 //               BO index (trace::BoIndex: 0 transfer .. 4 ungrip), -1 none (attribute names);
@@ -72,7 +72,7 @@ void WriteRobomimic(const std::vector<RobomimicTrace>& traces, const std::string
 /// attribute, a wrong shape or element type, or inconsistent counts.
 std::vector<RobomimicTrace> ReadRobomimic(const std::string& path);
 
-/// The observation keys of a demo, in file order, for `objects` (the movable objects' names).
-std::vector<std::string> RobomimicObservationKeys(const std::vector<std::string>& objects);
+/// The observation keys of a demo (obs/ and next_obs/), in file order.
+std::vector<std::string> RobomimicObservationKeys();
 
 }  // namespace rpd::interop

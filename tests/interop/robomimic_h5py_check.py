@@ -42,9 +42,6 @@ def main():
     joints, objects = kwargs["joints"], kwargs["objects"]
     widths = {"robot0_eef_pos": 3, "robot0_eef_quat": 4, "robot0_gripper_qpos": 2,
               "robot0_joint_pos": len(joints), "object": 7 * len(objects)}
-    for o in objects:
-        widths[o + "_pos"] = 3
-        widths[o + "_quat"] = 4
     # SequenceDataset.load_demo_info: every key of data is demo_<int>, sorted by that int
     demos = list(data.keys())
     order = np.argsort([int(d[5:]) for d in demos])
@@ -84,10 +81,12 @@ def main():
                       (ep, prefix, key, values.shape, (n, width)))
                 check(values.dtype.kind == "f", "%s/%s/%s: not float" % (ep, prefix, key))
                 values[()].astype("float32")
-            for key in ["robot0_eef_quat"] + [o + "_quat" for o in objects]:
-                norms = np.linalg.norm(group[key][()], axis=1)
-                check(np.allclose(norms, 1.0, atol=1e-9), ep + "/" + prefix + "/" + key +
-                      ": not unit quaternions")
+            quats = [group["robot0_eef_quat"][()]]
+            poses = group["object"][()].reshape(n, len(objects), 7)
+            quats += [poses[:, m, 3:7] for m in range(len(objects))]
+            for q in quats:
+                check(np.allclose(np.linalg.norm(q, axis=1), 1.0, atol=1e-9),
+                      ep + "/" + prefix + ": not unit quaternions")
         for key in widths:
             obs, nxt = demo["obs"][key][()], demo["next_obs"][key][()]
             check(np.array_equal(nxt[:-1], obs[1:]) and np.array_equal(nxt[-1], obs[-1]),

@@ -152,7 +152,7 @@ TEST(RobomimicTest, LayoutIsRobomimics) {
     EXPECT_EQ(dones.back(), 1);
     for (const char* group : {"obs", "next_obs"}) {
       const hdf5::Group obs = demo.OpenGroup(group);
-      const auto keys = RobomimicObservationKeys(t.object_names);
+      const auto keys = RobomimicObservationKeys();
       EXPECT_EQ(obs.Children().size(), keys.size());
       for (const auto& key : keys) EXPECT_TRUE(obs.Has(key)) << key;
       const auto quat = obs.ReadDoubles("robot0_eef_quat", {n, 4});
@@ -160,9 +160,10 @@ TEST(RobomimicTest, LayoutIsRobomimics) {
       EXPECT_EQ(quat[0], t.samples[k].q_WT[1]);  // x first
       EXPECT_EQ(quat[3], t.samples[k].q_WT[0]);  // w last
       EXPECT_EQ(obs.DatasetShape("robot0_joint_pos"), (hdf5::Shape{n, 6}));
-      EXPECT_EQ(obs.DatasetShape("cyl1_pos"), (hdf5::Shape{n, 3}));
-      EXPECT_EQ(obs.DatasetShape("cub1_quat"), (hdf5::Shape{n, 4}));
-      EXPECT_EQ(obs.DatasetShape("object"), (hdf5::Shape{n, 14}));
+      const auto objects = obs.ReadDoubles("object", {n, 14});
+      // cub1 (the second object): x first, qw last
+      EXPECT_EQ(objects[7], t.samples[k].object_poses[7]);
+      EXPECT_EQ(objects[13], t.samples[k].object_poses[10]);
       const auto qpos = obs.ReadDoubles("robot0_gripper_qpos", {n, 2});
       EXPECT_EQ(qpos[0] - qpos[1], t.samples[k].grip_width);
     }
@@ -317,10 +318,10 @@ TEST(RobomimicImportTest, WrongShape) {
   const std::string rows = ExportForBreaking();
   {
     Mutable m(rows);
-    m.Delete("/data/demo_1/obs/cyl1_pos");
-    m.Open("/data/demo_1/obs").WriteDoubles("cyl1_pos", std::vector<double>(9, 0.0), 3, 3);
+    m.Delete("/data/demo_1/obs/object");
+    m.Open("/data/demo_1/obs").WriteDoubles("object", std::vector<double>(42, 0.0), 3, 14);
   }
-  ExpectImportError(rows, rows + ": /data/demo_1/obs/cyl1_pos: expected shape (6, 3); got (3, 3)");
+  ExpectImportError(rows, rows + ": /data/demo_1/obs/object: expected shape (6, 14); got (3, 14)");
 }
 
 TEST(RobomimicImportTest, WrongType) {
