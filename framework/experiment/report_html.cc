@@ -87,11 +87,12 @@ figcaption { font-size: 0.9em; color: #444; }
 pre { background: #f7f7f7; border: 1px solid #ddd; padding: 0.6em; overflow-x: auto; }
 p.legend { font-size: 0.85em; color: #444; }
 .crashed { color: #a00; }
+div.wide { overflow-x: auto; }
 )css";
 
 // a results table as HTML (the headline or the full style)
 std::string HtmlTable(const Table& table, TableStyle style) {
-  std::string out = "<table>\n<thead><tr>";
+  std::string out = "<div class=\"wide\"><table>\n<thead><tr>";
   for (const auto& g : table.group_by) out += "<th>" + Esc(g) + "</th>";
   out += "<th>system</th><th>trials</th>";
   if (style == TableStyle::kFull) out += "<th>crashed</th><th>failures</th>";
@@ -121,7 +122,7 @@ std::string HtmlTable(const Table& table, TableStyle style) {
     }
     out += "</tr>\n";
   }
-  out += "</tbody>\n</table>\n";
+  out += "</tbody>\n</table></div>\n";
   // the legend of the text formats (its last paragraph)
   const std::string md = FormatTable(table, "md", style);
   const auto blank = md.find("\n\n");
@@ -221,8 +222,9 @@ std::string FormatHtmlReport(const ResultsDb& db, const std::vector<HtmlFigure>&
   if (!description.empty()) out += "<p>" + Esc(description) + "</p>\n";
   int crashed = 0;
   for (const auto& t : trials) crashed += t.result.crashed;
-  out += fmt::format("<p>{} cells, {} trials stored ({} crashed); results: <code>{}</code></p>\n",
-                     cells.size(), trials.size(), crashed, Esc(db.path()));
+  out += fmt::format("<p>{} cell{}, {} trial{} stored ({} crashed); results: <code>{}</code></p>\n",
+                     cells.size(), cells.size() == 1 ? "" : "s", trials.size(),
+                     trials.size() == 1 ? "" : "s", crashed, Esc(db.path()));
   out +=
       "<nav><a href=\"#headline\">headline</a><a href=\"#figures\">figures</a>"
       "<a href=\"#all-metrics\">all metrics</a><a href=\"#failures\">failure classes</a>"
@@ -304,7 +306,8 @@ std::string FormatHtmlReport(const ResultsDb& db, const std::vector<HtmlFigure>&
   // every trial: a row per (trial, system) with the headline metrics
   out += "<h2 id=\"trials\">Trials</h2>\n";
   out +=
-      "<table>\n<thead><tr><th>cell</th><th>trial</th><th>seed</th><th>status</th>"
+      "<div "
+      "class=\"wide\"><table>\n<thead><tr><th>cell</th><th>trial</th><th>seed</th><th>status</th>"
       "<th>system</th>";
   for (const auto& m : headline) out += "<th>" + Esc(MetricLabel(m)) + "</th>";
   out += "<th>failures</th></tr></thead>\n<tbody>\n";
@@ -348,7 +351,7 @@ std::string FormatHtmlReport(const ResultsDb& db, const std::vector<HtmlFigure>&
       out += "<td>" + (failures.empty() ? std::string("-") : failures) + "</td></tr>\n";
     }
   }
-  out += "</tbody>\n</table>\n";
+  out += "</tbody>\n</table></div>\n";
 
   // config and provenance
   out += "<h2 id=\"config\">Config</h2>\n";
