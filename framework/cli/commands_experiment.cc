@@ -42,15 +42,18 @@ CLI::App* PlotCommand(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
     if (sub->get_name() == "plot") return sub;
   }
-  return app.add_subcommand("plot", "draw figures");
+  return app.add_subcommand(
+      "plot",
+      "draw figures: a trace (rpd plot trace TRACE.csv) or an experiment (rpd plot RESULTS)");
 }
 
 // results/NAME/results.sqlite -> the headline table on stdout, results/NAME/table.{md,csv,tex}
-// (every metric), headline.{md,tex}, plots/METRIC.{png,svg} (the headline metrics) and report.html
-void WriteReports(const std::string& results_dir, bool print) {
+// (every metric), headline.{md,tex}, plots/METRIC.{png,svg} (the headline metrics) and report.html,
+// with the report settings of the config run
+void WriteReports(const std::string& results_dir, const experiment::ReportSettings& report,
+                  bool print) {
   namespace fs = std::filesystem;
   const experiment::ResultsDb db(DatabaseIn(results_dir), true);
-  const experiment::ReportSettings report = experiment::StoredReportSettings(db);
   const experiment::Table full = experiment::BuildTable(db, report.group_by, report.metrics);
   const experiment::Table headline =
       experiment::BuildTable(db, report.group_by, experiment::HeadlineMetrics(db, report));
@@ -84,7 +87,7 @@ void WriteReports(const std::string& results_dir, bool print) {
     }
   }
   core::WriteFileAtomically((fs::path(results_dir) / "report.html").string(),
-                            experiment::FormatHtmlReport(db, figures));
+                            experiment::FormatHtmlReport(db, figures, &report));
 }
 
 void AddExperimentCommands(CLI::App& app) {
@@ -140,7 +143,7 @@ void AddExperimentCommands(CLI::App& app) {
     if (experiment::MpiContext::Get().rank != 0) return;
     std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed: %s\n", summary.ran,
                  summary.skipped, summary.crashed, summary.database.c_str());
-    if (options.shard_count == 1) WriteReports(options.results_dir, true);
+    if (options.shard_count == 1) WriteReports(options.results_dir, e.base.report, true);
     if (summary.crashed > 0) throw ExitCode{3};
   });
 

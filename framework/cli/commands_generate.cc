@@ -20,7 +20,9 @@ CLI::App* PlotCommand(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
     if (sub->get_name() == "plot") return sub;
   }
-  auto* plot = app.add_subcommand("plot", "draw figures");
+  auto* plot = app.add_subcommand(
+      "plot",
+      "draw figures: a trace (rpd plot trace TRACE.csv) or an experiment (rpd plot RESULTS)");
   plot->require_subcommand(1);
   return plot;
 }

@@ -190,10 +190,9 @@ std::string Base64(const std::string& bytes) {
 }
 
 std::string FormatHtmlReport(const ResultsDb& db, const std::vector<HtmlFigure>& figures,
-                             const HtmlReportOptions& options) {
-  (void)options;
+                             const ReportSettings* report) {
   const std::string name = db.Meta("experiment");
-  const ReportSettings settings = StoredReportSettings(db);
+  const ReportSettings settings = report ? *report : StoredReportSettings(db);
   const std::vector<std::string> headline = HeadlineMetrics(db, settings);
   const Table headline_table = BuildTable(db, settings.group_by, headline);
   const Table full_table = BuildTable(db, settings.group_by, settings.metrics);
@@ -399,7 +398,7 @@ void WriteHtmlReport(const ResultsDb& db, const std::string& out_path,
       fs::remove_all(tmp);
     }
   }
-  core::WriteFileAtomically(out_path, FormatHtmlReport(db, figures, options));
+  core::WriteFileAtomically(out_path, FormatHtmlReport(db, figures));
 }
 
 }  // namespace rpd::experiment

@@ -27,8 +27,9 @@ struct HtmlReportOptions {
 };
 
 /// The page for `db`, with `figures` embedded in their order. Pure: reads the database only.
+/// `report`: the report settings to use (default: those stored with the results).
 std::string FormatHtmlReport(const ResultsDb& db, const std::vector<HtmlFigure>& figures,
-                             const HtmlReportOptions& options = {});
+                             const ReportSettings* report = nullptr);
 
 /// Draws the figures (plot.h; none when rpd was built without PLplot) into a temporary folder
 /// beside `out_path`, formats the page and writes it atomically to `out_path`. Throws IoError

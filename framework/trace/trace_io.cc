@@ -355,8 +355,12 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
       }
       trace.form = ParseHeader(SplitFields(line), file_name, &trace);
       columns = TraceColumnsOf(trace);
-      trace.samples.reserve(static_cast<size_t>(std::count(text.begin() + pos, text.end(), '\n')) +
-                            1);
+      if (pos < text.size()) {
+        trace.samples.reserve(
+            static_cast<size_t>(
+                std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) +
+            1);
+      }
       field_count = columns.size();
       have_header = true;
       continue;

@@ -96,6 +96,7 @@ TEST(DemoConfigRoundTripTest, DemonstratorConfigWithItsNestedConfigs) {
   c.nudge_speed = 0.005;
   c.jaw_alignment = 0.0004;
   c.workspace_margin = 0.015;
+  c.record_state = false;
   const DemonstratorConfig back =
       core::LoadYamlString<DemonstratorConfig>(test::ExpectFullRoundTrip(c));
   EXPECT_EQ(back.teach_bowl.deadband_counts, c.teach_bowl.deadband_counts);
@@ -106,6 +107,7 @@ TEST(DemoConfigRoundTripTest, DemonstratorConfigWithItsNestedConfigs) {
   EXPECT_EQ(back.simulation.settle_tolerance, s.settle_tolerance);
   EXPECT_EQ(back.ik_seed, c.ik_seed);
   EXPECT_EQ(back.workspace_margin, c.workspace_margin);
+  EXPECT_EQ(back.record_state, c.record_state);
 }
 
 TEST(DemoConfigRoundTripTest, OperatorProfileWithEveryDistributionKind) {

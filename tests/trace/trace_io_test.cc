@@ -163,6 +163,8 @@ TEST(TraceIoTest, StateColumnsRoundTripExactly) {
   EXPECT_EQ(back.object_names, trace.object_names);
   EXPECT_EQ(back.samples, trace.samples);
   EXPECT_EQ(FormatTraceCsv(back), text);
+  // a header without a line end and without samples
+  EXPECT_EQ(ParseTraceCsv(header + kStateColumns, "h.csv").samples.size(), 0u);
   // a trace without them reads without them
   EXPECT_FALSE(ParseTraceCsv(FormatTraceCsv(MakeGripTrace()), "g.csv").HasState());
 }
