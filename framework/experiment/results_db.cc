@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include "framework/core/error.h"
@@ -83,6 +84,15 @@ CREATE TABLE IF NOT EXISTS failures(cell INTEGER NOT NULL, trial INTEGER NOT NUL
                                     class TEXT NOT NULL, reason TEXT NOT NULL,
                                     PRIMARY KEY(cell, trial, system, seq));
 )sql";
+
+// a resolved config without its `report:` settings (they do not change results)
+std::string WithoutReport(const std::string& yaml) {
+  YAML::Node node = YAML::Load(yaml);
+  if (node.IsMap()) node.remove("report");
+  YAML::Emitter out;
+  out << node;
+  return out.c_str();
+}
 
 std::string ParametersJson(const std::vector<std::pair<std::string, std::string>>& parameters) {
   nlohmann::json j = nlohmann::json::array();
@@ -174,11 +184,31 @@ void ResultsDb::InitializeOrCheck(const Experiment& experiment,
           "rerun with --fresh to start over",
           path_, c.index, c.key));
     }
-    if (match->key != c.key || match->config != c.resolved_yaml) {
+    if (match->key != c.key || WithoutReport(match->config) != WithoutReport(c.resolved_yaml)) {
       throw ConfigError(fmt::format(
           "{}: cell {} ({}) changed since its results were stored; rerun with --fresh to start "
           "over",
           path_, c.index, c.key));
+    }
+  }
+  // `report:` only says how results are shown: a change keeps the results and is stored
+  std::vector<const Cell*> restyled;
+  for (const Cell& c : experiment.cells) {
+    for (const auto& s : stored) {
+      if (s.index == c.index && s.config != c.resolved_yaml) restyled.push_back(&c);
+    }
+  }
+  if (!restyled.empty()) {
+    Exec("BEGIN IMMEDIATE");
+    try {
+      Statement update(db_, "UPDATE cells SET config = ? WHERE cell = ?", path_);
+      for (const Cell* c : restyled) update.Bind(1, c->resolved_yaml).Bind(2, c->index).Run();
+      Statement meta(db_, "UPDATE meta SET value = ? WHERE key = 'config'", path_);
+      meta.Bind(1, experiment.text).Run();
+      Exec("COMMIT");
+    } catch (...) {
+      Exec("ROLLBACK");
+      throw;
     }
   }
   if (stored.size() != experiment.cells.size()) {

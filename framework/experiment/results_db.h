@@ -45,7 +45,9 @@ class ResultsDb {
 
   /// Records the experiment, its cells and provenance in a fresh database, or checks that an
   /// existing one holds the same experiment: a cell whose resolved config differs, or a different
-  /// experiment name, throws ConfigError ("... changed; rerun with --fresh to start over").
+  /// experiment name, throws ConfigError ("... changed; rerun with --fresh to start over"). A
+  /// difference in `report:` only (how results are shown) keeps the results and stores the new
+  /// settings and config text.
   void InitializeOrCheck(const Experiment& experiment, const core::Provenance& provenance);
 
   /// Copies the experiment record (meta, provenance, cells) of `other` into this database if it

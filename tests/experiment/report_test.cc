@@ -262,6 +262,25 @@ TEST(ReportTest, UnknownMetricIsAnError) {
   }
 }
 
+TEST(ReportTest, ChangedReportSettingsKeepTheResults) {
+  const std::string path = MakeDb();
+  const std::string base =
+      "name: report\ndescription: a hand-made <test> & database\ntrials: 3\n"
+      "oracle: {kind: noisy}\nbaselines: [full, no_dialog]\n"
+      "sweep: {oracle.error_rate: [0, 0.1]}\n";
+  {
+    ResultsDb db(path);
+    db.InitializeOrCheck(ParseExperiment(base + "report: {headline: [success_rate]}\n", "r.yaml"),
+                         {});
+    EXPECT_EQ(db.Trials().size(), 6u);
+    EXPECT_EQ(StoredReportSettings(db).headline, std::vector<std::string>{"success_rate"});
+    EXPECT_NE(db.Meta("config").find("headline: [success_rate]"), std::string::npos);
+    // anything else that changes is refused
+    EXPECT_THROW(db.InitializeOrCheck(ParseExperiment(base + "seed: 2\n", "r.yaml"), {}),
+                 ConfigError);
+  }
+}
+
 TEST(ReportTest, UnknownFormatIsAnError) {
   EXPECT_THROW(FormatTable(Table{}, "html"), ConfigError);
 }
