@@ -5,11 +5,14 @@ set(RPD_WARNING_FLAGS -Wall -Wextra -Wpedantic)
 # The test executables' own code is compiled at -O1 whatever the build type (but Debug): most of a
 # test file's compile time is the optimizer working on GoogleTest's expanded macros, and the
 # framework code the tests call keeps the build type's flags. -O1 builds the tests with 22 % less
-# CPU time than -O3 (measured on 12 test files) and keeps their own loops fast.
+# CPU time than -O3 (measured on 12 test files) and keeps their own loops fast. At -O1, GCC 12's
+# -Wmaybe-uninitialized reports Eigen's own copy constructors (DenseStorage::smart_copy) in test
+# bodies, a known false positive of that optimization level; the test sources go without that one
+# warning, the framework's sources (built at the build type's level) keep it.
 set(RPD_TEST_OPTIMIZATION "" CACHE STRING
     "Optimization flag for the test executables' own sources (empty: -O1 unless Debug)")
 if(RPD_TEST_OPTIMIZATION STREQUAL "" AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set(RPD_TEST_OPTIMIZATION -O1)
+  set(RPD_TEST_OPTIMIZATION -O1 -Wno-maybe-uninitialized)
 endif()
 if(RPD_WERROR)
   list(APPEND RPD_WARNING_FLAGS -Werror)
