@@ -11,7 +11,7 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
 # The heavy libraries are looked for only when a selected folder needs them, so that a subset
-# such as RPD_ONLY_FOLDERS="core;world;language" configures, builds and tests on a machine without
+# such as RPD_ONLY_FOLDERS="core;trace;world;language" configures, builds and tests on a machine without
 # Simbody, urdfdom, NLopt, SUNDIALS or SuiteSparse (framework/language/README.md). With no subset
 # (the default build, and an installed rpdConfig.cmake, which includes this file from another
 # project) every one is required, as before. A folder needs the libraries of the folders it links:

@@ -9,6 +9,7 @@
 #include "framework/core/error.h"
 #include "framework/dialog/session.h"
 #include "framework/language/text_format.h"
+#include "framework/trace/bo_kind.h"
 
 namespace rpd::oracles {
 namespace {
@@ -97,8 +98,7 @@ std::vector<dialog::VariableChoice> ConsoleOracle::AskVariables(
       const auto eq = w.find('=');
       const auto k = Number(w.substr(0, eq), constants.size());
       if (!k) {
-        error = fmt::format("'{}' is not a number from 1 to {}", w.substr(0, eq),
-                            constants.size());
+        error = fmt::format("'{}' is not a number from 1 to {}", w.substr(0, eq), constants.size());
         break;
       }
       const std::string name = eq == std::string::npos ? names[*k] : w.substr(eq + 1);
@@ -134,19 +134,20 @@ dialog::SegmentationAnswer ConsoleOracle::Answer(const dialog::SegmentationQuest
   dialog::SegmentationAnswer a;
   a.accept = false;
   a.corrected = q.items;
-  static const std::set<std::string> kinds = {"transfer", "approach", "grip", "ungrip", "depart"};
   while (true) {
     out_ << "correction (NUMBER KIND; empty line: done)> ";
     const std::string line = ReadLine(waiting);
     if (line.empty()) return a;
     const auto w = Words(line);
     std::optional<int> k = w.size() == 2 ? Number(w[0], q.items.size()) : std::nullopt;
-    if (!k || !kinds.count(w[1])) {
-      out_ << "invalid input: expected a number from 1 to " << q.items.size()
-           << " and one of transfer, approach, grip, ungrip, depart; try again\n";
+    const std::optional<trace::BoKind> kind =
+        w.size() == 2 ? trace::ParseBoKind(w[1]) : std::nullopt;
+    if (!k || !kind) {
+      out_ << "invalid input: expected a number from 1 to " << q.items.size() << " and one of "
+           << fmt::format("{}", fmt::join(trace::BoNames(), ", ")) << "; try again\n";
       continue;
     }
-    a.corrected[*k].kind = w[1];
+    a.corrected[*k].kind = *kind;
   }
 }
 

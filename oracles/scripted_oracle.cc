@@ -192,7 +192,7 @@ dialog::SegmentationAnswer ScriptedOracle::Answer(const dialog::SegmentationQues
   if (!answers_.segmentation) return a;
   a.accept = answers_.segmentation->accept;
   for (const auto& item : answers_.segmentation->corrected) {
-    a.corrected.push_back({item.kind, item.first, item.last});
+    a.corrected.push_back({*trace::ParseBoKind(item.kind), item.first, item.last});
   }
   return a;
 }

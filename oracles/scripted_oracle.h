@@ -37,6 +37,7 @@
 #include "framework/core/yaml_archive.h"
 #include "framework/dialog/oracle.h"
 #include "framework/language/term.h"
+#include "framework/trace/bo_kind.h"
 
 namespace rpd::oracles {
 
@@ -94,8 +95,7 @@ struct ScriptedReviewItem {
   int last = -1;
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("kind", &kind, core::Required{},
-             core::OneOf{{"transfer", "approach", "grip", "ungrip", "depart"}});
+    a->Visit("kind", &kind, core::Required{}, core::OneOf{trace::BoNames()});
     a->Visit("first", &first);
     a->Visit("last", &last);
   }

@@ -82,7 +82,7 @@ world::Scenario SyntheticScenario(int n, int distractors = 0) {
 void BM_InduceSynthetic(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const world::Scenario s = SyntheticScenario(n);
-  const BoSequence bos = GroundTruthFromScenario(s);
+  const trace::BoSequence bos = GroundTruthFromScenario(s);
   for (auto _ : state) {
     oracles::AcceptAllOracle oracle;
     dialog::Session session(oracle);
@@ -103,7 +103,7 @@ BENCHMARK(BM_InduceSynthetic)
 void BM_InduceDistractors(benchmark::State& state) {
   const int d = static_cast<int>(state.range(0));
   const world::Scenario s = SyntheticScenario(8, d);
-  const BoSequence bos = GroundTruthFromScenario(s);
+  const trace::BoSequence bos = GroundTruthFromScenario(s);
   for (auto _ : state) {
     oracles::AcceptAllOracle oracle;
     dialog::Session session(oracle);
@@ -124,7 +124,7 @@ BENCHMARK(BM_InduceDistractors)
 void BM_InducePaperCase(benchmark::State& state) {
   const world::Scenario s =
       world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/paper_case.yaml");
-  const BoSequence bos = GroundTruthFromScenario(s);
+  const trace::BoSequence bos = GroundTruthFromScenario(s);
   for (auto _ : state) {
     oracles::PerfectOracle oracle(s, {});
     dialog::Session session(oracle);

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include <fmt/format.h>
-
 #include "framework/core/error.h"
 
 namespace rpd::analysis {
@@ -34,12 +32,6 @@ std::vector<BoSegment> Merge(const std::vector<BoSegment>& segments) {
   return out;
 }
 
-long Mm(double metres) { return std::lround(metres * 1000.0); }
-
-std::string FormatPoint(const Eigen::Vector3d& p) {
-  return fmt::format("({},{},{})", Mm(p.x()), Mm(p.y()), Mm(p.z()));
-}
-
 }  // namespace
 
 std::vector<BoSegment> SegmentsFromLabels(const std::vector<BoKind>& labels) {
@@ -66,46 +58,27 @@ std::vector<BoKind> LabelsFromSegments(const std::vector<BoSegment>& segments, i
   return labels;
 }
 
-std::vector<BoOperation> MakeOperations(const FilteredTrace& filtered,
-                                        const std::vector<BoSegment>& segments) {
-  std::vector<BoOperation> ops;
-  for (size_t k = 0; k < segments.size(); ++k) {
-    const BoSegment& s = segments[k];
-    RPD_DEMAND(
-        s.first >= 0 && s.last < static_cast<int>(filtered.vectors.size()) && s.first <= s.last,
-        "segment outside the filtered trace");
+std::vector<trace::DemoBo> InstantiateSegments(const FilteredTrace& filtered,
+                                               const std::vector<BoSegment>& segments) {
+  LabelsFromSegments(segments, static_cast<int>(filtered.vectors.size()));  // they tile it
+  std::vector<trace::DemoBo> bos;
+  for (const BoSegment& s : segments) {
     const FilteredVector& first = filtered.vectors[s.first];
     const FilteredVector& last = filtered.vectors[s.last];
-    BoOperation op;
-    op.kind = s.kind;
-    op.first_vector = s.first;
-    op.last_vector = s.last;
-    op.first_sample = first.sample;
-    op.last_sample = last.sample;
-    op.source = s.first > 0 ? filtered.vectors[s.first - 1].p_WT : first.p_WT;
-    op.destination = last.p_WT;
-    op.grip_counts = last.grip_counts;
-    ops.push_back(op);
+    trace::DemoBo bo;
+    bo.kind = s.kind;
+    bo.p_start_W = s.first > 0 ? filtered.vectors[s.first - 1].p_WT : first.p_WT;
+    bo.p_end_W = last.p_WT;
+    bo.yaw = trace::ToolYaw(last.q_WT);
+    bo.grip_width = last.grip_width;
+    bo.grip_counts = last.grip_counts;
+    bo.first_sample = first.sample;
+    bo.last_sample = last.sample;
+    bo.first_vector = s.first;
+    bo.last_vector = s.last;
+    bos.push_back(bo);
   }
-  return ops;
-}
-
-std::string FormatOperation(const BoOperation& op) {
-  if (IsGripperOp(op.kind)) {
-    return fmt::format("{}({},({}))", trace::BoName(op.kind), FormatPoint(op.destination),
-                       std::lround(op.grip_counts));
-  }
-  return fmt::format("{}({},{})", trace::BoName(op.kind), FormatPoint(op.source),
-                     FormatPoint(op.destination));
-}
-
-std::string FormatOperations(const std::vector<BoOperation>& ops) {
-  std::string out;
-  for (const BoOperation& op : ops) {
-    out +=
-        fmt::format("({} {}) {}\n", trace::BoIndex(op.kind), op.first_vector, FormatOperation(op));
-  }
-  return out;
+  return bos;
 }
 
 std::vector<BoSegment> PostProcessLabels(const std::vector<BoKind>& labels,

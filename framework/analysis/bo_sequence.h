@@ -1,7 +1,7 @@
 #pragma once
 
-// The analysis result: the BO sequence with its parameters (seed Figure 8), and the decoding
-// steps that turn per-vector labels or activations into it.
+// The decoding steps that turn per-vector labels or activations into BO segments, and the BO
+// sequence with its parameters (seed Figure 8; the value type trace::BoSequence) built from them.
 //
 // BO graph (seed Figure 4), as states with the gripper free or holding:
 //   transfer(free) -> approach(free) -> grip -> depart(holding) -> transfer(holding)
@@ -10,13 +10,13 @@
 //   another one without being released).
 // A demonstration starts free with a transfer or an approach.
 
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "framework/analysis/filter.h"
 #include "framework/trace/bo_kind.h"
+#include "framework/trace/bo_sequence.h"
 
 namespace rpd::analysis {
 
@@ -29,41 +29,19 @@ struct BoSegment {
   bool operator==(const BoSegment&) const = default;
 };
 
-/// One instantiated BO (seed Figure 8): its span and parameters.
-struct BoOperation {
-  trace::BoKind kind = trace::BoKind::kTransfer;
-  /// First filtered vector of the BO (the "start vector in filtered trace" of Figure 8) and last.
-  int first_vector = 0;
-  int last_vector = 0;
-  /// Raw sample indices of those vectors.
-  int first_sample = 0;
-  int last_sample = 0;
-  /// Start and destination frames (positions, metres): s = the position where the previous BO
-  /// ended (the first vector's own position for the first BO), d = the position at the last
-  /// vector. For grip / ungrip only `destination` (the TCP at the end) is printed.
-  Eigen::Vector3d source = Eigen::Vector3d::Zero();
-  Eigen::Vector3d destination = Eigen::Vector3d::Zero();
-  /// Gripper encoder at the last vector, counts (printed for grip / ungrip).
-  double grip_counts = 0;
-};
-
 /// Runs of equal labels. Empty labels give no segments.
 std::vector<BoSegment> SegmentsFromLabels(const std::vector<trace::BoKind>& labels);
 
 /// Per-vector labels of `segments` (which must tile 0..n-1 in order; aborts otherwise).
 std::vector<trace::BoKind> LabelsFromSegments(const std::vector<BoSegment>& segments, int n);
 
-/// The BO sequence with parameters for `segments` of `filtered` (segments tile the trace).
-std::vector<BoOperation> MakeOperations(const FilteredTrace& filtered,
-                                        const std::vector<BoSegment>& segments);
-
-/// Figure 8 text of one BO, in millimetres rounded to integers and encoder counts:
-/// "transfer((220,92,378),(220,223,402))", "grip((220,223,429),(2692))".
-std::string FormatOperation(const BoOperation& op);
-
-/// The whole sequence, one BO a line, each prefixed with "(ID START) " as in Figure 8
-/// (ID = BoIndex, START = first filtered vector): "(0 2) transfer((220,92,378),(220,223,402))".
-std::string FormatOperations(const std::vector<BoOperation>& ops);
+/// The BOs of `segments` of `filtered` (segments tile the trace; aborts otherwise), as seed
+/// Figure 8 instantiates them: start = the position of the vector before the segment (the first
+/// vector's own for the first BO), i.e. where the previous BO ended; end = the position at its
+/// last vector; yaw (trace::ToolYaw), grip width and counts at its last vector; raw sample and
+/// vector spans; group unknown (-1). Print them with trace::FormatBoSequence.
+std::vector<trace::DemoBo> InstantiateSegments(const FilteredTrace& filtered,
+                                               const std::vector<BoSegment>& segments);
 
 /// Heuristic post-processing of per-vector labels along the BO graph (the seed's "heuristics
 /// about possible operation sequences"), in this order:

@@ -77,6 +77,8 @@ FilteredTrace FilterTrace(const trace::Trace& trace, const FilterOptions& option
     v.sample = i;
     v.t = s.t;
     v.p_WT = p.row(i).transpose();
+    v.q_WT = s.q_WT;
+    v.grip_width = s.grip_width;
     v.grip_counts = s.grip_counts;
     v.grip_event = event;
     v.label = s.label;

@@ -16,6 +16,7 @@
 //     |p[i+1] - p[last kept]| <= max_step_m: dropped (so straight stretches become steps of at most
 //     max_step_m, whatever the speed of the demonstrator).
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -65,6 +66,10 @@ struct FilteredVector {
   double t = 0.0;
   /// TCP position (smoothed when smoothing is on), metres.
   Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
+  /// TCP orientation (w, x, y, z) of that sample; NaN in a minimal trace.
+  Eigen::Vector4d q_WT = Eigen::Vector4d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Jaw width of that sample, metres; NaN in a minimal trace.
+  double grip_width = std::numeric_limits<double>::quiet_NaN();
   /// Gripper encoder reading, counts.
   double grip_counts = 0.0;
   /// +1 when the gripper closes at this sample (counts drop by at least the threshold), -1 when it

@@ -314,6 +314,8 @@ SegmentationResult Segment(const SegmenterModel& model, const FilteredTrace& fil
     }
   }
   result.labels = LabelsFromSegments(result.segments, static_cast<int>(filtered.vectors.size()));
+  result.bos.bos = InstantiateSegments(filtered, result.segments);
+  result.bos.source = trace::SegmenterSource(c.kind);
   result.ok = true;
   return result;
 }

@@ -143,6 +143,10 @@ struct SegmentationResult {
   std::vector<trace::BoKind> labels;  // per filtered vector
   /// N x 5 activations (columns in BoIndex order) for the TDNN kinds; empty otherwise.
   Eigen::MatrixXd activations;
+  /// The segments as the BO sequence the induction takes (InstantiateSegments), source
+  /// "segmenter KIND"; its origin (trace file, scenario, rate) is the caller's to set
+  /// (trace::SetTraceOrigin), as is the model in the source.
+  trace::BoSequence bos;
 };
 
 /// Segments a filtered trace. Fails (ok = false) on an empty trace, for ground_truth without

@@ -1,5 +1,6 @@
 // rpd filter | train | segment | evaluate-segmenter | synthesize-traces: the analysis stage
-// (framework/analysis) from the command line.
+// (framework/analysis) from the command line; `rpd segment -o` writes the BO-sequence file
+// (framework/trace/bo_sequence_io.h).
 
 #include <cstdio>
 #include <filesystem>
@@ -15,11 +16,13 @@
 #include "framework/analysis/segmenter.h"
 #include "framework/analysis/synthetic_traces.h"
 #include "framework/cli/command_registry.h"
+#include "framework/cli/segment_trace.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/progress.h"
 #include "framework/core/random.h"
 #include "framework/core/yaml_archive.h"
+#include "framework/trace/bo_sequence_io.h"
 #include "framework/trace/trace_io.h"
 
 namespace rpd::cli {
@@ -130,24 +133,19 @@ void AddTrainCommand(CLI::App& app) {
 
 void AddSegmentCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "segment", "segment a trace and print its BO sequence as in the seed's Figure 8");
-  static std::string model_path, input;
+      "segment",
+      "segment a trace: print its BO sequence as in the seed's Figure 8 and, with -o, write the BO "
+      "file that `rpd induce --bos` reads");
+  static std::string model_path, input, output;
   cmd->add_option("--model", model_path, "model file (rpd train)")->required();
   cmd->add_option("trace", input, "trace CSV")->required();
+  cmd->add_option("-o,--output", output,
+                  "BO-sequence file to write (YAML, datasets/README.md); without it: print only");
   cmd->callback([] {
-    const analysis::SegmenterModel model = analysis::LoadSegmenterModel(model_path);
-    const trace::Trace t = trace::ReadTrace(input);
-    const analysis::FilteredTrace filtered = analysis::FilterTrace(t, model.config.filter);
-    const analysis::SegmentationResult result =
-        analysis::Segment(model, filtered, analysis::ContextOf(t));
-    if (!result.ok) {
-      std::fprintf(stderr, "rpd segment: %s: not segmentable: %s\n", input.c_str(),
-                   result.reason.c_str());
-      throw ExitCode{1};
-    }
-    std::fputs(
-        analysis::FormatOperations(analysis::MakeOperations(filtered, result.segments)).c_str(),
-        stdout);
+    const trace::BoSequence sequence =
+        SegmentTraceFile(model_path, input, trace::ReadTrace(input), "segment");
+    if (!output.empty()) trace::WriteBoSequence(sequence, output);
+    std::fputs(trace::FormatBoSequence(sequence.bos).c_str(), stdout);
   });
 }
 

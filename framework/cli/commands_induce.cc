@@ -1,50 +1,70 @@
-// rpd induce: the induction of a plan from a demonstration, with a dialog answered by an oracle
-// (framework/induction, oracles/). Prints the plan in the seed's Figure 12 form and its
-// precondition in Figure 13 form, writes the plan file (text format), optionally the transcript
-// and a knowledge-base entry.
+// rpd induce: the induction of a plan from a demonstration's BO sequence (a BO file of `rpd
+// segment -o`, a trace segmented here, a trace's ground truth or the scenario's script), with a
+// dialog answered by an oracle (framework/induction, oracles/). Prints the BO sequence it induced
+// from in the seed's Figure 8 form, the plan in Figure 12 form and its precondition in Figure 13
+// form, writes the plan file (text format), optionally the transcript and a knowledge-base entry.
 
 #include <cstdio>
 #include <iostream>
 
 #include <fmt/format.h>
 
-#include "framework/analysis/bo_sequence.h"
-#include "framework/analysis/evaluation.h"
-#include "framework/analysis/filter.h"
-#include "framework/analysis/segmenter.h"
 #include "framework/cli/command_registry.h"
+#include "framework/cli/segment_trace.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/demo/generate.h"
 #include "framework/dialog/session.h"
-#include "framework/experiment/pipeline.h"
+#include "framework/induction/bo_sequence.h"
 #include "framework/induction/induce.h"
 #include "framework/induction/knowledge_base.h"
 #include "framework/language/text_format.h"
+#include "framework/trace/bo_sequence.h"
+#include "framework/trace/bo_sequence_io.h"
 #include "framework/trace/trace_io.h"
 #include "oracles/registry.h"
 
 namespace rpd::cli {
 namespace {
 
+// every line indented by two spaces
+std::string Indent(const std::string& lines) {
+  std::string out;
+  size_t start = 0;
+  while (start < lines.size()) {
+    const size_t end = lines.find('\n', start);
+    out +=
+        "  " + lines.substr(start, end == std::string::npos ? std::string::npos : end - start + 1);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
 void AddInduceCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "induce",
       "induce a plan from a demonstration (seed section 3.2): object groups, forward trace, "
       "intention dialog, branches, object selection criteria, loops");
-  static std::string scenario_path, trace_path, model_path, truth_path,
+  static std::string scenario_path, bos_path, trace_path, model_path, truth_path,
       oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
   static double error_rate = 0.1;
   static std::uint64_t seed = 0;
   cmd->add_option("--scenario", scenario_path,
                   "scenario name or file (world, script, true intention)")
       ->required();
-  auto* trace_opt = cmd->add_option("--trace", trace_path, "trace CSV to segment (with --model)");
+  auto* bos_opt = cmd->add_option(
+      "--bos", bos_path,
+      "BO-sequence file (rpd segment -o); a segmenter's is reviewed first, with the trace it "
+      "names");
+  auto* trace_opt = cmd->add_option("--trace", trace_path,
+                                    "trace CSV to segment with --model (rpd segment, then --bos)");
   cmd->add_option("--model", model_path, "segmenter model (rpd train)")->needs(trace_opt);
   auto* truth_opt = cmd->add_option(
       "--ground-truth", truth_path,
-      "labelled trace CSV: its ground-truth BOs (neither: the scenario script's BOs)");
+      "labelled trace CSV: its ground-truth BOs (none of these: the scenario script's BOs)");
   trace_opt->excludes(truth_opt);
+  bos_opt->excludes(trace_opt)->excludes(truth_opt);
   std::vector<std::string> kinds;
   for (const auto& info : oracles::OracleRegistry()) kinds.push_back(info.name);
   cmd->add_option("--oracle", oracle_kind,
@@ -61,29 +81,33 @@ void AddInduceCommand(CLI::App& app) {
   cmd->callback([] {
     const world::Scenario scenario = world::LoadScenario(demo::ResolveScenarioPath(scenario_path));
     induction::InductionOptions options;
-    induction::BoSequence bos;
-    std::vector<dialog::ReviewItem> truth;
-    std::optional<trace::Trace> segmented;
-    if (!trace_path.empty()) {
-      if (model_path.empty()) throw ConfigError("rpd induce: --trace needs --model");
-      const trace::Trace t = trace::ReadTrace(trace_path);
-      const analysis::SegmenterModel model = analysis::LoadSegmenterModel(model_path);
-      const analysis::FilteredTrace filtered = analysis::FilterTrace(t, model.config.filter);
-      const analysis::SegmentationResult seg =
-          analysis::Segment(model, filtered, analysis::ContextOf(t));
-      if (!seg.ok) {
-        std::fprintf(stderr, "rpd induce: %s: not segmentable: %s\n", trace_path.c_str(),
-                     seg.reason.c_str());
-        throw ExitCode{1};
+    trace::BoSequence bos;
+    std::optional<trace::Trace> segmented;  // the trace a segmenter's BOs lie in
+    if (!bos_path.empty()) {
+      bos = trace::ReadBoSequence(bos_path);
+      if (!bos.scenario.empty() && bos.scenario != scenario.name()) {
+        throw ConfigError(
+            fmt::format("rpd induce: --bos {}: expected BOs of scenario '{}'; got "
+                        "'{}'",
+                        bos_path, scenario.name(), bos.scenario));
       }
-      bos = experiment::BosFromSegmentation(filtered, seg);
-      if (t.HasLabels()) truth = experiment::ReviewItems(induction::GroundTruthFromTrace(t));
-      segmented = t;
-      options.review_segmentation = true;
+      if (bos.FromSegmenter() && !bos.trace.empty()) segmented = trace::ReadTrace(bos.trace);
+    } else if (!trace_path.empty()) {
+      if (model_path.empty()) throw ConfigError("rpd induce: --trace needs --model");
+      segmented = trace::ReadTrace(trace_path);
+      bos = SegmentTraceFile(model_path, trace_path, *segmented, "induce");
     } else if (!truth_path.empty()) {
       bos = induction::GroundTruthFromTrace(trace::ReadTrace(truth_path));
+      bos.trace = truth_path;
     } else {
       bos = induction::GroundTruthFromScenario(scenario);
+    }
+    // a segmenter's BOs are reviewed first; the perfect and noisy oracles compare them with the
+    // trace's labels
+    options.review_segmentation = bos.FromSegmenter();
+    std::vector<dialog::ReviewItem> truth;
+    if (options.review_segmentation && segmented && segmented->HasLabels()) {
+      truth = induction::ReviewItems(induction::GroundTruthFromTrace(*segmented).bos);
     }
 
     oracles::OracleConfig config;
@@ -110,6 +134,8 @@ void AddInduceCommand(CLI::App& app) {
       throw ExitCode{1};
     }
     const auto& cost = session.transcript().cost;
+    std::printf("BO sequence (Figure 8), %s:\n%s", r.plan.sequence.source.c_str(),
+                Indent(trace::FormatBoSequence(r.plan.sequence.bos)).c_str());
     std::printf("postcondition of the demonstration (Figure 10):\n  %s\n",
                 induction::FormatDemonstrationPostcondition(r.plan).c_str());
     std::printf("intention (Figure 11):\n  %s\n",

@@ -17,6 +17,7 @@
 
 #include "framework/language/condition.h"
 #include "framework/language/term.h"
+#include "framework/trace/bo_kind.h"
 
 namespace rpd::dialog {
 
@@ -24,10 +25,10 @@ namespace rpd::dialog {
 enum class QuestionKind { kSegmentation, kIntention, kCriterion, kLoop };
 std::string_view QuestionKindName(QuestionKind kind);
 
-/// One BO of a segmentation as the review shows it: its kind ("transfer", ...) and its span of
-/// trace samples (inclusive; -1 when unknown).
+/// One BO of a segmentation as the review shows it: its kind and its span of trace samples
+/// (inclusive; -1 when unknown).
 struct ReviewItem {
-  std::string kind;
+  trace::BoKind kind = trace::BoKind::kTransfer;
   int first = -1;
   int last = -1;
   bool operator==(const ReviewItem&) const = default;
@@ -47,9 +48,9 @@ struct SegmentationAnswer {
 
 /// "Here are the postcondition atoms of group `group` (OG1, ...); which did you intend?"
 struct IntentionQuestion {
-  int group = 0;              // 0-based group index
-  std::string group_name;     // "OG1"
-  std::string object;         // the object manipulated by the group
+  int group = 0;                         // 0-based group index
+  std::string group_name;                // "OG1"
+  std::string object;                    // the object manipulated by the group
   std::vector<language::Literal> atoms;  // the offered atoms (positive literals)
   /// Constants occurring in the atoms that could become variables (object names, positions).
   std::vector<language::Term> constants;
@@ -75,7 +76,7 @@ struct CriterionQuestion {
   /// The criterion's literals: sensor literals grip_counts(O,n) and grip_frame(O,(x,y,z)) first,
   /// then every relation of the object at the grip (type, on/in, position).
   std::vector<language::Literal> literals;
-  std::vector<language::Term> constants;  // constants that could become variables
+  std::vector<language::Term> constants;     // constants that could become variables
   std::vector<std::string> suggested_names;  // one per constant, without '?'
 };
 struct CriterionAnswer {
@@ -87,8 +88,8 @@ struct CriterionAnswer {
 struct LoopQuestion {
   std::vector<int> groups;               // consecutive 0-based group indices
   std::vector<std::string> group_names;  // "OG1", ...
-  std::string body;       // the generalized body, in the text format (for display)
-  std::string proposal;   // the proposed end condition (text format), may be empty
+  std::string body;                      // the generalized body, in the text format (for display)
+  std::string proposal;                  // the proposed end condition (text format), may be empty
   std::string object_type;
 };
 struct LoopAnswer {

@@ -11,8 +11,6 @@
 namespace rpd::dialog {
 namespace {
 
-const std::set<std::string> kBoKinds = {"transfer", "approach", "grip", "ungrip", "depart"};
-
 void CheckIndices(const std::vector<int>& indices, size_t offered, const std::string& who,
                   const std::string& what) {
   std::set<int> seen;
@@ -27,22 +25,23 @@ void CheckIndices(const std::vector<int>& indices, size_t offered, const std::st
   }
 }
 
-void CheckVariables(const std::vector<VariableChoice>& vars, size_t offered,
-                    const std::string& who, const std::string& what) {
+void CheckVariables(const std::vector<VariableChoice>& vars, size_t offered, const std::string& who,
+                    const std::string& what) {
   std::set<int> seen;
   for (const auto& v : vars) {
     if (v.constant < 0 || static_cast<size_t>(v.constant) >= offered) {
-      throw DataError(fmt::format("{}: {}: constant {} was not offered (expected 1..{})", who,
-                                  what, v.constant + 1, offered));
+      throw DataError(fmt::format("{}: {}: constant {} was not offered (expected 1..{})", who, what,
+                                  v.constant + 1, offered));
     }
     if (!seen.insert(v.constant).second) {
       throw DataError(
           fmt::format("{}: {}: constant {} made a variable twice", who, what, v.constant + 1));
     }
     if (!IsValidVariableName(v.variable)) {
-      throw DataError(fmt::format("{}: {}: expected a variable name (letter, then letters, "
-                                  "digits, _ or -); got '{}'",
-                                  who, what, v.variable));
+      throw DataError(
+          fmt::format("{}: {}: expected a variable name (letter, then letters, "
+                      "digits, _ or -); got '{}'",
+                      who, what, v.variable));
     }
   }
 }
@@ -66,8 +65,8 @@ std::vector<std::string> VariableTexts(const std::vector<VariableChoice>& vars,
                                        const std::vector<language::Term>& constants) {
   std::vector<std::string> out;
   for (const auto& v : vars) {
-    out.push_back(fmt::format("{} -> ?{}", language::FormatTerm(constants[v.constant]),
-                              v.variable));
+    out.push_back(
+        fmt::format("{} -> ?{}", language::FormatTerm(constants[v.constant]), v.variable));
   }
   return out;
 }
@@ -86,16 +85,10 @@ void ValidateAnswer(const SegmentationQuestion&, const SegmentationAnswer& a,
                     const std::string& who) {
   if (a.accept) return;
   if (a.corrected.empty()) {
-    throw DataError(fmt::format("{}: segmentation review: expected a corrected BO sequence; got an "
-                                "empty one",
-                                who));
-  }
-  for (size_t i = 0; i < a.corrected.size(); ++i) {
-    if (!kBoKinds.count(a.corrected[i].kind)) {
-      throw DataError(fmt::format("{}: segmentation review: item {}: expected one of transfer, "
-                                  "approach, grip, ungrip, depart; got '{}'",
-                                  who, i + 1, a.corrected[i].kind));
-    }
+    throw DataError(
+        fmt::format("{}: segmentation review: expected a corrected BO sequence; got an "
+                    "empty one",
+                    who));
   }
 }
 
@@ -138,7 +131,8 @@ SegmentationAnswer Session::Ask(const SegmentationQuestion& q) {
     e.answer = {"accept"};
   } else {
     for (const auto& item : a.corrected) {
-      e.answer.push_back(fmt::format("{} [{}, {}]", item.kind, item.first, item.last));
+      e.answer.push_back(
+          fmt::format("{} [{}, {}]", trace::BoName(item.kind), item.first, item.last));
     }
     const size_t n = std::max(q.items.size(), a.corrected.size());
     for (size_t i = 0; i < n; ++i) {

@@ -2,4 +2,4 @@
 # robot), baselines and metrics (README.md).
 rpd_add_library(execution
   SOURCES execution.cc
-  PUBLIC_DEPS rpd::core rpd::world rpd::language rpd::robot rpd::induction fmt::fmt)
+  PUBLIC_DEPS rpd::core rpd::trace rpd::world rpd::language rpd::robot rpd::induction fmt::fmt)

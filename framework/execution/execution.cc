@@ -24,12 +24,12 @@ namespace rpd::execution {
 using language::Atom;
 using language::BasicOperation;
 using language::Binding;
-using language::BoKind;
 using language::Condition;
 using language::Conjunction;
 using language::Literal;
 using language::Operator;
 using language::Term;
+using trace::BoKind;
 
 std::string_view OutcomeClassName(OutcomeClass c) {
   switch (c) {
@@ -202,7 +202,7 @@ class SymbolicBackend final : public Backend {
     const int n = linear ? std::max(1, int(std::ceil((to - from).norm() / 0.02))) : 1;
     for (int i = 1; i <= n; ++i) {
       const Eigen::Vector3d p = from + (to - from) * (double(i) / n);
-      MoveReport ik = Reach(p, fmt::format("{} target", language::BoName(kind)));
+      MoveReport ik = Reach(p, fmt::format("{} target", trace::BoName(kind)));
       if (!ik.ok) return ik;
     }
     return r;
@@ -283,7 +283,7 @@ class SimulationBackend final : public Backend {
     out.duration = robot_->time() - t0;
     if (r.status == robot::MotionStatus::kUnreachable) {
       return {false, OutcomeClass::kIkUnreachable,
-              fmt::format("{} to {} mm: {}", language::BoName(kind), world::FormatPositionMm(to),
+              fmt::format("{} to {} mm: {}", trace::BoName(kind), world::FormatPositionMm(to),
                           r.reason),
               out.duration};
     }
@@ -1055,9 +1055,9 @@ ExecutionOutcome ExecuteProgram(const language::Program& program, const world::W
   return out;
 }
 
-language::Program DirectRepetitionProgram(const induction::BoSequence& demonstration) {
+language::Program DirectRepetitionProgram(const trace::BoSequence& demonstration) {
   language::Program p;
-  for (const induction::DemoBo& bo : demonstration) {
+  for (const trace::DemoBo& bo : demonstration.bos) {
     if (bo.kind == BoKind::kGrip || bo.kind == BoKind::kUngrip) {
       p.push_back(BasicOperation::Grip(bo.kind, language::Frame{bo.p_end_W, {}},
                                        std::isnan(bo.grip_counts) ? 0.0 : bo.grip_counts));
@@ -1069,7 +1069,7 @@ language::Program DirectRepetitionProgram(const induction::BoSequence& demonstra
   return p;
 }
 
-ExecutionOutcome ExecuteDirectRepetition(const induction::BoSequence& demonstration,
+ExecutionOutcome ExecuteDirectRepetition(const trace::BoSequence& demonstration,
                                          const world::World& world, const Condition& goal,
                                          const ExecutionOptions& options) {
   ExecutionOutcome out =

@@ -24,13 +24,13 @@
 #include <string_view>
 #include <vector>
 
-#include "framework/induction/bo_sequence.h"
 #include "framework/induction/knowledge_base.h"
 #include "framework/language/condition.h"
 #include "framework/language/operator.h"
 #include "framework/language/symbolic_state.h"
 #include "framework/robot/robot_model.h"
 #include "framework/robot/simulated_robot.h"
+#include "framework/trace/bo_sequence.h"
 #include "framework/world/relations.h"
 #include "framework/world/scenario.h"
 #include "framework/world/world.h"
@@ -182,8 +182,8 @@ ExecutionOutcome ExecuteProgram(const language::Program& program, const world::W
 
 /// Direct repetition (the seed's "RPD with direct repetition"): the demonstrated BOs with their
 /// frames unchanged, replayed without selection or checks.
-language::Program DirectRepetitionProgram(const induction::BoSequence& demonstration);
-ExecutionOutcome ExecuteDirectRepetition(const induction::BoSequence& demonstration,
+language::Program DirectRepetitionProgram(const trace::BoSequence& demonstration);
+ExecutionOutcome ExecuteDirectRepetition(const trace::BoSequence& demonstration,
                                          const world::World& world, const language::Condition& goal,
                                          const ExecutionOptions& options);
 

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "framework/analysis/bo_sequence.h"
 #include "framework/analysis/evaluation.h"
 #include "framework/analysis/filter.h"
 #include "framework/analysis/metrics.h"
@@ -123,7 +122,7 @@ struct Induced {
 };
 
 Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& config,
-                   const world::Scenario& scenario, const induction::BoSequence& bos,
+                   const world::Scenario& scenario, const trace::BoSequence& bos,
                    const std::vector<dialog::ReviewItem>& truth, const trace::Trace* segmented,
                    std::uint64_t seed) {
   oracles::OracleConfig oracle;
@@ -241,30 +240,6 @@ void AddExecutionMetrics(const std::vector<execution::ExecutionOutcome>& outcome
 
 }  // namespace
 
-std::vector<dialog::ReviewItem> ReviewItems(const induction::BoSequence& bos) {
-  std::vector<dialog::ReviewItem> out;
-  for (const auto& bo : bos) {
-    out.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
-  }
-  return out;
-}
-
-induction::BoSequence BosFromSegmentation(const analysis::FilteredTrace& filtered,
-                                          const analysis::SegmentationResult& seg) {
-  induction::BoSequence bos;
-  for (const auto& op : analysis::MakeOperations(filtered, seg.segments)) {
-    induction::DemoBo bo;
-    bo.kind = *language::BoKindFromName(trace::BoName(op.kind));
-    bo.p_start_W = op.source;
-    bo.p_end_W = op.destination;
-    bo.grip_counts = op.grip_counts;
-    bo.first_sample = op.first_sample;
-    bo.last_sample = op.last_sample;
-    bos.push_back(bo);
-  }
-  return bos;
-}
-
 TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
                              PipelineCache& cache_handle) {
   (void)trial;
@@ -299,11 +274,11 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
   const demo::Demonstration demonstration = demo::GenerateDemonstration(
       *scenario, *robot, *profile, core::DeriveSeed(seed, "", "demo"), demo_config);
   if (!demonstration.ok) return fail_all("demonstration_failed", demonstration.reason);
-  const induction::BoSequence truth_bos = induction::GroundTruthFromTrace(demonstration.trace);
-  const std::vector<dialog::ReviewItem> truth = ReviewItems(truth_bos);
+  const trace::BoSequence truth_bos = induction::GroundTruthFromTrace(demonstration.trace);
+  const std::vector<dialog::ReviewItem> truth = induction::ReviewItems(truth_bos.bos);
 
   // segmentation (ground truth: the labels themselves, no review)
-  induction::BoSequence bos;
+  trace::BoSequence bos;
   const trace::Trace* segmented = nullptr;
   std::map<std::string, double> segmentation_metrics;
   if (config.segmenter.kind == "ground_truth") {
@@ -325,7 +300,8 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     segmentation_metrics["segmentation_frame_accuracy"] = m.frame_accuracy;
     segmentation_metrics["segmentation_exact"] = m.exact_match;
     segmentation_metrics["segmentation_edit_score"] = m.edit_score;
-    bos = BosFromSegmentation(filtered, seg);
+    bos = seg.bos;
+    trace::SetTraceOrigin(demonstration.trace, "", &bos);
     segmented = &demonstration.trace;
   }
 

@@ -17,12 +17,8 @@
 #include <mutex>
 #include <string>
 
-#include "framework/analysis/filter.h"
-#include "framework/analysis/segmenter.h"
-#include "framework/dialog/question.h"
 #include "framework/experiment/experiment_config.h"
 #include "framework/experiment/trial_result.h"
-#include "framework/induction/bo_sequence.h"
 
 namespace rpd::experiment {
 
@@ -40,14 +36,6 @@ class PipelineCache {
  private:
   std::unique_ptr<Impl> impl_;
 };
-
-/// A segmenter's output as the induction's BO sequence (frames, grip counts and sample spans from
-/// the filtered vectors).
-induction::BoSequence BosFromSegmentation(const analysis::FilteredTrace& filtered,
-                                          const analysis::SegmentationResult& segmentation);
-
-/// The BOs as the segmentation-review dialog shows them (kind and raw sample span).
-std::vector<dialog::ReviewItem> ReviewItems(const induction::BoSequence& bos);
 
 /// Runs trial `trial` of `cell` with `seed` (see the file comment). Expected failures (a
 /// demonstration that fails, a trace that is not segmentable, no plan induced, a plan not

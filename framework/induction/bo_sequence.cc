@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
@@ -12,22 +11,11 @@
 namespace rpd::induction {
 namespace {
 
-language::BoKind FromTraceKind(trace::BoKind kind) {
-  auto k = language::BoKindFromName(trace::BoName(kind));
-  RPD_DEMAND(k.has_value(), "trace BO kind without a language BO kind");
-  return *k;
-}
+using trace::BoKind;
+using trace::DemoBo;
 
-double YawFromQuaternion(const Eigen::Vector4d& q) {
-  if (!q.allFinite()) return 0.0;
-  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
-  return world::YawOf(world::Pose(Eigen::Vector3d::Zero(),
-                                  quat.normalized() * Eigen::AngleAxisd(
-                                                          M_PI, Eigen::Vector3d::UnitX())));
-}
-
-DemoBo Motion(language::BoKind kind, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-              double yaw, double counts, double width, int group) {
+DemoBo Motion(BoKind kind, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double yaw,
+              double counts, double width, int group) {
   DemoBo bo;
   bo.kind = kind;
   bo.p_start_W = a;
@@ -51,11 +39,13 @@ double GripperEncoder::Width(double counts) const {
   return closed_width + slope * (counts - closed_counts);
 }
 
-BoSequence GroundTruthFromScenario(const world::Scenario& scenario,
-                                   const GroundTruthOptions& options) {
-  using language::BoKind;
+trace::BoSequence GroundTruthFromScenario(const world::Scenario& scenario,
+                                          const GroundTruthOptions& options) {
   world::World w = scenario.world;
-  BoSequence out;
+  trace::BoSequence sequence;
+  sequence.source = trace::kScriptSource;
+  sequence.scenario = scenario.name();
+  std::vector<DemoBo>& out = sequence.bos;
   Eigen::Vector3d tcp = w.manipulator().X_WT.position;
   const double open = w.manipulator().max_opening;
   const double open_counts = options.encoder.Counts(open);
@@ -91,49 +81,51 @@ BoSequence GroundTruthFromScenario(const world::Scenario& scenario,
                                   m.object, result.reason));
     }
   }
-  return out;
+  return sequence;
 }
 
-BoSequence GroundTruthFromTrace(const trace::Trace& trace) {
-  BoSequence out;
+trace::BoSequence GroundTruthFromTrace(const trace::Trace& trace) {
+  // runs of equal (label, group)
+  std::vector<BoKind> kinds;
+  std::vector<std::pair<int, int>> spans;
+  std::vector<int> groups;
   const auto& s = trace.samples;
   size_t i = 0;
   while (i < s.size()) {
     if (!s[i].label) {
-      throw DataError(fmt::format("trace sample {} (t = {} s): expected a ground-truth label; got "
-                                  "none",
-                                  i, s[i].t));
+      throw DataError(
+          fmt::format("trace sample {} (t = {} s): expected a ground-truth label; got "
+                      "none",
+                      i, s[i].t));
     }
     size_t j = i;
     while (j + 1 < s.size() && s[j + 1].label == s[i].label && s[j + 1].group == s[i].group) ++j;
-    DemoBo bo;
-    bo.kind = FromTraceKind(*s[i].label);
-    bo.p_start_W = out.empty() ? s[i].p_WT : out.back().p_end_W;
-    bo.p_end_W = s[j].p_WT;
-    bo.yaw = YawFromQuaternion(s[j].q_WT);
-    bo.grip_counts = s[j].grip_counts;
-    bo.grip_width = s[j].grip_width;
-    bo.first_sample = static_cast<int>(i);
-    bo.last_sample = static_cast<int>(j);
-    bo.group = s[i].group.value_or(-1);
-    out.push_back(bo);
+    kinds.push_back(*s[i].label);
+    spans.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    groups.push_back(s[i].group.value_or(-1));
     i = j + 1;
   }
-  return out;
+  trace::BoSequence sequence;
+  sequence.source = trace::kGroundTruthSource;
+  trace::SetTraceOrigin(trace, "", &sequence);
+  sequence.bos = SequenceFromSpans(trace, kinds, spans);
+  for (size_t k = 0; k < groups.size(); ++k) sequence.bos[k].group = groups[k];
+  return sequence;
 }
 
-BoSequence SequenceFromSpans(const trace::Trace& trace, const std::vector<language::BoKind>& kinds,
-                             const std::vector<std::pair<int, int>>& spans) {
+std::vector<DemoBo> SequenceFromSpans(const trace::Trace& trace, const std::vector<BoKind>& kinds,
+                                      const std::vector<std::pair<int, int>>& spans) {
   RPD_DEMAND(kinds.size() == spans.size(), "kinds and spans differ in size");
-  BoSequence out;
+  std::vector<DemoBo> out;
   const int n = static_cast<int>(trace.samples.size());
   int previous_last = -1;
   for (size_t k = 0; k < kinds.size(); ++k) {
     const auto [first, last] = spans[k];
     if (first < 0 || last < first || last >= n || first <= previous_last) {
-      throw DataError(fmt::format("BO {}: expected a span of samples in [{}, {}] after the "
-                                  "previous one; got [{}, {}]",
-                                  k + 1, previous_last + 1, n - 1, first, last));
+      throw DataError(
+          fmt::format("BO {}: expected a span of samples in [{}, {}] after the "
+                      "previous one; got [{}, {}]",
+                      k + 1, previous_last + 1, n - 1, first, last));
     }
     const auto& a = trace.samples[first];
     const auto& b = trace.samples[last];
@@ -141,7 +133,7 @@ BoSequence SequenceFromSpans(const trace::Trace& trace, const std::vector<langua
     bo.kind = kinds[k];
     bo.p_start_W = out.empty() ? a.p_WT : out.back().p_end_W;
     bo.p_end_W = b.p_WT;
-    bo.yaw = YawFromQuaternion(b.q_WT);
+    bo.yaw = trace::ToolYaw(b.q_WT);
     bo.grip_counts = b.grip_counts;
     bo.grip_width = b.grip_width;
     bo.first_sample = first;
@@ -152,16 +144,10 @@ BoSequence SequenceFromSpans(const trace::Trace& trace, const std::vector<langua
   return out;
 }
 
-std::string FormatDemoBo(const DemoBo& bo) {
-  auto mm = [](const Eigen::Vector3d& p) {
-    return fmt::format("({:.0f},{:.0f},{:.0f})", p.x() * 1000, p.y() * 1000, p.z() * 1000);
-  };
-  std::string name(language::BoName(bo.kind));
-  if (bo.kind == language::BoKind::kGrip || bo.kind == language::BoKind::kUngrip) {
-    const double c = std::isfinite(bo.grip_counts) ? bo.grip_counts : 0.0;
-    return fmt::format("{}({},({:.0f}))", name, mm(bo.p_end_W), c);
-  }
-  return fmt::format("{}({},{})", name, mm(bo.p_start_W), mm(bo.p_end_W));
+std::vector<dialog::ReviewItem> ReviewItems(const std::vector<DemoBo>& bos) {
+  std::vector<dialog::ReviewItem> out;
+  for (const DemoBo& bo : bos) out.push_back({bo.kind, bo.first_sample, bo.last_sample});
+  return out;
 }
 
 }  // namespace rpd::induction

@@ -12,10 +12,10 @@ namespace rpd::induction {
 namespace {
 
 using language::Atom;
-using language::BoKind;
 using language::Conjunction;
 using language::Literal;
 using language::Term;
+using trace::BoKind;
 
 Literal Pos(std::string predicate, std::vector<Term> args) {
   return Literal::Positive(Atom{std::move(predicate), std::move(args)});
@@ -95,7 +95,7 @@ Effects Fuse(const Effects& first, const Effects& second, const SpaceOverlap& ov
   return out;
 }
 
-GroupingResult FormObjectGroups(const BoSequence& bos) {
+GroupingResult FormObjectGroups(const std::vector<trace::DemoBo>& bos) {
   GroupingResult r;
   bool holding = false;
   bool open = false;
@@ -103,7 +103,7 @@ GroupingResult FormObjectGroups(const BoSequence& bos) {
   ObjectGroup g;
   auto fail = [&](size_t i, const std::string& what) {
     r.ok = false;
-    r.reason = fmt::format("BO {} ({}): {}", i + 1, FormatDemoBo(bos[i]), what);
+    r.reason = fmt::format("BO {} ({}): {}", i + 1, trace::FormatBo(bos[i]), what);
     r.groups.clear();
     return r;
   };
@@ -232,7 +232,7 @@ Conjunction PostOrder(const Conjunction& relations) {
 
 }  // namespace
 
-ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
+ForwardTrace TraceForward(const world::World& initial, const std::vector<trace::DemoBo>& bos,
                           const std::vector<ObjectGroup>& groups, const ForwardOptions& options) {
   ForwardTrace ft;
   ft.final_world = initial;
@@ -242,7 +242,7 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
   ft.bos.resize(bos.size());
   auto fail = [&](size_t i, const std::string& what) {
     ft.ok = false;
-    ft.reason = fmt::format("BO {} ({}): {}", i + 1, FormatDemoBo(bos[i]), what);
+    ft.reason = fmt::format("BO {} ({}): {}", i + 1, trace::FormatBo(bos[i]), what);
     return ft;
   };
   for (size_t gi = 0; gi < groups.size(); ++gi) {
@@ -254,7 +254,7 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
     bool at_rest = true;
     try {
       for (int i = span.first_bo; i <= span.last_bo; ++i) {
-        const DemoBo& bo = bos[i];
+        const trace::DemoBo& bo = bos[i];
         Effects& e = ft.bos[i];
         const bool held = w.manipulator().held.has_value();
         switch (bo.kind) {

@@ -60,7 +60,7 @@ struct GroupingResult {
 /// while holding, a grip without an approach before it, an ungrip while free, a depart with a
 /// free gripper that follows neither an ungrip nor a free approach, or a sequence that ends while
 /// holding.
-GroupingResult FormObjectGroups(const BoSequence& bos);
+GroupingResult FormObjectGroups(const std::vector<trace::DemoBo>& bos);
 
 /// STRIPS effects: `pre` must hold before, `add` holds after, `del` (positive atoms) no longer
 /// holds after.
@@ -116,7 +116,7 @@ struct ForwardOptions {
 /// Runs the forward trace. Fails (ok = false, an expected outcome) when an approach with a free
 /// gripper ends with no object between the jaws (and a grip finds none either), or the world
 /// model rejects a mutation.
-ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
+ForwardTrace TraceForward(const world::World& initial, const std::vector<trace::DemoBo>& bos,
                           const std::vector<ObjectGroup>& groups,
                           const ForwardOptions& options = {});
 

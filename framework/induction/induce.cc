@@ -171,10 +171,10 @@ class AntiUnifier {
   int count_ = 0;
 };
 
-Operator MakeBo(const DemoBo& bo, const Term& object, const Condition& selection, bool keep_counts,
-                bool keep_frame) {
+Operator MakeBo(const trace::DemoBo& bo, const Term& object, const Condition& selection,
+                bool keep_counts, bool keep_frame) {
   using language::BasicOperation;
-  using language::BoKind;
+  using trace::BoKind;
   language::Frame end{bo.p_end_W, {}};
   if (std::abs(bo.yaw) > 1e-9) {
     end.q_WT = world::Pose::ToolDown(bo.p_end_W, bo.yaw).rotation;
@@ -233,51 +233,51 @@ BackwardResult BackwardTrace(const std::vector<Effects>& effects, const Conjunct
   return r;
 }
 
-InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
+InductionResult Induce(const world::World& initial, const trace::BoSequence& sequence,
                        dialog::Session& session, const InductionOptions& options,
                        const trace::Trace* segmented_trace) {
   InductionResult result;
   InducedPlan& plan = result.plan;
-  plan.bos = input_bos;
+  plan.sequence = sequence;
+  std::vector<trace::DemoBo>& bos = plan.sequence.bos;
 
   // 0. segmentation review
   if (options.review_segmentation) {
     dialog::SegmentationQuestion q;
-    for (const auto& bo : plan.bos) {
-      q.items.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
-      q.lines.push_back(FormatDemoBo(bo));
-    }
+    q.items = ReviewItems(bos);
+    for (const auto& bo : bos) q.lines.push_back(trace::FormatBo(bo));
     const dialog::SegmentationAnswer a = session.Ask(q);
     if (!a.accept) {
-      std::vector<language::BoKind> kinds;
+      std::vector<trace::BoKind> kinds;
       std::vector<std::pair<int, int>> spans;
       for (const auto& item : a.corrected) {
-        kinds.push_back(*language::BoKindFromName(item.kind));
+        kinds.push_back(item.kind);
         spans.emplace_back(item.first, item.last);
       }
       if (segmented_trace) {
-        plan.bos = SequenceFromSpans(*segmented_trace, kinds, spans);
+        bos = SequenceFromSpans(*segmented_trace, kinds, spans);
       } else {
-        if (kinds.size() != plan.bos.size()) {
+        if (kinds.size() != bos.size()) {
           throw DataError(
               fmt::format("segmentation review: without the trace a correction may "
                           "only change kinds; expected {} BOs; got {}",
-                          plan.bos.size(), kinds.size()));
+                          bos.size(), kinds.size()));
         }
-        for (size_t i = 0; i < kinds.size(); ++i) plan.bos[i].kind = kinds[i];
+        for (size_t i = 0; i < kinds.size(); ++i) bos[i].kind = kinds[i];
       }
+      plan.sequence.source = trace::kReviewSource;
     }
   }
 
   // 1. object groups, 2. forward trace
-  const GroupingResult grouping = FormObjectGroups(plan.bos);
+  const GroupingResult grouping = FormObjectGroups(bos);
   if (!grouping.ok) {
     result.reason = "not segmentable into object groups: " + grouping.reason;
     return result;
   }
   ForwardOptions fo = options.forward;
   fo.relations = options.relations;
-  plan.forward = TraceForward(initial, plan.bos, grouping.groups, fo);
+  plan.forward = TraceForward(initial, bos, grouping.groups, fo);
   if (!plan.forward.ok) {
     result.reason = "forward trace failed: " + plan.forward.reason;
     return result;
@@ -378,8 +378,7 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
     const Condition selection = replace.Apply(selections[k]);
     std::vector<Operator> body;
     for (int i = groups[k].span.first_bo; i <= groups[k].span.last_bo; ++i) {
-      Operator op =
-          MakeBo(plan.bos[i], plan.object_terms[k], selection, keep_counts[k], keep_frame[k]);
+      Operator op = MakeBo(bos[i], plan.object_terms[k], selection, keep_counts[k], keep_frame[k]);
       const Effects& e = plan.forward.bos[i];
       op.pre = replace.Apply(Condition::FromConjunction(Without(e.pre, drops[k])));
       op.post = replace.Apply(Condition::FromConjunction(e.Post()));
@@ -417,7 +416,7 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
       auto structure = [&](int k) {
         std::string sig = groups[k].type + ":";
         for (int i = groups[k].span.first_bo; i <= groups[k].span.last_bo; ++i) {
-          sig += std::string(language::BoName(plan.bos[i].kind)) + ",";
+          sig += std::string(trace::BoName(bos[i].kind)) + ",";
         }
         return sig;
       };

@@ -29,6 +29,7 @@
 #include "framework/induction/bo_sequence.h"
 #include "framework/induction/forward_trace.h"
 #include "framework/language/operator.h"
+#include "framework/trace/bo_sequence.h"
 #include "framework/trace/trace.h"
 #include "framework/world/world.h"
 
@@ -95,7 +96,9 @@ struct InducedPlan {
   std::vector<language::Term> object_terms;
   /// Constant -> variable replacements made by the dialog (text of the constant -> name).
   std::map<std::string, std::string> variables;
-  BoSequence bos;        // the (reviewed) BO sequence
+  /// The BO sequence the plan was induced from: the input, or what the segmentation review made
+  /// of it (source "review" when it corrected it).
+  trace::BoSequence sequence;
   ForwardTrace forward;  // groups, effects and the demonstration's postcondition
 
   const language::Operator& main() const { return plans.plans.front(); }
@@ -108,13 +111,14 @@ struct InductionResult {
   InducedPlan plan;
 };
 
-/// Runs the whole induction. `segmented_trace`, when given, is the trace the BOs were segmented
-/// from: a corrected segmentation is re-instantiated from its samples (SequenceFromSpans);
-/// without it a correction may only change kinds (same number of BOs). Throws what the session
-/// throws (oracle input errors, invalid answers: rpd::DataError / ParseError / IoError) and
-/// rpd::ParseError when a loop answer's condition is not in the text format.
-InductionResult Induce(const world::World& initial, const BoSequence& bos, dialog::Session& session,
-                       const InductionOptions& options = {},
+/// Runs the whole induction on `sequence` (the review shows its BOs in Figure 8 form,
+/// trace::FormatBo). `segmented_trace`, when given, is the trace the BOs were segmented from: a
+/// corrected segmentation is re-instantiated from its samples (SequenceFromSpans); without it a
+/// correction may only change kinds (same number of BOs). Throws what the session throws (oracle
+/// input errors, invalid answers: rpd::DataError / ParseError / IoError) and rpd::ParseError when
+/// a loop answer's condition is not in the text format.
+InductionResult Induce(const world::World& initial, const trace::BoSequence& sequence,
+                       dialog::Session& session, const InductionOptions& options = {},
                        const trace::Trace* segmented_trace = nullptr);
 
 /// The seed's Figure 12 form of the plan body: "OG1 ; if not space(cylinder,(-70 180 530)) then

@@ -84,9 +84,10 @@ void RenameCalls(std::vector<Operator>* body, const std::string& prefix,
 StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
                           const std::string& name, const std::string& scenario) {
   if (!IsIdentifier(name)) {
-    throw DataError(fmt::format("knowledge base: expected a plan name (a letter, then letters, "
-                                "digits or _); got '{}'",
-                                name));
+    throw DataError(
+        fmt::format("knowledge base: expected a plan name (a letter, then letters, "
+                    "digits or _); got '{}'",
+                    name));
   }
   Objectify obj;
   for (const auto& o : world.objects()) {
@@ -148,18 +149,17 @@ StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
     const GroupTrace& g = plan.forward.groups[k];
     KnowledgeGroup kg;
     kg.plan = name + "_" + g.name;
-    const bool in_loop = std::any_of(plan.loops.begin(), plan.loops.end(), [&](const auto& l) {
-      return l.body_plan == g.name;
-    });
-    kg.role = in_loop ? "loop"
-                      : (plan.roles[k] == GroupRole::kIntended ? "intended" : "conditioned");
+    const bool in_loop = std::any_of(plan.loops.begin(), plan.loops.end(),
+                                     [&](const auto& l) { return l.body_plan == g.name; });
+    kg.role =
+        in_loop ? "loop" : (plan.roles[k] == GroupRole::kIntended ? "intended" : "conditioned");
     const Term t = obj.Apply(plan.object_terms[k]);
     kg.object = t.name();
     if (in_loop) {
       for (const auto& p : out.file.plans) {
         if (p.name != kg.plan) continue;
         for (const auto& b : p.body) {
-          if (b.kind == Operator::Kind::kBasic && b.basic.kind == language::BoKind::kGrip &&
+          if (b.kind == Operator::Kind::kBasic && b.basic.kind == trace::BoKind::kGrip &&
               b.basic.object) {
             kg.object = b.basic.object->name();
           }

@@ -80,7 +80,7 @@ struct Walker {
   }
   language::Condition BodySelection(const language::Operator& body) const {
     for (const auto& op : body.body) {
-      if (op.kind == language::Operator::Kind::kBasic && op.basic.kind == language::BoKind::kGrip &&
+      if (op.kind == language::Operator::Kind::kBasic && op.basic.kind == trace::BoKind::kGrip &&
           !op.basic.selection.is_true()) {
         return op.basic.selection;
       }

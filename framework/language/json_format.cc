@@ -63,7 +63,7 @@ json ConditionToJson(const Condition& condition) {
 }
 
 json BasicOperationToJson(const BasicOperation& bo) {
-  json j = {{"bo", std::string(BoName(bo.kind))}};
+  json j = {{"bo", std::string(trace::BoName(bo.kind))}};
   if (bo.is_motion()) {
     j["source"] = TermToJson(bo.source);
     j["destination"] = TermToJson(bo.destination);
@@ -540,7 +540,7 @@ class Reader {
     Object(j, path,
            {"bo", "source", "destination", "object", "selection", "frame", "width_counts"});
     const std::string name = String(Member(j, path, "bo"), path + "/bo");
-    auto kind = BoKindFromName(name);
+    auto kind = trace::ParseBoKind(name);
     if (!kind) {
       Fail(path + "/bo", "one of grip, ungrip, approach, depart, transfer",
            fmt::format("'{}'", name));
@@ -574,7 +574,7 @@ class Reader {
 
   std::string PlanName(const json& j, const std::string& path) const {
     const std::string s = Name(j, path, true);
-    if (BoKindFromName(s))
+    if (trace::ParseBoKind(s))
       Fail(path, "a plan name (not a basic operation)", fmt::format("'{}'", s));
     return s;
   }

@@ -11,31 +11,8 @@
 
 namespace rpd::language {
 
-std::string_view BoName(BoKind kind) {
-  switch (kind) {
-    case BoKind::kGrip:
-      return "grip";
-    case BoKind::kUngrip:
-      return "ungrip";
-    case BoKind::kApproach:
-      return "approach";
-    case BoKind::kDepart:
-      return "depart";
-    case BoKind::kTransfer:
-      return "transfer";
-  }
-  return "transfer";
-}
-
-std::optional<BoKind> BoKindFromName(std::string_view name) {
-  for (BoKind k :
-       {BoKind::kGrip, BoKind::kUngrip, BoKind::kApproach, BoKind::kDepart, BoKind::kTransfer}) {
-    if (BoName(k) == name) return k;
-  }
-  return std::nullopt;
-}
-
-BasicOperation BasicOperation::Motion(BoKind kind, const Frame& source, const Frame& destination) {
+BasicOperation BasicOperation::Motion(trace::BoKind kind, const Frame& source,
+                                      const Frame& destination) {
   BasicOperation bo;
   bo.kind = kind;
   bo.source = Term::FrameTerm(source);
@@ -43,7 +20,7 @@ BasicOperation BasicOperation::Motion(BoKind kind, const Frame& source, const Fr
   return bo;
 }
 
-BasicOperation BasicOperation::Grip(BoKind kind, const Frame& frame, double width_counts) {
+BasicOperation BasicOperation::Grip(trace::BoKind kind, const Frame& frame, double width_counts) {
   BasicOperation bo;
   bo.kind = kind;
   bo.frame = Term::FrameTerm(frame);
@@ -51,7 +28,7 @@ BasicOperation BasicOperation::Grip(BoKind kind, const Frame& frame, double widt
   return bo;
 }
 
-BasicOperation BasicOperation::GripObject(BoKind kind, Term object, Condition selection) {
+BasicOperation BasicOperation::GripObject(trace::BoKind kind, Term object, Condition selection) {
   BasicOperation bo;
   bo.kind = kind;
   bo.object = std::move(object);
@@ -175,13 +152,13 @@ void CheckBasics(const std::string& plan, const std::vector<Operator>& body, Iss
             Add(issues, op,
                 fmt::format("plan '{}': {}: expected a frame or a variable as source and "
                             "destination",
-                            plan, BoName(bo.kind)));
+                            plan, trace::BoName(bo.kind)));
           }
         }
       } else if (!bo.object && !bo.frame && !bo.width_counts) {
         Add(issues, op,
             fmt::format("plan '{}': {}: expected an object, a frame or a width", plan,
-                        BoName(bo.kind)));
+                        trace::BoName(bo.kind)));
       }
     }
     CheckBasics(plan, op.body, issues);
@@ -290,7 +267,7 @@ void Flatten(const Operator& plan, const PlanFile& library, const Binding& bindi
                                bo.destination.kind() != Term::Kind::kFrame)) {
           throw rpd::DataError(
               fmt::format("flatten: plan '{}': {} has a source or destination that is not a frame",
-                          plan.name, BoName(bo.kind)));
+                          plan.name, trace::BoName(bo.kind)));
         }
         out->push_back(std::move(bo));
         break;

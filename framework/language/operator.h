@@ -13,17 +13,12 @@
 
 #include "framework/language/condition.h"
 #include "framework/language/term.h"
+#include "framework/trace/bo_kind.h"
 
 namespace rpd::language {
 
-enum class BoKind { kGrip, kUngrip, kApproach, kDepart, kTransfer };
-
-/// "grip", "ungrip", "approach", "depart", "transfer".
-std::string_view BoName(BoKind kind);
-/// The kind for a name above; nullopt otherwise.
-std::optional<BoKind> BoKindFromName(std::string_view name);
-
-/// One basic operation.
+/// One basic operation (its kind: trace::BoKind, the one BO enum of rpd, shared with the trace
+/// and the BO sequence).
 ///  - approach(s, d), depart(s, d), transfer(s, d): `source` and `destination` are frames
 ///    (Term::Kind::kFrame) or variables standing for frames.
 ///  - grip(O), ungrip(O): O is given by any non-empty combination, printed in this order, of
@@ -31,7 +26,7 @@ std::optional<BoKind> BoKindFromName(std::string_view name);
 ///    selection criterion; true = none), `frame` (the TCP frame at the grip, from the analysis)
 ///    and `width_counts` (the gripper encoder reading in device units, seed: 2692 on a cylinder).
 struct BasicOperation {
-  BoKind kind = BoKind::kTransfer;
+  trace::BoKind kind = trace::BoKind::kTransfer;
   Term source;
   Term destination;
   std::optional<Term> object;
@@ -39,11 +34,12 @@ struct BasicOperation {
   std::optional<Term> frame;
   std::optional<double> width_counts;
 
-  static BasicOperation Motion(BoKind kind, const Frame& source, const Frame& destination);
-  static BasicOperation Grip(BoKind kind, const Frame& frame, double width_counts);
-  static BasicOperation GripObject(BoKind kind, Term object, Condition selection = {});
+  static BasicOperation Motion(trace::BoKind kind, const Frame& source, const Frame& destination);
+  static BasicOperation Grip(trace::BoKind kind, const Frame& frame, double width_counts);
+  static BasicOperation GripObject(trace::BoKind kind, Term object, Condition selection = {});
   bool is_motion() const {
-    return kind == BoKind::kApproach || kind == BoKind::kDepart || kind == BoKind::kTransfer;
+    return kind == trace::BoKind::kApproach || kind == trace::BoKind::kDepart ||
+           kind == trace::BoKind::kTransfer;
   }
 };
 

@@ -103,7 +103,7 @@ std::string FormatConditionMultiline(const Condition& condition, std::string_vie
 }
 
 std::string FormatBasicOperation(const BasicOperation& bo) {
-  std::string out(BoName(bo.kind));
+  std::string out(trace::BoName(bo.kind));
   out += "(";
   if (bo.is_motion()) {
     out += FormatTerm(bo.source) + "," + FormatTerm(bo.destination);
@@ -712,7 +712,7 @@ class Parser {
       ExpectName("until");
       return Operator::Repeat(std::move(body), ParseCondition());
     }
-    if (auto kind = BoKindFromName(t.text)) {
+    if (auto kind = trace::ParseBoKind(t.text)) {
       Next();
       return Operator::Basic(ParseBasicArgs(*kind));
     }
@@ -732,7 +732,7 @@ class Parser {
     return Operator::Call(t.text, std::move(args));
   }
 
-  BasicOperation ParseBasicArgs(BoKind kind) {
+  BasicOperation ParseBasicArgs(trace::BoKind kind) {
     BasicOperation bo;
     bo.kind = kind;
     ExpectPunct('(');
@@ -789,7 +789,7 @@ class Parser {
     ExpectName("plan");
     const Token& name = Peek();
     if (name.type != Token::Type::kName || Keywords().count(name.text) ||
-        BoKindFromName(name.text)) {
+        trace::ParseBoKind(name.text)) {
       FailAt(name, "a plan name");
     }
     Next();

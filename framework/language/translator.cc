@@ -20,7 +20,7 @@ const Frame& DestinationFrame(const BasicOperation& bo, size_t index) {
     throw rpd::DataError(fmt::format(
         "translate: BO {} ({}): expected a frame as destination; got '{}' (instantiate the "
         "program first)",
-        index + 1, BoName(bo.kind), FormatTerm(bo.destination)));
+        index + 1, trace::BoName(bo.kind), FormatTerm(bo.destination)));
   }
   return bo.destination.frame();
 }
@@ -87,21 +87,21 @@ std::vector<RobotCommand> ToCommands(const Program& program, const TranslationOp
     const BasicOperation& bo = program[i];
     RobotCommand c;
     switch (bo.kind) {
-      case BoKind::kTransfer:
-      case BoKind::kApproach:
-      case BoKind::kDepart: {
+      case trace::BoKind::kTransfer:
+      case trace::BoKind::kApproach:
+      case trace::BoKind::kDepart: {
         const Frame& f = DestinationFrame(bo, i);
-        c.kind = bo.kind == BoKind::kTransfer ? RobotCommand::Kind::kMoveJoint
-                                              : RobotCommand::Kind::kMoveLinear;
+        c.kind = bo.kind == trace::BoKind::kTransfer ? RobotCommand::Kind::kMoveJoint
+                                                     : RobotCommand::Kind::kMoveLinear;
         c.p_WT = f.p_WT;
         c.q_WT = OrientationOf(f, options);
         break;
       }
-      case BoKind::kGrip:
+      case trace::BoKind::kGrip:
         c.kind = RobotCommand::Kind::kCloseGripper;
         c.width_counts = bo.width_counts;
         break;
-      case BoKind::kUngrip:
+      case trace::BoKind::kUngrip:
         c.kind = RobotCommand::Kind::kOpenGripper;
         break;
     }
@@ -129,10 +129,10 @@ std::string ValIITranslator::Translate(const Program& program,
     const BasicOperation& bo = program[i];
     body.push_back(fmt::format("    ; {} {}", i + 1, FormatBasicOperation(bo)));
     switch (bo.kind) {
-      case BoKind::kTransfer: {
+      case trace::BoKind::kTransfer: {
         const Frame& d = DestinationFrame(bo, i);
         // transfer to a point straight above the next approach's goal: APPRO the goal
-        if (i + 1 < program.size() && program[i + 1].kind == BoKind::kApproach &&
+        if (i + 1 < program.size() && program[i + 1].kind == trace::BoKind::kApproach &&
             program[i + 1].source.kind() == Term::Kind::kFrame &&
             TermsMatch(program[i + 1].source, bo.destination)) {
           const Frame& goal = DestinationFrame(program[i + 1], i + 1);
@@ -144,10 +144,10 @@ std::string ValIITranslator::Translate(const Program& program,
         body.push_back(fmt::format("    MOVE {}", location(d)));
         break;
       }
-      case BoKind::kApproach:
+      case trace::BoKind::kApproach:
         body.push_back(fmt::format("    MOVES {}", location(DestinationFrame(bo, i))));
         break;
-      case BoKind::kDepart: {
+      case trace::BoKind::kDepart: {
         const Frame& d = DestinationFrame(bo, i);
         if (bo.source.kind() == Term::Kind::kFrame) {
           if (auto h = HeightAbove(d, bo.source.frame(), options_)) {
@@ -158,10 +158,10 @@ std::string ValIITranslator::Translate(const Program& program,
         body.push_back(fmt::format("    MOVES {}", location(d)));
         break;
       }
-      case BoKind::kGrip:
+      case trace::BoKind::kGrip:
         body.push_back("    CLOSEI");
         break;
-      case BoKind::kUngrip:
+      case trace::BoKind::kUngrip:
         body.push_back("    OPENI");
         break;
     }

@@ -23,6 +23,12 @@ std::string_view BoName(BoKind kind) {
   return "";
 }
 
+std::vector<std::string> BoNames() {
+  std::vector<std::string> names;
+  for (BoKind kind : kAllBoKinds) names.emplace_back(BoName(kind));
+  return names;
+}
+
 std::optional<BoKind> ParseBoKind(std::string_view name) {
   for (BoKind kind : kAllBoKinds) {
     if (BoName(kind) == name) return kind;

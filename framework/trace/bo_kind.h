@@ -6,7 +6,9 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace rpd::trace {
 
@@ -22,6 +24,9 @@ inline constexpr std::array<BoKind, kNumBoKinds> kAllBoKinds = {
 /// The lower-case name used in trace files and printed BO sequences: "transfer", "approach",
 /// "depart", "grip", "ungrip".
 std::string_view BoName(BoKind kind);
+
+/// Every name, in identifier order (for choices in messages and strict readers).
+std::vector<std::string> BoNames();
 
 /// The kind named `name` (exact, lower case), or nullopt.
 std::optional<BoKind> ParseBoKind(std::string_view name);

@@ -1,7 +1,11 @@
 #include "framework/analysis/bo_sequence.h"
 
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "framework/analysis/segmenter.h"
 
 namespace rpd::analysis {
 namespace {
@@ -119,24 +123,51 @@ FilteredTrace SeedFigure8Trace() {
   return f;
 }
 
-TEST(BoSequenceTest, OperationsPrintAsInSeedFigure8) {
-  const FilteredTrace f = SeedFigure8Trace();
-  const std::vector<BoSegment> segments = {{T, 1, 2}, {A, 3, 4}, {G, 5, 6}, {D, 7, 8}};
-  std::vector<BoSegment> tiled = {{T, 0, 2}, {A, 3, 4}, {G, 5, 6}, {D, 7, 8}};
-  const std::vector<BoOperation> ops = MakeOperations(f, tiled);
-  ASSERT_EQ(ops.size(), 4u);
-  EXPECT_EQ(FormatOperation(ops[0]), "transfer((220,92,378),(220,223,402))");
-  EXPECT_EQ(FormatOperation(ops[1]), "approach((220,223,402),(220,223,429))");
-  EXPECT_EQ(FormatOperation(ops[2]), "grip((220,223,429),(2692))");
-  EXPECT_EQ(FormatOperation(ops[3]), "depart((220,223,429),(202,255,320))");
-  EXPECT_EQ(ops[2].first_sample, 15);
-  EXPECT_EQ(ops[2].last_sample, 18);
-  EXPECT_EQ(FormatOperations(ops),
+TEST(BoSequenceTest, SegmentsInstantiateAsInSeedFigure8) {
+  FilteredTrace f = SeedFigure8Trace();
+  // the tool turned by yaw 0.25 rad, and jaw widths, at the vectors
+  for (auto& v : f.vectors) {
+    const double c = std::cos(0.125), s = std::sin(0.125);  // half angles of Rz(0.25) * Rx(pi)
+    v.q_WT = Eigen::Vector4d(0, c, s, 0);
+    v.grip_width = v.grip_counts > 3000 ? 0.08 : 0.018;
+  }
+  const std::vector<BoSegment> tiled = {{T, 0, 2}, {A, 3, 4}, {G, 5, 6}, {D, 7, 8}};
+  const std::vector<trace::DemoBo> bos = InstantiateSegments(f, tiled);
+  ASSERT_EQ(bos.size(), 4u);
+  EXPECT_EQ(trace::FormatBoSequence(bos),
             "(0 0) transfer((220,92,378),(220,223,402))\n"
             "(1 3) approach((220,223,402),(220,223,429))\n"
             "(3 5) grip((220,223,429),(2692))\n"
             "(2 7) depart((220,223,429),(202,255,320))\n");
-  (void)segments;
+  // the start is where the previous BO ended; the rest is read at the last vector
+  EXPECT_EQ(bos[1].p_start_W, f.vectors[2].p_WT);
+  EXPECT_EQ(bos[0].p_start_W, f.vectors[0].p_WT);
+  EXPECT_EQ(bos[2].first_sample, 15);
+  EXPECT_EQ(bos[2].last_sample, 18);
+  EXPECT_EQ(bos[2].first_vector, 5);
+  EXPECT_EQ(bos[2].last_vector, 6);
+  EXPECT_NEAR(bos[2].yaw, 0.25, 1e-12);
+  EXPECT_EQ(bos[2].grip_width, 0.018);
+  EXPECT_EQ(bos[1].grip_width, 0.08);
+  EXPECT_EQ(bos[3].group, -1);
+  // a minimal trace's vectors: yaw 0, width unknown
+  const std::vector<trace::DemoBo> minimal = InstantiateSegments(SeedFigure8Trace(), tiled);
+  EXPECT_EQ(minimal[2].yaw, 0.0);
+  EXPECT_TRUE(std::isnan(minimal[2].grip_width));
+}
+
+TEST(BoSequenceTest, SegmentReturnsTheSequenceWithItsSource) {
+  SegmenterModel model;
+  model.config.kind = "rules";
+  FilteredTrace f = SeedFigure8Trace();
+  for (int i = 1; i < 9; ++i) {
+    f.vectors[i].grip_event = f.vectors[i].grip_counts < f.vectors[i - 1].grip_counts ? 1 : 0;
+  }
+  const SegmentationResult r = Segment(model, f);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.bos.source, "segmenter rules");
+  EXPECT_EQ(r.bos.bos, InstantiateSegments(f, r.segments));
+  EXPECT_EQ(r.bos.trace, "");  // the caller's to set
 }
 
 }  // namespace

@@ -68,8 +68,8 @@ TEST(SessionTest, InvalidAnswersAreDataErrors) {
   Session session(oracle);
   oracle.intention.selected = {3};
   EXPECT_THAT([&] { session.Ask(Question()); },
-              ::testing::ThrowsMessage<DataError>(
-                  HasSubstr("canned oracle: intention OG1: item 4 was not offered (expected 1..3)")));
+              ::testing::ThrowsMessage<DataError>(HasSubstr(
+                  "canned oracle: intention OG1: item 4 was not offered (expected 1..3)")));
   oracle.intention.selected = {1, 1};
   EXPECT_THAT([&] { session.Ask(Question()); },
               ::testing::ThrowsMessage<DataError>(HasSubstr("item 2 answered twice")));
@@ -82,9 +82,12 @@ TEST(SessionTest, InvalidAnswersAreDataErrors) {
   oracle.loop = {true, "until", "x"};
   EXPECT_THAT([&] { session.Ask(lq); },
               ::testing::ThrowsMessage<DataError>(HasSubstr("expected kind while or repeat")));
-  oracle.segmentation = {false, {{"grasp", 0, 1}}};
+  // (a corrected BO's kind is a trace::BoKind: a wrong name is caught where it is read)
+  oracle.segmentation = {false, {}};
   EXPECT_THAT([&] { session.Ask(SegmentationQuestion{}); },
-              ::testing::ThrowsMessage<DataError>(HasSubstr("got 'grasp'")));
+              ::testing::ThrowsMessage<DataError>(
+                  HasSubstr("segmentation review: expected a corrected BO sequence; got an "
+                            "empty one")));
   EXPECT_TRUE(session.transcript().entries.empty());
 }
 

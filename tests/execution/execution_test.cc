@@ -272,7 +272,7 @@ TEST(ExecutionPaperCaseTest, SymbolicAndSimulatedRunsAgree) {
 // ------------------------------------------------------------------ baselines
 
 TEST(ExecutionBaselineTest, DirectRepetitionFailsWhenTheCylindersMoved) {
-  const induction::BoSequence demo = induction::GroundTruthFromScenario(Paper().s);
+  const trace::BoSequence demo = induction::GroundTruthFromScenario(Paper().s);
   const ExecutionOutcome same =
       ExecuteDirectRepetition(demo, Paper().s.world, Paper().goal, Options(false));
   EXPECT_EQ(same.outcome, OutcomeClass::kSucceeded) << same.reason;
@@ -452,7 +452,7 @@ TEST(ExecutionFailureTest, EveryClassFromAWorldMadeForIt) {
     EXPECT_EQ(r.outcome, OutcomeClass::kObjectDropped) << r.reason;
     EXPECT_THAT(r.reason, HasSubstr("cub1"));
   }
-  const induction::BoSequence demo = induction::GroundTruthFromScenario(p.s);
+  const trace::BoSequence demo = induction::GroundTruthFromScenario(p.s);
   // grip missed: direct repetition with the cylinders moved
   EXPECT_EQ(ExecuteDirectRepetition(demo, CylindersMoved(), p.goal, o).outcome,
             OutcomeClass::kGripMissed);

@@ -19,6 +19,9 @@ namespace rpd::induction {
 namespace {
 
 using ::testing::HasSubstr;
+using trace::BoKind;
+using trace::DemoBo;
+using Bos = std::vector<DemoBo>;
 
 const char* kFigure12 = "OG1 ; if not space(cylinder,(-70 180 530)) then OG2 ; OG4";
 
@@ -28,7 +31,7 @@ world::Scenario PaperCase() {
 
 // a labelled trace of `bos`: `per_bo` samples per BO on the line from its start to its end (the
 // last one at the end), the tool down at the BO's yaw
-trace::Trace TraceOf(const BoSequence& bos, int per_bo = 3) {
+trace::Trace TraceOf(const Bos& bos, int per_bo = 3) {
   trace::Trace t;
   double time = 0;
   for (const auto& bo : bos) {
@@ -41,7 +44,7 @@ trace::Trace TraceOf(const BoSequence& bos, int per_bo = 3) {
       s.q_WT = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
       s.grip_counts = bo.grip_counts;
       s.grip_width = bo.grip_width;
-      s.label = trace::ParseBoKind(language::BoName(bo.kind));
+      s.label = bo.kind;
       s.group = bo.group;
       t.samples.push_back(s);
     }
@@ -49,19 +52,21 @@ trace::Trace TraceOf(const BoSequence& bos, int per_bo = 3) {
   return t;
 }
 
-std::vector<dialog::ReviewItem> ReviewOf(const BoSequence& bos) {
-  std::vector<dialog::ReviewItem> out;
-  for (const auto& bo : bos) {
-    out.push_back({std::string(language::BoName(bo.kind)), bo.first_sample, bo.last_sample});
-  }
-  return out;
-}
-
 TEST(GroundTruthFromTraceTest, OneBoPerRunOfEqualLabelAndGroup) {
   const world::Scenario s = PaperCase();
-  const BoSequence script = GroundTruthFromScenario(s);
-  const trace::Trace t = TraceOf(script);
-  const BoSequence bos = GroundTruthFromTrace(t);
+  const trace::BoSequence from_script = GroundTruthFromScenario(s);
+  EXPECT_EQ(from_script.source, "script");
+  EXPECT_EQ(from_script.scenario, "paper_case");
+  const Bos& script = from_script.bos;
+  trace::Trace t = TraceOf(script);
+  t.metadata.scenario = "paper_case";
+  t.metadata.sample_rate_hz = 10;
+  const trace::BoSequence sequence = GroundTruthFromTrace(t);
+  EXPECT_EQ(sequence.source, "ground_truth");
+  EXPECT_EQ(sequence.scenario, "paper_case");
+  EXPECT_EQ(sequence.sample_rate_hz, 10.0);
+  EXPECT_EQ(sequence.trace, "");
+  const Bos& bos = sequence.bos;
   ASSERT_EQ(bos.size(), script.size());
   for (size_t i = 0; i < bos.size(); ++i) {
     SCOPED_TRACE(i);
@@ -76,11 +81,12 @@ TEST(GroundTruthFromTraceTest, OneBoPerRunOfEqualLabelAndGroup) {
     EXPECT_NEAR(std::cos(bos[i].yaw), std::cos(script[i].yaw), 1e-9);
     EXPECT_NEAR(std::sin(bos[i].yaw), std::sin(script[i].yaw), 1e-9);
     EXPECT_EQ(bos[i].grip_counts, script[i].grip_counts);
+    EXPECT_EQ(bos[i].first_vector, -1);  // not from a segmenter
   }
   // and the induction from it is the seed's
   oracles::PerfectOracle oracle(s, {});
   dialog::Session session(oracle);
-  const InductionResult r = Induce(s.world, bos, session);
+  const InductionResult r = Induce(s.world, sequence, session);
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(FormatPlanOutline(r.plan), kFigure12);
 }
@@ -95,7 +101,7 @@ TEST(GroundTruthFromTraceTest, EqualLabelsOfTwoGroupsAreTwoBosAndAnUnlabelledSam
     s.group = i < 2 ? 0 : 1;
     t.samples.push_back(s);
   }
-  const BoSequence bos = GroundTruthFromTrace(t);
+  const Bos bos = GroundTruthFromTrace(t).bos;
   ASSERT_EQ(bos.size(), 2u);
   EXPECT_EQ(bos[0].last_sample, 1);
   EXPECT_EQ(bos[1].first_sample, 2);
@@ -113,25 +119,26 @@ TEST(GroundTruthFromTraceTest, EqualLabelsOfTwoGroupsAreTwoBosAndAnUnlabelledSam
 }
 
 TEST(SequenceFromSpansTest, ReinstantiatesFromTheSamplesAndRejectsBadSpans) {
-  const BoSequence script = GroundTruthFromScenario(PaperCase());
-  const trace::Trace t = TraceOf(script);
-  const BoSequence truth = GroundTruthFromTrace(t);
-  std::vector<language::BoKind> kinds;
+  const trace::Trace t = TraceOf(GroundTruthFromScenario(PaperCase()).bos);
+  const Bos truth = GroundTruthFromTrace(t).bos;
+  std::vector<BoKind> kinds;
   std::vector<std::pair<int, int>> spans;
   for (const auto& bo : truth) {
     kinds.push_back(bo.kind);
     spans.emplace_back(bo.first_sample, bo.last_sample);
   }
-  const BoSequence again = SequenceFromSpans(t, kinds, spans);
+  const Bos again = SequenceFromSpans(t, kinds, spans);
   ASSERT_EQ(again.size(), truth.size());
   for (size_t i = 0; i < again.size(); ++i) {
-    EXPECT_EQ(FormatDemoBo(again[i]), FormatDemoBo(truth[i]));
-    EXPECT_EQ(again[i].group, -1);  // the spans carry no group
+    DemoBo with_group = again[i];
+    EXPECT_EQ(with_group.group, -1);  // the spans carry no group
+    with_group.group = truth[i].group;
+    EXPECT_EQ(with_group, truth[i]) << i;
   }
   // a boundary moved: the first BO ends one sample earlier, the second starts there
   spans[0].second = 1;
   spans[1].first = 2;
-  const BoSequence moved = SequenceFromSpans(t, kinds, spans);
+  const Bos moved = SequenceFromSpans(t, kinds, spans);
   EXPECT_LT((moved[0].p_end_W - t.samples[1].p_WT).norm(), 1e-12);
   EXPECT_LT((moved[1].p_start_W - t.samples[1].p_WT).norm(), 1e-12);
   auto error = [&](std::vector<std::pair<int, int>> bad) {
@@ -158,32 +165,47 @@ TEST(SequenceFromSpansTest, ReinstantiatesFromTheSamplesAndRejectsBadSpans) {
 // other spans and one more BO, so the induction re-instantiates the BOs from the trace's samples
 TEST(SegmentationReviewTest, ACorrectionWithOtherSpansIsReinstantiatedFromTheTrace) {
   const world::Scenario s = PaperCase();
-  const trace::Trace t = TraceOf(GroundTruthFromScenario(s));
-  const BoSequence truth = GroundTruthFromTrace(t);
-  ASSERT_EQ(truth[10].kind, language::BoKind::kGrip);
-  BoSequence wrong = truth;
-  wrong[9].last_sample = truth[10].last_sample;
-  wrong[9].p_end_W = truth[10].p_end_W;
-  wrong.erase(wrong.begin() + 10);
-  for (auto& bo : wrong) bo.group = -1;
+  const trace::Trace t = TraceOf(GroundTruthFromScenario(s).bos);
+  const Bos truth = GroundTruthFromTrace(t).bos;
+  ASSERT_EQ(truth[10].kind, BoKind::kGrip);
+  trace::BoSequence wrong;
+  wrong.source = trace::SegmenterSource("rules");
+  wrong.bos = truth;
+  wrong.bos[9].last_sample = truth[10].last_sample;
+  wrong.bos[9].p_end_W = truth[10].p_end_W;
+  wrong.bos.erase(wrong.bos.begin() + 10);
+  for (auto& bo : wrong.bos) bo.group = -1;
   InductionOptions options;
   options.review_segmentation = true;
+  const std::vector<dialog::ReviewItem> review = ReviewItems(truth);
+  ASSERT_EQ(review.size(), truth.size());
+  EXPECT_EQ(review[10], (dialog::ReviewItem{BoKind::kGrip, 30, 32}));
   {
-    oracles::PerfectOracle oracle(s, ReviewOf(truth));
+    oracles::PerfectOracle oracle(s, review);
     dialog::Session session(oracle);
     const InductionResult r = Induce(s.world, wrong, session, options, &t);
     ASSERT_TRUE(r.ok) << r.reason;
     EXPECT_EQ(FormatPlanOutline(r.plan), kFigure12);
-    ASSERT_EQ(r.plan.bos.size(), truth.size());
+    EXPECT_EQ(r.plan.sequence.source, "review");
+    ASSERT_EQ(r.plan.sequence.bos.size(), truth.size());
     for (size_t i = 0; i < truth.size(); ++i) {
-      EXPECT_EQ(FormatDemoBo(r.plan.bos[i]), FormatDemoBo(truth[i])) << i;
-      EXPECT_EQ(r.plan.bos[i].first_sample, truth[i].first_sample);
+      EXPECT_EQ(trace::FormatBo(r.plan.sequence.bos[i]), trace::FormatBo(truth[i])) << i;
+      EXPECT_EQ(r.plan.sequence.bos[i].first_sample, truth[i].first_sample);
     }
     EXPECT_EQ(session.transcript().entries.at(0).kind, "segmentation");
+    // the review showed the segmenter's BOs in Figure 8 form
+    EXPECT_EQ(session.transcript().entries.at(0).offered.at(0), trace::FormatBo(wrong.bos[0]));
+  }
+  {
+    // accepted as proposed: the input sequence, source and all
+    oracles::PerfectOracle oracle(s, ReviewItems(wrong.bos));
+    dialog::Session session(oracle);
+    const InductionResult r = Induce(s.world, wrong, session, options, &t);
+    EXPECT_EQ(r.plan.sequence, wrong);
   }
   {
     // without the trace the correction cannot be applied (it changes more than kinds)
-    oracles::PerfectOracle oracle(s, ReviewOf(truth));
+    oracles::PerfectOracle oracle(s, review);
     dialog::Session session(oracle);
     try {
       Induce(s.world, wrong, session, options);
@@ -195,7 +217,7 @@ TEST(SegmentationReviewTest, ACorrectionWithOtherSpansIsReinstantiatedFromTheTra
   }
 }
 
-DemoBo Move(language::BoKind kind, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+DemoBo Move(BoKind kind, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
             const DemoBo& like) {
   DemoBo bo = like;
   bo.kind = kind;
@@ -216,9 +238,8 @@ std::string Text(const Effects& e) {
 // same group conditions, the same plan.
 TEST(InteractionsTest, ApproachAndDepartWhileHoldingAndBetweenGroupsKeepGroupsAndConditions) {
   const world::Scenario s = PaperCase();
-  const BoSequence plain = GroundTruthFromScenario(s);
-  BoSequence bos = plain;
-  using language::BoKind;
+  const Bos plain = GroundTruthFromScenario(s).bos;
+  Bos bos = plain;
   {
     // after OG1's last depart (index 7), a hover over the tray
     const DemoBo& last = bos[7];
@@ -274,12 +295,12 @@ TEST(InteractionsTest, ApproachAndDepartWhileHoldingAndBetweenGroupsKeepGroupsAn
 
   oracles::PerfectOracle oracle(s, {});
   dialog::Session session(oracle);
-  const InductionResult r = Induce(s.world, bos, session);
+  const InductionResult r = Induce(s.world, {bos, trace::kScriptSource}, session);
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(FormatPlanOutline(r.plan), kFigure12);
   oracles::PerfectOracle oracle0(s, {});
   dialog::Session session0(oracle0);
-  const InductionResult r0 = Induce(s.world, plain, session0);
+  const InductionResult r0 = Induce(s.world, {plain, trace::kScriptSource}, session0);
   EXPECT_EQ(r.plan.precondition, r0.plan.precondition) << FormatPrecondition(r.plan);
   EXPECT_EQ(r.plan.intention, r0.plan.intention);
   // OG1's plan has the interaction's BOs
@@ -288,7 +309,7 @@ TEST(InteractionsTest, ApproachAndDepartWhileHoldingAndBetweenGroupsKeepGroupsAn
   EXPECT_EQ(og1->body.size(), 11u);
 
   // a free depart that follows neither an ungrip nor a free approach is still an error
-  BoSequence twice = bos;
+  Bos twice = bos;
   twice.insert(twice.begin() + 14, twice[13]);
   const GroupingResult bad = FormObjectGroups(twice);
   EXPECT_FALSE(bad.ok);

@@ -162,6 +162,65 @@ TEST(InduceCliTest, SegmentedTraceIsReviewedFirst) {
   EXPECT_THAT(no_model.out, HasSubstr("--trace needs --model"));
 }
 
+// `rpd segment -o BOS` then `rpd induce --bos BOS` is what `rpd induce --trace --model` does: the
+// same plan file, transcript and printout, byte for byte (the review corrects the segmenter's
+// spans from the trace the BO file names)
+TEST(InduceCliTest, SegmentedBoFileInducesWhatTheTraceShorthandInduces) {
+  const std::string d = Dir() + "/bo_file";
+  std::filesystem::create_directories(d);
+  const RunResult printed = Rpd("segment --model " + Demo().model + " " + Demo().trace);
+  ASSERT_EQ(printed.status, 0) << printed.out;
+  const RunResult seg =
+      Rpd("segment --model " + Demo().model + " " + Demo().trace + " -o " + d + "/bos.yaml");
+  ASSERT_EQ(seg.status, 0) << seg.out;
+  EXPECT_EQ(seg.out, printed.out);  // -o writes the file and still prints Figure 8
+  EXPECT_THAT(seg.out, ::testing::StartsWith("(0 0) transfer(("));
+  const std::string bos = core::ReadFile(d + "/bos.yaml");
+  EXPECT_THAT(bos, ::testing::StartsWith("format: rpd-bo-sequence\nformat_version: 1\nsource: "
+                                         "\"segmenter ground_truth (model.json, fnv1a64 "));
+  EXPECT_THAT(bos, HasSubstr("\ntrace: ../demo/traces/paper_case_0000.csv\n"));
+  const RunResult from_bos =
+      Rpd("induce" + kScenario + " --bos " + d + "/bos.yaml --oracle perfect -o " + d +
+          "/from_bos.txt --transcript " + d + "/from_bos.yaml");
+  ASSERT_EQ(from_bos.status, 0) << from_bos.out;
+  const RunResult from_trace =
+      Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().model +
+          " --oracle perfect -o " + d + "/from_trace.txt --transcript " + d + "/from_trace.yaml");
+  ASSERT_EQ(from_trace.status, 0) << from_trace.out;
+  ExpectFigure12Structure(from_bos.out);
+  EXPECT_EQ(from_bos.out, from_trace.out);
+  EXPECT_EQ(core::ReadFile(d + "/from_bos.txt"), core::ReadFile(d + "/from_trace.txt"));
+  EXPECT_EQ(core::ReadFile(d + "/from_bos.yaml"), core::ReadFile(d + "/from_trace.yaml"));
+  // the review corrected the spans (the segmenter's end at filtered vectors)
+  EXPECT_THAT(core::ReadFile(d + "/from_bos.yaml"), HasSubstr("kind: segmentation"));
+  // --bos goes alone
+  EXPECT_NE(Rpd("induce" + kScenario + " --bos " + d + "/bos.yaml --trace " + Demo().trace +
+                " --model " + Demo().model + " --oracle perfect -o " + d + "/x.txt")
+                .status,
+            0);
+}
+
+TEST(InduceCliTest, MalformedBoFileExitsTwoWithItsPlaceAndWritesNoPlan) {
+  const std::string d = Dir() + "/bad_bo_file";
+  std::filesystem::create_directories(d);
+  core::WriteFileAtomically(
+      d + "/bad.yaml",
+      "format: rpd-bo-sequence\nformat_version: 1\nsource: script\nbos:\n"
+      "  - kind: transfer\n    start: [0, 0, 0.5]\n    end: [0.1, 0, 0.5]\n"
+      "  - kind: aproach\n    start: [0.1, 0, 0.5]\n    end: [0.1, 0, 0.4]\n");
+  const RunResult r = Rpd("induce" + kScenario + " --bos " + d + "/bad.yaml --oracle perfect -o " +
+                          d + "/plan.txt");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr(d + "/bad.yaml:8:11: bos[1].kind: expected one of [transfer, "
+                                   "approach, depart, grip, ungrip]; got 'aproach'"));
+  EXPECT_FALSE(std::filesystem::exists(d + "/plan.txt"));
+  const RunResult missing = Rpd("induce" + kScenario + " --bos " + d +
+                                "/none.yaml --oracle perfect -o " + d + "/plan.txt");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.out, HasSubstr("none.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(d + "/plan.txt"));
+}
+
 TEST(InduceCliTest, NoisyOracleIsRepeatableForASeed) {
   const std::string d = Dir();
   auto run = [&](const std::string& seed, const std::string& name) {

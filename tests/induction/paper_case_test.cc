@@ -46,7 +46,7 @@ const char* kFigure10 =
 
 InductionResult RunInduction(dialog::Oracle& oracle, dialog::Transcript* transcript = nullptr) {
   const world::Scenario s = PaperCase();
-  const BoSequence bos = GroundTruthFromScenario(s);
+  const trace::BoSequence bos = GroundTruthFromScenario(s);
   dialog::Session session(oracle);
   InductionResult r = Induce(s.world, bos, session);
   if (transcript) *transcript = session.transcript();
@@ -198,7 +198,7 @@ TEST(PaperCaseTest, PlanFileRoundTripsThroughTheTextFormat) {
 
 TEST(PaperCaseTest, GroupsAndForwardTraceFollowTheScript) {
   const world::Scenario s = PaperCase();
-  const BoSequence bos = GroundTruthFromScenario(s);
+  const std::vector<trace::DemoBo> bos = GroundTruthFromScenario(s).bos;
   ASSERT_EQ(bos.size(), 32u);
   const GroupingResult g = FormObjectGroups(bos);
   ASSERT_TRUE(g.ok) << g.reason;
@@ -225,9 +225,9 @@ TEST(PaperCaseTest, GroupsAndForwardTraceFollowTheScript) {
 
 TEST(PaperCaseTest, BadSequencesAreExpectedOutcomes) {
   const world::Scenario s = PaperCase();
-  BoSequence bos = GroundTruthFromScenario(s);
-  bos.erase(bos.begin() + 1);  // the approach before the first grip
-  const GroupingResult g = FormObjectGroups(bos);
+  trace::BoSequence bos = GroundTruthFromScenario(s);
+  bos.bos.erase(bos.bos.begin() + 1);  // the approach before the first grip
+  const GroupingResult g = FormObjectGroups(bos.bos);
   EXPECT_FALSE(g.ok);
   EXPECT_NE(g.reason.find("BO 2 (grip((220,225,480),(2692))): grip without an approach"),
             std::string::npos)
@@ -243,16 +243,15 @@ TEST(PaperCaseTest, BadSequencesAreExpectedOutcomes) {
 // segmentation toward the ground truth and the induction goes on with the corrected sequence
 TEST(PaperCaseTest, SegmentationReviewCorrectsAMislabelledBo) {
   const world::Scenario s = PaperCase();
-  BoSequence bos = GroundTruthFromScenario(s);
+  trace::BoSequence bos = GroundTruthFromScenario(s);
   std::vector<dialog::ReviewItem> truth;
-  for (size_t i = 0; i < bos.size(); ++i) {
-    bos[i].first_sample = static_cast<int>(10 * i);
-    bos[i].last_sample = static_cast<int>(10 * i + 9);
-    truth.push_back(
-        {std::string(language::BoName(bos[i].kind)), bos[i].first_sample, bos[i].last_sample});
+  for (size_t i = 0; i < bos.bos.size(); ++i) {
+    bos.bos[i].first_sample = static_cast<int>(10 * i);
+    bos.bos[i].last_sample = static_cast<int>(10 * i + 9);
+    truth.push_back({bos.bos[i].kind, bos.bos[i].first_sample, bos.bos[i].last_sample});
   }
-  BoSequence wrong = bos;
-  wrong[10].kind = language::BoKind::kApproach;  // OG2's grip seen as an approach
+  trace::BoSequence wrong = bos;
+  wrong.bos[10].kind = trace::BoKind::kApproach;  // OG2's grip seen as an approach
   InductionOptions options;
   options.review_segmentation = true;
   {

@@ -42,22 +42,23 @@ std::uint64_t BaseSeed() {
   return seed;
 }
 
-BoSequence Jitter(BoSequence bos, core::RandomGenerator& rng) {
+trace::BoSequence Jitter(trace::BoSequence sequence, core::RandomGenerator& rng) {
+  auto& bos = sequence.bos;
   for (size_t i = 0; i < bos.size(); ++i) {
     bos[i].p_end_W.x() += core::Uniform(rng, -0.0004, 0.0004);
     bos[i].p_end_W.y() += core::Uniform(rng, -0.0004, 0.0004);
     if (i > 0) bos[i].p_start_W = bos[i - 1].p_end_W;
   }
-  return bos;
+  return sequence;
 }
 
 // `loop_may_overrun`: the oracle may accept a loop whose end condition does not stop it where the
 // demonstration stopped (accept_all takes the proposed condition, which in `stacking` still holds
 // for the tower's base block, so the loop goes on and moves it onto the top); the walk may then
 // fail, but only after iterations the demonstration lacks
-void ExpectProperties(const world::Scenario& s, const BoSequence& bos, dialog::Oracle& oracle,
-                      const std::string& label, bool loop_may_overrun = false,
-                      int* overruns = nullptr) {
+void ExpectProperties(const world::Scenario& s, const trace::BoSequence& bos,
+                      dialog::Oracle& oracle, const std::string& label,
+                      bool loop_may_overrun = false, int* overruns = nullptr) {
   SCOPED_TRACE(label);
   dialog::Session session(oracle);
   const InductionResult r = Induce(s.world, bos, session);
@@ -88,11 +89,11 @@ TEST(InductionPropertiesTest, EveryScenarioManySeeds) {
   std::map<std::string, int> overruns;
   for (const auto& file : files) {
     const world::Scenario s = world::LoadScenario(file);
-    const BoSequence truth = GroundTruthFromScenario(s);
+    const trace::BoSequence truth = GroundTruthFromScenario(s);
     for (int i = 0; i < 12; ++i) {
       const std::uint64_t seed = base + static_cast<std::uint64_t>(i);
       auto rng = core::DeriveStream(seed, s.name(), "jitter");
-      const BoSequence bos = i == 0 ? truth : Jitter(truth, rng);
+      const trace::BoSequence bos = i == 0 ? truth : Jitter(truth, rng);
       const std::string label = fmt::format("{} seed {}", s.name(), seed);
       oracles::PerfectOracle perfect(s, {});
       ExpectProperties(s, bos, perfect, label + " perfect");
@@ -125,7 +126,7 @@ TEST(InductionPropertiesTest, NoisyOracleFlippingVariablesGivesValidPlansOrClear
   int plans = 0, refusals = 0, reached = 0;
   for (const auto& file : ScenarioFiles()) {
     const world::Scenario s = world::LoadScenario(file);
-    const BoSequence bos = GroundTruthFromScenario(s);
+    const trace::BoSequence bos = GroundTruthFromScenario(s);
     for (int i = 0; i < 8; ++i) {
       const std::uint64_t seed = base + static_cast<std::uint64_t>(i);
       SCOPED_TRACE(fmt::format("{} seed {}", s.name(), seed));
@@ -184,7 +185,7 @@ TEST(InductionPropertiesTest, PalletGivesALoopWithTheOraclesEndCondition) {
   ASSERT_NE(body, nullptr);
   bool grip_on_variable = false;
   for (const auto& op : body->body) {
-    if (op.kind == language::Operator::Kind::kBasic && op.basic.kind == language::BoKind::kGrip) {
+    if (op.kind == language::Operator::Kind::kBasic && op.basic.kind == trace::BoKind::kGrip) {
       grip_on_variable = op.basic.object && op.basic.object->is_variable();
     }
   }

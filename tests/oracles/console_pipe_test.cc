@@ -44,15 +44,15 @@ induction::InductionResult RunThroughPipe(const std::string& keys, std::string* 
 }
 
 const char* kKeys =
-    "1 2 x\n"   // typo: re-asked
-    "9\n"       // out of range: re-asked
-    "1 2 3\n"   // OG1: Figure 11
-    "\n"        // no variables
-    "none\n\n"  // OG2
-    "none\n\n"  // OG3
-    "1,2,3\n\n"  // OG4
-    "3 4\n6\n"   // criterion OG1: on, type; its start position becomes a variable
-    "3 4 5\n\n"  // criterion OG2: in, type, position
+    "1 2 x\n"          // typo: re-asked
+    "9\n"              // out of range: re-asked
+    "1 2 3\n"          // OG1: Figure 11
+    "\n"               // no variables
+    "none\n\n"         // OG2
+    "none\n\n"         // OG3
+    "1,2,3\n\n"        // OG4
+    "3 4\n6\n"         // criterion OG1: on, type; its start position becomes a variable
+    "3 4 5\n\n"        // criterion OG2: in, type, position
     "3 4\n7=start\n";  // criterion OG4 (constant 7: typo, re-asked)
 
 TEST(ConsoleOracleTest, PipedKeystrokesReproduceFigures12And13) {
@@ -103,11 +103,11 @@ TEST(ConsoleOracleTest, LoopAndReviewPrompts) {
   std::ostringstream out2;
   ConsoleOracle review(in2, out2);
   dialog::SegmentationQuestion sq;
-  sq.items = {{"transfer", 0, 3}, {"approach", 4, 6}};
+  sq.items = {{trace::BoKind::kTransfer, 0, 3}, {trace::BoKind::kApproach, 4, 6}};
   sq.lines = {"transfer(...)", "approach(...)"};
   const auto sa = review.Answer(sq);
   EXPECT_FALSE(sa.accept);
-  EXPECT_EQ(sa.corrected[1].kind, "grip");
+  EXPECT_EQ(sa.corrected[1].kind, trace::BoKind::kGrip);
   EXPECT_THAT(out2.str(), HasSubstr("invalid input: expected a number from 1 to 2"));
 }
 

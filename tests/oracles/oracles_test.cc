@@ -358,7 +358,8 @@ TEST(NoisyOracleTest, ItemsFlipAtTheErrorRate) {
 }
 
 TEST(PerfectOracleTest, ReviewCorrectsTowardTheGroundTruth) {
-  const std::vector<dialog::ReviewItem> truth = {{"transfer", 0, 3}, {"approach", 4, 6}};
+  const std::vector<dialog::ReviewItem> truth = {{trace::BoKind::kTransfer, 0, 3},
+                                                 {trace::BoKind::kApproach, 4, 6}};
   PerfectOracle oracle(PaperCase(), truth);
   dialog::SegmentationQuestion q;
   q.items = truth;
