@@ -91,7 +91,7 @@ void BM_InduceSynthetic(benchmark::State& state) {
     benchmark::DoNotOptimize(r.plan.precondition.size());
   }
   state.counters["groups"] = n;
-  state.counters["bos"] = static_cast<double>(bos.size());
+  state.counters["bos"] = static_cast<double>(bos.bos.size());
   state.SetComplexityN(n);
 }
 BENCHMARK(BM_InduceSynthetic)

@@ -142,8 +142,7 @@ void AddSegmentCommand(CLI::App& app) {
   cmd->add_option("-o,--output", output,
                   "BO-sequence file to write (YAML, datasets/README.md); without it: print only");
   cmd->callback([] {
-    const trace::BoSequence sequence =
-        SegmentTraceFile(model_path, input, trace::ReadTrace(input), "segment");
+    const trace::BoSequence sequence = SegmentTraceFile(model_path, input, "segment").sequence;
     if (!output.empty()) trace::WriteBoSequence(sequence, output);
     std::fputs(trace::FormatBoSequence(sequence.bos).c_str(), stdout);
   });

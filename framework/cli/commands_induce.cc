@@ -94,8 +94,9 @@ void AddInduceCommand(CLI::App& app) {
       if (bos.FromSegmenter() && !bos.trace.empty()) segmented = trace::ReadTrace(bos.trace);
     } else if (!trace_path.empty()) {
       if (model_path.empty()) throw ConfigError("rpd induce: --trace needs --model");
-      segmented = trace::ReadTrace(trace_path);
-      bos = SegmentTraceFile(model_path, trace_path, *segmented, "induce");
+      SegmentedTrace s = SegmentTraceFile(model_path, trace_path, "induce");
+      segmented = std::move(s.trace);
+      bos = std::move(s.sequence);
     } else if (!truth_path.empty()) {
       bos = induction::GroundTruthFromTrace(trace::ReadTrace(truth_path));
       bos.trace = truth_path;

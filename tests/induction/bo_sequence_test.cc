@@ -29,6 +29,13 @@ world::Scenario PaperCase() {
   return world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/paper_case.yaml");
 }
 
+trace::BoSequence Script(const Bos& bos) {
+  trace::BoSequence s;
+  s.bos = bos;
+  s.source = trace::kScriptSource;
+  return s;
+}
+
 // a labelled trace of `bos`: `per_bo` samples per BO on the line from its start to its end (the
 // last one at the end), the tool down at the BO's yaw
 trace::Trace TraceOf(const Bos& bos, int per_bo = 3) {
@@ -295,12 +302,12 @@ TEST(InteractionsTest, ApproachAndDepartWhileHoldingAndBetweenGroupsKeepGroupsAn
 
   oracles::PerfectOracle oracle(s, {});
   dialog::Session session(oracle);
-  const InductionResult r = Induce(s.world, {bos, trace::kScriptSource}, session);
+  const InductionResult r = Induce(s.world, Script(bos), session);
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(FormatPlanOutline(r.plan), kFigure12);
   oracles::PerfectOracle oracle0(s, {});
   dialog::Session session0(oracle0);
-  const InductionResult r0 = Induce(s.world, {plain, trace::kScriptSource}, session0);
+  const InductionResult r0 = Induce(s.world, Script(plain), session0);
   EXPECT_EQ(r.plan.precondition, r0.plan.precondition) << FormatPrecondition(r.plan);
   EXPECT_EQ(r.plan.intention, r0.plan.intention);
   // OG1's plan has the interaction's BOs

@@ -140,34 +140,24 @@ TEST(InduceCliTest, GroundTruthOfATraceGivesTheSeedsPlan) {
   EXPECT_THAT(missing.out, HasSubstr("none.csv"));
 }
 
-TEST(InduceCliTest, SegmentedTraceIsReviewedFirst) {
-  const std::string d = Dir();
+// a segmented trace is reviewed first; `rpd segment -o BOS` then `rpd induce --bos BOS` is what
+// `rpd induce --trace --model` does: the same plan file, transcript and printout, byte for byte
+// (the review corrects the segmenter's spans from the trace the BO file names). One test, so the
+// demonstration is generated once for both.
+TEST(InduceCliTest, SegmentedTraceIsReviewedFirstAndItsBoFileInducesTheSame) {
+  const std::string d = Dir() + "/bo_file";
+  std::filesystem::create_directories(d);
   const RunResult r =
       Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().model +
           " --oracle perfect -o " + d + "/seg.txt --transcript " + d + "/seg.yaml");
   ASSERT_EQ(r.status, 0) << r.out;
   ExpectFigure12Structure(r.out);
+  EXPECT_THAT(r.out, ::testing::StartsWith("BO sequence (Figure 8), review:\n  (0 0) transfer(("));
   const dialog::Transcript t = dialog::LoadTranscript(d + "/seg.yaml");
   ASSERT_FALSE(t.entries.empty());
   EXPECT_EQ(t.entries[0].kind, "segmentation");
   for (size_t i = 1; i < t.entries.size(); ++i) EXPECT_NE(t.entries[i].kind, "segmentation");
-  // --model without --trace, and --trace without --model, are usage errors
-  EXPECT_NE(Rpd("induce" + kScenario + " --model " + Demo().model + " --oracle perfect -o " + d +
-                "/x.txt")
-                .status,
-            0);
-  const RunResult no_model = Rpd("induce" + kScenario + " --trace " + Demo().trace +
-                                 " --oracle perfect -o " + d + "/x.txt");
-  EXPECT_EQ(no_model.status, 2);
-  EXPECT_THAT(no_model.out, HasSubstr("--trace needs --model"));
-}
 
-// `rpd segment -o BOS` then `rpd induce --bos BOS` is what `rpd induce --trace --model` does: the
-// same plan file, transcript and printout, byte for byte (the review corrects the segmenter's
-// spans from the trace the BO file names)
-TEST(InduceCliTest, SegmentedBoFileInducesWhatTheTraceShorthandInduces) {
-  const std::string d = Dir() + "/bo_file";
-  std::filesystem::create_directories(d);
   const RunResult printed = Rpd("segment --model " + Demo().model + " " + Demo().trace);
   ASSERT_EQ(printed.status, 0) << printed.out;
   const RunResult seg =
@@ -183,21 +173,24 @@ TEST(InduceCliTest, SegmentedBoFileInducesWhatTheTraceShorthandInduces) {
       Rpd("induce" + kScenario + " --bos " + d + "/bos.yaml --oracle perfect -o " + d +
           "/from_bos.txt --transcript " + d + "/from_bos.yaml");
   ASSERT_EQ(from_bos.status, 0) << from_bos.out;
-  const RunResult from_trace =
-      Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().model +
-          " --oracle perfect -o " + d + "/from_trace.txt --transcript " + d + "/from_trace.yaml");
-  ASSERT_EQ(from_trace.status, 0) << from_trace.out;
-  ExpectFigure12Structure(from_bos.out);
-  EXPECT_EQ(from_bos.out, from_trace.out);
-  EXPECT_EQ(core::ReadFile(d + "/from_bos.txt"), core::ReadFile(d + "/from_trace.txt"));
-  EXPECT_EQ(core::ReadFile(d + "/from_bos.yaml"), core::ReadFile(d + "/from_trace.yaml"));
-  // the review corrected the spans (the segmenter's end at filtered vectors)
-  EXPECT_THAT(core::ReadFile(d + "/from_bos.yaml"), HasSubstr("kind: segmentation"));
-  // --bos goes alone
-  EXPECT_NE(Rpd("induce" + kScenario + " --bos " + d + "/bos.yaml --trace " + Demo().trace +
-                " --model " + Demo().model + " --oracle perfect -o " + d + "/x.txt")
+  EXPECT_EQ(from_bos.out, r.out);
+  EXPECT_EQ(core::ReadFile(d + "/from_bos.txt"), core::ReadFile(d + "/seg.txt"));
+  EXPECT_EQ(core::ReadFile(d + "/from_bos.yaml"), core::ReadFile(d + "/seg.yaml"));
+
+  // --model without --trace, --trace without --model, and --bos with either, are usage errors
+  EXPECT_NE(Rpd("induce" + kScenario + " --model " + Demo().model + " --oracle perfect -o " + d +
+                "/x.txt")
                 .status,
             0);
+  const RunResult no_model = Rpd("induce" + kScenario + " --trace " + Demo().trace +
+                                 " --oracle perfect -o " + d + "/x.txt");
+  EXPECT_EQ(no_model.status, 2);
+  EXPECT_THAT(no_model.out, HasSubstr("--trace needs --model"));
+  EXPECT_EQ(Rpd("induce" + kScenario + " --bos " + d + "/bos.yaml --trace " + Demo().trace +
+                " --model " + Demo().model + " --oracle perfect -o " + d + "/x.txt")
+                .status,
+            2);
+  EXPECT_FALSE(std::filesystem::exists(d + "/x.txt"));
 }
 
 TEST(InduceCliTest, MalformedBoFileExitsTwoWithItsPlaceAndWritesNoPlan) {
