@@ -87,9 +87,8 @@ void AddInduceCommand(CLI::App& app) {
       bos = trace::ReadBoSequence(bos_path);
       if (!bos.scenario.empty() && bos.scenario != scenario.name()) {
         throw ConfigError(
-            fmt::format("rpd induce: --bos {}: expected BOs of scenario '{}'; got "
-                        "'{}'",
-                        bos_path, scenario.name(), bos.scenario));
+            fmt::format("rpd induce: --bos {}: expected BOs of scenario '{}'; got '{}'", bos_path,
+                        scenario.name(), bos.scenario));
       }
       if (bos.FromSegmenter() && !bos.trace.empty()) segmented = trace::ReadTrace(bos.trace);
     } else if (!trace_path.empty()) {

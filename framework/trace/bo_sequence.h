@@ -15,6 +15,9 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>

@@ -207,6 +207,16 @@ TEST(InduceCliTest, MalformedBoFileExitsTwoWithItsPlaceAndWritesNoPlan) {
   EXPECT_THAT(r.out, HasSubstr(d + "/bad.yaml:8:11: bos[1].kind: expected one of [transfer, "
                                    "approach, depart, grip, ungrip]; got 'aproach'"));
   EXPECT_FALSE(std::filesystem::exists(d + "/plan.txt"));
+  // another scenario's BOs
+  core::WriteFileAtomically(d + "/sorting.yaml",
+                            "format: rpd-bo-sequence\nformat_version: 1\nsource: script\n"
+                            "scenario: sorting\nbos: []\n");
+  const RunResult other = Rpd("induce" + kScenario + " --bos " + d +
+                              "/sorting.yaml --oracle perfect -o " + d + "/plan.txt");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_THAT(other.out, HasSubstr("sorting.yaml: expected BOs of scenario 'paper_case'; got "
+                                   "'sorting'"));
+  EXPECT_FALSE(std::filesystem::exists(d + "/plan.txt"));
   const RunResult missing = Rpd("induce" + kScenario + " --bos " + d +
                                 "/none.yaml --oracle perfect -o " + d + "/plan.txt");
   EXPECT_EQ(missing.status, 2);
