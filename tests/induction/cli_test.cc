@@ -140,18 +140,44 @@ TEST(InduceCliTest, GroundTruthOfATraceGivesTheSeedsPlan) {
   EXPECT_THAT(missing.out, HasSubstr("none.csv"));
 }
 
-TEST(InduceCliTest, SegmentedTraceIsReviewedFirst) {
-  const std::string d = Dir();
+// a segmented trace is reviewed first; `rpd segment -o BOS` then `rpd induce --bos BOS` is what
+// `rpd induce --trace --model` does: the same plan file, transcript and printout, byte for byte
+// (the review corrects the segmenter's spans from the trace the BO file names). One test, so the
+// demonstration is generated once for both.
+TEST(InduceCliTest, SegmentedTraceIsReviewedFirstAndItsBoFileInducesTheSame) {
+  const std::string d = Dir() + "/bo_file";
+  std::filesystem::create_directories(d);
   const RunResult r =
       Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().model +
           " --oracle perfect -o " + d + "/seg.txt --transcript " + d + "/seg.yaml");
   ASSERT_EQ(r.status, 0) << r.out;
   ExpectFigure12Structure(r.out);
+  EXPECT_THAT(r.out, ::testing::StartsWith("BO sequence (Figure 8), review:\n  (0 0) transfer(("));
   const dialog::Transcript t = dialog::LoadTranscript(d + "/seg.yaml");
   ASSERT_FALSE(t.entries.empty());
   EXPECT_EQ(t.entries[0].kind, "segmentation");
   for (size_t i = 1; i < t.entries.size(); ++i) EXPECT_NE(t.entries[i].kind, "segmentation");
-  // --model without --trace, and --trace without --model, are usage errors
+
+  const RunResult printed = Rpd("segment --model " + Demo().model + " " + Demo().trace);
+  ASSERT_EQ(printed.status, 0) << printed.out;
+  const RunResult seg =
+      Rpd("segment --model " + Demo().model + " " + Demo().trace + " -o " + d + "/bos.yaml");
+  ASSERT_EQ(seg.status, 0) << seg.out;
+  EXPECT_EQ(seg.out, printed.out);  // -o writes the file and still prints Figure 8
+  EXPECT_THAT(seg.out, ::testing::StartsWith("(0 0) transfer(("));
+  const std::string bos = core::ReadFile(d + "/bos.yaml");
+  EXPECT_THAT(bos, ::testing::StartsWith("format: rpd-bo-sequence\nformat_version: 1\nsource: "
+                                         "\"segmenter ground_truth (model.json, fnv1a64 "));
+  EXPECT_THAT(bos, HasSubstr("\ntrace: ../demo/traces/paper_case_0000.csv\n"));
+  const RunResult from_bos =
+      Rpd("induce" + kScenario + " --bos " + d + "/bos.yaml --oracle perfect -o " + d +
+          "/from_bos.txt --transcript " + d + "/from_bos.yaml");
+  ASSERT_EQ(from_bos.status, 0) << from_bos.out;
+  EXPECT_EQ(from_bos.out, r.out);
+  EXPECT_EQ(core::ReadFile(d + "/from_bos.txt"), core::ReadFile(d + "/seg.txt"));
+  EXPECT_EQ(core::ReadFile(d + "/from_bos.yaml"), core::ReadFile(d + "/seg.yaml"));
+
+  // --model without --trace, --trace without --model, and --bos with either, are usage errors
   EXPECT_NE(Rpd("induce" + kScenario + " --model " + Demo().model + " --oracle perfect -o " + d +
                 "/x.txt")
                 .status,
@@ -160,6 +186,42 @@ TEST(InduceCliTest, SegmentedTraceIsReviewedFirst) {
                                  " --oracle perfect -o " + d + "/x.txt");
   EXPECT_EQ(no_model.status, 2);
   EXPECT_THAT(no_model.out, HasSubstr("--trace needs --model"));
+  EXPECT_EQ(Rpd("induce" + kScenario + " --bos " + d + "/bos.yaml --trace " + Demo().trace +
+                " --model " + Demo().model + " --oracle perfect -o " + d + "/x.txt")
+                .status,
+            2);
+  EXPECT_FALSE(std::filesystem::exists(d + "/x.txt"));
+}
+
+TEST(InduceCliTest, MalformedBoFileExitsTwoWithItsPlaceAndWritesNoPlan) {
+  const std::string d = Dir() + "/bad_bo_file";
+  std::filesystem::create_directories(d);
+  core::WriteFileAtomically(
+      d + "/bad.yaml",
+      "format: rpd-bo-sequence\nformat_version: 1\nsource: script\nbos:\n"
+      "  - kind: transfer\n    start: [0, 0, 0.5]\n    end: [0.1, 0, 0.5]\n"
+      "  - kind: aproach\n    start: [0.1, 0, 0.5]\n    end: [0.1, 0, 0.4]\n");
+  const RunResult r = Rpd("induce" + kScenario + " --bos " + d + "/bad.yaml --oracle perfect -o " +
+                          d + "/plan.txt");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr(d + "/bad.yaml:8:11: bos[1].kind: expected one of [transfer, "
+                                   "approach, depart, grip, ungrip]; got 'aproach'"));
+  EXPECT_FALSE(std::filesystem::exists(d + "/plan.txt"));
+  // another scenario's BOs
+  core::WriteFileAtomically(d + "/sorting.yaml",
+                            "format: rpd-bo-sequence\nformat_version: 1\nsource: script\n"
+                            "scenario: sorting\nbos: []\n");
+  const RunResult other = Rpd("induce" + kScenario + " --bos " + d +
+                              "/sorting.yaml --oracle perfect -o " + d + "/plan.txt");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_THAT(other.out, HasSubstr("sorting.yaml: expected BOs of scenario 'paper_case'; got "
+                                   "'sorting'"));
+  EXPECT_FALSE(std::filesystem::exists(d + "/plan.txt"));
+  const RunResult missing = Rpd("induce" + kScenario + " --bos " + d +
+                                "/none.yaml --oracle perfect -o " + d + "/plan.txt");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.out, HasSubstr("none.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(d + "/plan.txt"));
 }
 
 TEST(InduceCliTest, NoisyOracleIsRepeatableForASeed) {
