@@ -1,5 +1,6 @@
 #include "framework/analysis/segmenter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -148,20 +149,16 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
   long total = 0;
   for (int e : epochs) total += e;
   long done_before = 0;
+  // the scaled frames of all training sequences, once for every net
+  int max_delays = 1;
+  for (const TdnnShape& shape : shapes) max_delays = std::max(max_delays, shape.delays);
+  const TdnnFrames frames(features, model.scaling, max_delays);
 
   for (size_t n = 0; n < shapes.size(); ++n) {
     const TdnnShape& shape = shapes[n];
-    // windows and targets of all training sequences, concatenated
-    Eigen::Index rows = 0;
-    for (const FeatureMatrix& f : features) rows += f.rows();
-    Eigen::MatrixXf x(rows, shape.window_size());
     std::vector<int> targets;
-    targets.reserve(rows);
-    Eigen::Index r = 0;
+    targets.reserve(frames.rows());
     for (size_t s = 0; s < features.size(); ++s) {
-      const Eigen::MatrixXf w = BuildWindows(features[s], model.scaling, shape.delays);
-      x.middleRows(r, w.rows()) = w;
-      r += w.rows();
       for (BoKind k : labels[s]) {
         targets.push_back(shape.output == TdnnOutput::kSoftmax
                               ? trace::BoIndex(k)
@@ -183,7 +180,7 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
     if (progress) {
       options.progress = [&, done_before](int done) { progress(done_before + done, total); };
     }
-    net.Train(x, targets, options);
+    net.Train(frames, targets, options);
     done_before += epochs[n];
     if (progress) progress(done_before, total);
     model.nets.push_back(std::move(net));
@@ -193,22 +190,10 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
 
 Eigen::MatrixXd ComputeActivations(const SegmenterModel& model, const FeatureMatrix& features) {
   RPD_DEMAND(IsTrained(model.config.kind), "ComputeActivations needs a TDNN segmenter");
-  const Eigen::Index n = features.rows();
-  Eigen::MatrixXd a(n, trace::kNumBoKinds);
-  if (IsBank(model.config.kind)) {
-    RPD_DEMAND(model.nets.size() == trace::kNumBoKinds, "a TDNN bank has five nets");
-    for (int k = 0; k < trace::kNumBoKinds; ++k) {
-      const Tdnn& net = model.nets[k];
-      a.col(k) = net.Forward(BuildWindows(features, model.scaling, net.shape().delays))
-                     .col(0)
-                     .cast<double>();
-    }
-  } else {
-    RPD_DEMAND(model.nets.size() == 1, "a multi-class TDNN segmenter has one net");
-    const Tdnn& net = model.nets[0];
-    a = net.Forward(BuildWindows(features, model.scaling, net.shape().delays)).cast<double>();
-  }
-  return a;
+  RPD_DEMAND(model.nets.size() == (IsBank(model.config.kind) ? trace::kNumBoKinds : 1),
+             "a TDNN bank has five nets, a multi-class TDNN segmenter one");
+  // the nets share the frames (their windows are read in place)
+  return TdnnSequenceActivations(model.nets, features, model.scaling);
 }
 
 std::vector<BoKind> FoaLabels(const FilteredTrace& filtered,

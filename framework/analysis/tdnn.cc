@@ -1,11 +1,14 @@
 #include "framework/analysis/tdnn.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
+#include "framework/analysis/tdnn_kernels.h"
 #include "framework/core/error.h"
 
 namespace rpd::analysis {
@@ -224,12 +227,288 @@ void Tdnn::Initialize(core::RandomGenerator& rng) {
   params_.b2.setZero();
 }
 
-Eigen::MatrixXf Tdnn::Forward(const Eigen::MatrixXf& x) const {
-  RPD_DEMAND(x.cols() == shape_.window_size(), "Tdnn::Forward: wrong window size");
-  return TdnnForward<float>(params_, shape_.output, x);
+// ---- frames and kernels
+
+TdnnFrames::TdnnFrames(const std::vector<FeatureMatrix>& sequences, const FeatureScaling& scaling,
+                       int max_delays)
+    : max_delays_(max_delays) {
+  std::vector<const FeatureMatrix*> pointers;
+  for (const FeatureMatrix& f : sequences) pointers.push_back(&f);
+  Build(pointers, scaling);
 }
 
-TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& targets,
+TdnnFrames::TdnnFrames(const FeatureMatrix& sequence, const FeatureScaling& scaling, int max_delays)
+    : max_delays_(max_delays) {
+  Build({&sequence}, scaling);
+}
+
+TdnnFrames::TdnnFrames(const FeatureMatrix& sequence, Eigen::Index first, Eigen::Index count,
+                       const FeatureScaling& scaling, int max_delays)
+    : max_delays_(max_delays) {
+  RPD_DEMAND(first >= 0 && count >= 0 && first + count <= sequence.rows(),
+             "TdnnFrames: block outside the sequence");
+  Build({&sequence}, scaling, first, count);
+}
+
+void TdnnFrames::Build(const std::vector<const FeatureMatrix*>& sequences,
+                       const FeatureScaling& scaling, Eigen::Index first, Eigen::Index count) {
+  RPD_DEMAND(max_delays_ >= 1, "TdnnFrames needs max_delays >= 1");
+  constexpr long kLanes = internal::kTdnnLanes;
+  const long gap = max_delays_ / 2;  // the reach of a window on either side
+  long p = gap;
+  for (const FeatureMatrix* f : sequences) {
+    const long n = static_cast<long>(count < 0 ? f->rows() : count);
+    starts_.push_back(p);
+    lengths_.push_back(n);
+    rows_ += n;
+    p += n + gap;
+  }
+  const long end = sequences.empty() ? gap : p - gap;  // one past the last frame
+  row_begin_ = gap;
+  tiles_ = (end - row_begin_ + kLanes - 1) / kLanes;
+  stride_ = (row_begin_ + kLanes * tiles_ + gap + kLanes - 1) / kLanes * kLanes;
+  const Eigen::Matrix<float, 1, kNumFeatures> pad =
+      ((-scaling.mean).array() * scaling.inv_std.array()).cast<float>();
+  buffer_.resize(kNumFeatures * stride_ + kLanes);
+  const auto address = reinterpret_cast<std::uintptr_t>(buffer_.data());
+  offset_ = ((64 - address % 64) % 64) / sizeof(float);
+  for (int c = 0; c < kNumFeatures; ++c) {
+    float* col = buffer_.data() + offset_ + c * stride_;
+    std::fill(col, col + stride_, pad[c]);
+    for (size_t s = 0; s < sequences.size(); ++s) {
+      const FeatureMatrix& f = *sequences[s];
+      // the sequence's rows of this block and, around them, its frames within a window's reach
+      const Eigen::Index from = std::max<Eigen::Index>(0, first - gap);
+      const Eigen::Index to = std::min<Eigen::Index>(f.rows(), first + lengths_[s] + gap);
+      for (Eigen::Index i = from; i < to; ++i) {
+        col[starts_[s] + i - first] =
+            static_cast<float>((f(i, c) - scaling.mean[c]) * scaling.inv_std[c]);
+      }
+    }
+  }
+}
+
+namespace {
+
+internal::TdnnKernelNet KernelNet(const TdnnShape& shape, const TdnnParams<float>& p) {
+  internal::TdnnKernelNet n{};
+  n.delays = shape.delays;
+  n.first_offset = -(shape.delays / 2);
+  n.hidden = shape.hidden;
+  n.outputs = shape.outputs;
+  n.softmax = shape.output == TdnnOutput::kSoftmax;
+  n.w1 = p.w1.data();
+  n.b1 = p.b1.data();
+  n.w2 = p.w2.data();
+  n.b2 = p.b2.data();
+  return n;
+}
+
+internal::TdnnKernelFrames KernelFrames(const TdnnFrames& f) {
+  return {f.column(0), f.stride(), f.row_begin(), f.tiles()};
+}
+
+// calls fn(row, index) for every row, index = its position - row_begin
+template <typename Fn>
+void ForEachRow(const TdnnFrames& frames, Fn&& fn) {
+  long row = 0;
+  for (size_t s = 0; s < frames.starts().size(); ++s) {
+    const long first = frames.starts()[s] - frames.row_begin();
+    for (long i = 0; i < frames.lengths()[s]; ++i) fn(row++, first + i);
+  }
+}
+
+TdnnIsa ChosenIsa(std::optional<TdnnIsa> isa, const char* what) {
+  if (!isa) return ActiveTdnnIsa();
+  if (!TdnnIsaAvailable(*isa)) {
+    throw ConfigError(fmt::format("{}: instruction set '{}' is not available on this CPU or build",
+                                  what, TdnnIsaName(*isa)));
+  }
+  return *isa;
+}
+
+// targets by position, the kernels' form, and the loss from the output pre-activations
+struct KernelTargetSet {
+  std::vector<float> y, weight;
+  long ld = 0;
+  internal::TdnnKernelTargets View() const { return {y.data(), weight.data(), ld}; }
+};
+
+KernelTargetSet MakeTargets(const TdnnShape& shape, const TdnnFrames& frames,
+                            const std::vector<int>& targets) {
+  RPD_DEMAND(frames.rows() >= 1 && static_cast<size_t>(frames.rows()) == targets.size(),
+             "TDNN kernels: frames and targets differ in length");
+  RPD_DEMAND(shape.delays <= frames.max_delays(), "TDNN kernels: frames built for fewer delays");
+  KernelTargetSet t;
+  t.ld = internal::kTdnnLanes * frames.tiles();
+  t.y.assign(static_cast<size_t>(shape.outputs * t.ld), 0.0f);
+  t.weight.assign(static_cast<size_t>(t.ld), 0.0f);
+  const float inv_n = 1.0f / static_cast<float>(frames.rows());
+  const bool softmax = shape.output == TdnnOutput::kSoftmax;
+  ForEachRow(frames, [&](long row, long i) {
+    const int target = targets[row];
+    RPD_DEMAND(target >= 0 && target < (softmax ? shape.outputs : 2),
+               "TDNN kernels: target out of range");
+    t.weight[i] = inv_n;
+    if (softmax) {
+      t.y[target * t.ld + i] = 1.0f;
+    } else {
+      t.y[i] = static_cast<float>(target);
+    }
+  });
+  return t;
+}
+
+double LossFromOutputs(const TdnnShape& shape, const TdnnFrames& frames,
+                       const std::vector<int>& targets, const std::vector<float>& z2, long ld) {
+  double loss = 0;
+  ForEachRow(frames, [&](long row, long i) {
+    if (shape.output == TdnnOutput::kSigmoid) {
+      // softplus(z) - y z
+      const double z = z2[i];
+      loss += std::max(z, 0.0) - targets[row] * z + std::log1p(std::exp(-std::abs(z)));
+    } else {
+      double m = z2[i];
+      for (int k = 1; k < shape.outputs; ++k) m = std::max(m, static_cast<double>(z2[k * ld + i]));
+      double sum = 0;
+      for (int k = 0; k < shape.outputs; ++k) sum += std::exp(z2[k * ld + i] - m);
+      loss += m + std::log(sum) - z2[targets[row] * ld + i];
+    }
+  });
+  return loss / static_cast<double>(frames.rows());
+}
+
+// one net's loss (and gradient) evaluations on fixed frames and targets, buffers reused
+class Evaluator {
+ public:
+  Evaluator(const TdnnShape& shape, const TdnnFrames& frames, const std::vector<int>& targets,
+            TdnnIsa isa)
+      : shape_(shape),
+        frames_(frames),
+        targets_(targets),
+        kernels_(internal::TdnnKernelsFor(isa)),
+        set_(MakeTargets(shape, frames, targets)),
+        z2_(static_cast<size_t>(shape.outputs * set_.ld)) {
+    const TdnnParams<float> zero = TdnnParams<float>::Zero(shape);
+    scratch_.resize(kernels_.scratch_floats(KernelNet(shape, zero), frames.tiles()));
+  }
+
+  // the loss when want_loss (else 0); the gradient into *grad when not null
+  double Run(const TdnnParams<float>& params, bool want_loss, TdnnParams<float>* grad) {
+    const internal::TdnnKernelNet net = KernelNet(shape_, params);
+    const internal::TdnnKernelTargets targets = set_.View();
+    internal::TdnnKernelGrad g{};
+    if (grad != nullptr) g = {grad->w1.data(), grad->b1.data(), grad->w2.data(), grad->b2.data()};
+    kernels_.loss_and_gradient(net, KernelFrames(frames_), targets,
+                               want_loss ? z2_.data() : nullptr, set_.ld,
+                               grad != nullptr ? &g : nullptr, scratch_.data());
+    return want_loss ? LossFromOutputs(shape_, frames_, targets_, z2_, set_.ld) : 0.0;
+  }
+
+ private:
+  const TdnnShape& shape_;
+  const TdnnFrames& frames_;
+  const std::vector<int>& targets_;
+  const internal::TdnnKernels& kernels_;
+  KernelTargetSet set_;
+  std::vector<float> z2_;
+  std::vector<float> scratch_;
+};
+
+}  // namespace
+
+double TdnnFramesLossAndGradient(const Tdnn& net, const TdnnFrames& frames,
+                                 const std::vector<int>& targets, TdnnParams<float>* grad,
+                                 std::optional<TdnnIsa> isa) {
+  Evaluator e(net.shape(), frames, targets, ChosenIsa(isa, "TDNN loss"));
+  if (grad != nullptr) *grad = TdnnParams<float>::Zero(net.shape());
+  return e.Run(net.params(), true, grad);
+}
+
+namespace {
+
+// the nets on frames, every block of rows through all nets; set(row, column, value) stores
+class BankRunner {
+ public:
+  BankRunner(const std::vector<Tdnn>& nets, std::optional<TdnnIsa> isa)
+      : nets_(nets), kernels_(internal::TdnnKernelsFor(ChosenIsa(isa, "TDNN forward"))) {
+    size_t scratch = 0;
+    for (const Tdnn& net : nets) {
+      columns_ += net.shape().outputs;
+      max_delays_ = std::max(max_delays_, net.shape().delays);
+      scratch = std::max(scratch, kernels_.scratch_floats(KernelNet(net.shape(), net.params()), 0));
+    }
+    scratch_.resize(scratch);
+    out_.resize(static_cast<size_t>(columns_ * kLd));
+  }
+
+  int columns() const { return columns_; }
+  int max_delays() const { return max_delays_; }
+
+  template <typename Set>
+  void Run(const TdnnFrames& frames, Set&& set) {
+    RPD_DEMAND(max_delays_ <= frames.max_delays(), "TDNN forward: frames built for fewer delays");
+    for (long i0 = 0; i0 < frames.tiles(); i0 += kBlockTiles) {
+      internal::TdnnKernelFrames block = KernelFrames(frames);
+      block.row_begin += internal::kTdnnLanes * i0;
+      block.tiles = std::min(kBlockTiles, frames.tiles() - i0);
+      int column = 0;
+      for (const Tdnn& net : nets_) {
+        kernels_.forward(KernelNet(net.shape(), net.params()), block, out_.data() + column * kLd,
+                         kLd, scratch_.data());
+        column += net.shape().outputs;
+      }
+      const long end = block.row_begin + internal::kTdnnLanes * block.tiles;
+      for (int k = 0; k < columns_; ++k) {
+        frames.ForEachRowIn(block.row_begin, end, [&](long row, long p) {
+          set(row, k, out_[k * kLd + p - block.row_begin]);
+        });
+      }
+    }
+  }
+
+  // 64 tiles: 1,024 rows, 20 KB of frames, stay in the L1 cache while every net reads them
+  static constexpr long kBlockTiles = 64;
+  static constexpr long kBlockRows = internal::kTdnnLanes * kBlockTiles;
+
+ private:
+  static constexpr long kLd = kBlockRows;
+  const std::vector<Tdnn>& nets_;
+  const internal::TdnnKernels& kernels_;
+  int columns_ = 0;
+  int max_delays_ = 1;
+  std::vector<float> scratch_, out_;
+};
+
+}  // namespace
+
+Eigen::MatrixXf TdnnBankForward(const std::vector<Tdnn>& nets, const TdnnFrames& frames,
+                                std::optional<TdnnIsa> isa) {
+  BankRunner runner(nets, isa);
+  Eigen::MatrixXf a(frames.rows(), runner.columns());
+  runner.Run(frames, [&](long row, int k, float v) { a(row, k) = v; });
+  return a;
+}
+
+Eigen::MatrixXd TdnnSequenceActivations(const std::vector<Tdnn>& nets,
+                                        const FeatureMatrix& features,
+                                        const FeatureScaling& scaling, std::optional<TdnnIsa> isa) {
+  BankRunner runner(nets, isa);
+  Eigen::MatrixXd a(features.rows(), runner.columns());
+  for (Eigen::Index first = 0; first < features.rows(); first += BankRunner::kBlockRows) {
+    const Eigen::Index count =
+        std::min<Eigen::Index>(BankRunner::kBlockRows, features.rows() - first);
+    const TdnnFrames block(features, first, count, scaling, runner.max_delays());
+    runner.Run(block, [&](long row, int k, float v) { a(first + row, k) = v; });
+  }
+  return a;
+}
+
+Eigen::MatrixXf Tdnn::Forward(const TdnnFrames& frames, std::optional<TdnnIsa> isa) const {
+  return TdnnBankForward({*this}, frames, isa);
+}
+
+TdnnTrainReport Tdnn::Train(const TdnnFrames& frames, const std::vector<int>& targets,
                             const TdnnTrainOptions& options) {
   if (options.epochs < 1) {
     throw ConfigError(fmt::format("TDNN training: epochs: expected >= 1; got {}", options.epochs));
@@ -242,8 +521,8 @@ TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& ta
     throw ConfigError(
         fmt::format("TDNN training: momentum: expected in [0, 1); got {}", options.momentum));
   }
+  Evaluator eval(shape_, frames, targets, ChosenIsa(options.isa, "TDNN training"));
   TdnnTrainReport report;
-  Workspace<float> w;
   TdnnParams<float> grad = TdnnParams<float>::Zero(shape_);
   const int every = std::max(1, options.progress_every);
 
@@ -252,7 +531,8 @@ TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& ta
     const float rate = static_cast<float>(options.learning_rate);
     const float mu = static_cast<float>(options.momentum);
     for (int epoch = 0; epoch < options.epochs; ++epoch) {
-      const float loss = LossAndGradientWith(params_, shape_.output, x, targets, &grad, &w);
+      // the loss is not needed for the update: only the first epoch's is computed
+      const double loss = eval.Run(params_, epoch == 0, &grad);
       if (epoch == 0) report.initial_loss = loss;
       velocity.w1 = mu * velocity.w1 - rate * grad.w1;
       velocity.b1 = mu * velocity.b1 - rate * grad.b1;
@@ -265,28 +545,25 @@ TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& ta
       if (options.progress && (epoch + 1) % every == 0) options.progress(epoch + 1);
     }
     report.epochs = options.epochs;
-    report.final_loss = LossAndGradientWith<float>(params_, shape_.output, x, targets, nullptr, &w);
+    report.final_loss = eval.Run(params_, true, nullptr);
     return report;
   }
 
   // L-BFGS: NLopt minimizes in double over the flattened parameters
   struct Context {
     Tdnn* net;
-    const Eigen::MatrixXf* x;
-    const std::vector<int>* targets;
-    Workspace<float>* w;
+    Evaluator* eval;
     TdnnParams<float>* grad;
     const TdnnTrainOptions* options;
     int evaluations = 0;
     double best_loss = std::numeric_limits<double>::infinity();
     Eigen::VectorXf best;
-  } ctx{this, &x, &targets, &w, &grad, &options, 0, std::numeric_limits<double>::infinity(), {}};
+  } ctx{this, &eval, &grad, &options, 0, std::numeric_limits<double>::infinity(), {}};
   auto objective = [](unsigned n, const double* xs, double* g, void* data) -> double {
     auto* c = static_cast<Context*>(data);
     Eigen::VectorXf flat = Eigen::Map<const Eigen::VectorXd>(xs, n).cast<float>();
     c->net->params_.Unflatten(flat);
-    const double loss = LossAndGradientWith(c->net->params_, c->net->shape_.output, *c->x,
-                                            *c->targets, g ? c->grad : nullptr, c->w);
+    const double loss = c->eval->Run(c->net->params_, true, g ? c->grad : nullptr);
     if (g) Eigen::Map<Eigen::VectorXd>(g, n) = c->grad->Flatten().cast<double>();
     if (loss < c->best_loss) {
       c->best_loss = loss;
@@ -301,7 +578,7 @@ TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& ta
   const unsigned n = static_cast<unsigned>(shape_.parameter_count());
   std::vector<double> start(n);
   Eigen::Map<Eigen::VectorXd>(start.data(), n) = params_.Flatten().cast<double>();
-  report.initial_loss = LossAndGradientWith<float>(params_, shape_.output, x, targets, nullptr, &w);
+  report.initial_loss = eval.Run(params_, true, nullptr);
   nlopt::opt opt(nlopt::LD_LBFGS, n);
   opt.set_min_objective(objective, &ctx);
   opt.set_maxeval(options.epochs);
@@ -314,7 +591,7 @@ TdnnTrainReport Tdnn::Train(const Eigen::MatrixXf& x, const std::vector<int>& ta
   }
   if (ctx.best.size() == static_cast<Eigen::Index>(n)) params_.Unflatten(ctx.best);
   report.epochs = ctx.evaluations;
-  report.final_loss = LossAndGradientWith<float>(params_, shape_.output, x, targets, nullptr, &w);
+  report.final_loss = eval.Run(params_, true, nullptr);
   return report;
 }
 

@@ -18,12 +18,22 @@
 //   training full-batch backpropagation with momentum (one update per epoch over all training
 //            frames: v = momentum v - rate g, w += v; defaults rate 0.5, momentum 0.9), or NLopt
 //            L-BFGS on the same loss and gradient with at most `epochs` evaluations.
-// Arithmetic is single precision (like PyTorch's default) for speed; the loss and gradient kernel
-// is a template, also instantiated in double for the finite-difference tests.
+//
+// Two implementations of the same arithmetic:
+//   - the kernels (Tdnn::Train, Tdnn::Forward, TdnnBankForward, TdnnFramesLossAndGradient): single
+//     precision, over TdnnFrames (the scaled frames stored once, the windows read in place), in
+//     16-row tiles, on AVX-512, AVX2 + FMA or portable C++ chosen at run time (TdnnIsa);
+//   - the reference (BuildWindows, TdnnLossAndGradient<S>, TdnnForward<S>): Eigen over explicit
+//     window matrices, a template also instantiated in double, which the tests check against
+//     finite differences and the kernels against.
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -80,20 +90,89 @@ struct FeatureScaling {
   static FeatureScaling Fit(const std::vector<FeatureMatrix>& sequences);
 };
 
+/// Instruction sets of the TDNN kernels. The results of kAvx2 and kAvx512 are bit-identical;
+/// kGeneric rounds every a * b + c twice where they fuse it (framework/analysis/README.md).
+enum class TdnnIsa { kGeneric, kAvx2, kAvx512 };
+
+/// "generic", "avx2", "avx512".
+std::string_view TdnnIsaName(TdnnIsa isa);
+/// Whether this build has the kernels of `isa` and this CPU runs them (kGeneric: always).
+bool TdnnIsaAvailable(TdnnIsa isa);
+/// The instruction set of the kernels when none is asked for: the environment variable
+/// RPD_TDNN_ISA (generic, avx2 or avx512) if set and not empty, else the best available. Read
+/// once. Throws ConfigError when the variable names an unknown or unavailable instruction set.
+TdnnIsa ActiveTdnnIsa();
+/// Parses an RPD_TDNN_ISA value (`source` names it in messages). Throws ConfigError for an unknown
+/// name or one this build or CPU cannot run.
+TdnnIsa ParseTdnnIsa(std::string_view value, std::string_view source = "RPD_TDNN_ISA");
+
+/// Scaled frames of one or more feature sequences, stored once for every net that reads them (the
+/// kernels' input): five columns, each sequence preceded and followed by max_delays / 2 padding
+/// frames (the scaled zero vector), so that no window of up to `max_delays` frames crosses into a
+/// neighbouring sequence. Rows are the sequences' frames in order (rows() in all).
+class TdnnFrames {
+ public:
+  /// Requires max_delays >= 1; empty sequences are allowed (they add no rows).
+  TdnnFrames(const std::vector<FeatureMatrix>& sequences, const FeatureScaling& scaling,
+             int max_delays);
+  /// One sequence.
+  TdnnFrames(const FeatureMatrix& sequence, const FeatureScaling& scaling, int max_delays);
+  /// Rows first .. first + count - 1 of one sequence (a block of it): their windows read the
+  /// sequence's frames around the block, padding only outside the sequence. Requires 0 <= first,
+  /// count >= 0, first + count <= sequence.rows().
+  TdnnFrames(const FeatureMatrix& sequence, Eigen::Index first, Eigen::Index count,
+             const FeatureScaling& scaling, int max_delays);
+
+  Eigen::Index rows() const { return rows_; }
+  /// Calls fn(row, position) for every row with begin <= position < end, in row order.
+  template <typename Fn>
+  void ForEachRowIn(long begin, long end, Fn&& fn) const {
+    long row = 0;
+    for (size_t s = 0; s < starts_.size(); ++s) {
+      const long first = std::max(begin, starts_[s]);
+      const long last = std::min(end, starts_[s] + lengths_[s]);
+      for (long p = first; p < last; ++p) fn(row + p - starts_[s], p);
+      row += lengths_[s];
+    }
+  }
+  int max_delays() const { return max_delays_; }
+  /// Buffer position of each sequence's first frame, and its length.
+  const std::vector<long>& starts() const { return starts_; }
+  const std::vector<long>& lengths() const { return lengths_; }
+  /// Column c of the buffer: column(c)[p] for positions p in [0, stride()).
+  const float* column(int c) const { return buffer_.data() + offset_ + c * stride_; }
+  long stride() const { return stride_; }
+  /// Positions the kernels evaluate: [row_begin(), row_begin() + 16 tiles()) covers every row.
+  long row_begin() const { return row_begin_; }
+  long tiles() const { return tiles_; }
+
+ private:
+  // the rows of every sequence, or (one sequence) rows first .. first + count - 1 with context
+  void Build(const std::vector<const FeatureMatrix*>& sequences, const FeatureScaling& scaling,
+             Eigen::Index first = 0, Eigen::Index count = -1);
+
+  Eigen::Index rows_ = 0;
+  int max_delays_ = 1;
+  std::vector<long> starts_, lengths_;
+  long stride_ = 0, row_begin_ = 0, tiles_ = 0;
+  std::vector<float> buffer_;
+  std::size_t offset_ = 0;  // of column 0 in buffer_ (64-byte aligned)
+};
+
 /// The window matrix of one sequence: N x (5 * delays), single precision, scaled and padded as
-/// described in the file comment.
+/// described in the file comment (the reference's input; the kernels read TdnnFrames instead).
 Eigen::MatrixXf BuildWindows(const FeatureMatrix& features, const FeatureScaling& scaling,
                              int delays);
 
-/// Mean cross-entropy loss of `params` on windows `x` (N x window) with `targets` (N values: 0/1
-/// for a one-output sigmoid net, a class index for softmax); when `grad` is not null it receives
-/// the gradient (same shapes as params). Requires consistent sizes and N >= 1.
+/// Reference: mean cross-entropy loss of `params` on windows `x` (N x window) with `targets` (N
+/// values: 0/1 for a one-output sigmoid net, a class index for softmax); when `grad` is not null it
+/// receives the gradient (same shapes as params). Requires consistent sizes and N >= 1.
 template <typename S>
 S TdnnLossAndGradient(const TdnnParams<S>& params, TdnnOutput output,
                       const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& x,
                       const std::vector<int>& targets, TdnnParams<S>* grad);
 
-/// Output activations (N x outputs) of `params` on windows `x`.
+/// Reference: output activations (N x outputs) of `params` on windows `x`.
 template <typename S>
 Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> TdnnForward(
     const TdnnParams<S>& params, TdnnOutput output,
@@ -109,6 +188,8 @@ struct TdnnTrainOptions {
   /// Called after every `progress_every` epochs with the number of epochs done (may be empty).
   std::function<void(int)> progress;
   int progress_every = 100;
+  /// Kernel instruction set (default ActiveTdnnIsa()); must be available.
+  std::optional<TdnnIsa> isa;
 };
 
 struct TdnnTrainReport {
@@ -131,17 +212,40 @@ class Tdnn {
   /// Draws the initial weights (see the file comment).
   void Initialize(core::RandomGenerator& rng);
 
-  /// Activations, N x outputs, on windows `x` (N x shape().window_size()).
-  Eigen::MatrixXf Forward(const Eigen::MatrixXf& x) const;
+  /// Activations, frames.rows() x outputs (kernels). Requires delays <= frames.max_delays().
+  Eigen::MatrixXf Forward(const TdnnFrames& frames, std::optional<TdnnIsa> isa = {}) const;
 
-  /// Trains on windows `x` with `targets` (see TdnnLossAndGradient). Throws ConfigError for
-  /// epochs < 1, learning rate <= 0 or momentum outside [0, 1).
-  TdnnTrainReport Train(const Eigen::MatrixXf& x, const std::vector<int>& targets,
+  /// Trains on `frames` with `targets` (one per row: 0/1 for a sigmoid net, a class index for
+  /// softmax; see TdnnLossAndGradient). Requires frames.rows() >= 1 and delays <=
+  /// frames.max_delays(). Throws ConfigError for epochs < 1, learning rate <= 0, momentum outside
+  /// [0, 1) or an unavailable options.isa.
+  TdnnTrainReport Train(const TdnnFrames& frames, const std::vector<int>& targets,
                         const TdnnTrainOptions& options);
 
  private:
   TdnnShape shape_;
   TdnnParams<float> params_;
 };
+
+/// Kernels: mean cross-entropy loss of `net` on `frames` with `targets` (as Tdnn::Train) and, when
+/// `grad` is not null, its gradient (same shapes as the params).
+double TdnnFramesLossAndGradient(const Tdnn& net, const TdnnFrames& frames,
+                                 const std::vector<int>& targets, TdnnParams<float>* grad,
+                                 std::optional<TdnnIsa> isa = {});
+
+/// Activations of several nets on the same frames, side by side: frames.rows() x (sum of the
+/// nets' outputs), nets in order (the bank: five columns in BO order). The sequence is run in
+/// blocks of rows, every net on a block before the next. Requires every net's delays <=
+/// frames.max_delays().
+Eigen::MatrixXf TdnnBankForward(const std::vector<Tdnn>& nets, const TdnnFrames& frames,
+                                std::optional<TdnnIsa> isa = {});
+
+/// The same on one feature sequence, in double (the segmenter's activations): equal to
+/// TdnnBankForward(nets, TdnnFrames(features, scaling, max delays)), but the frames are built
+/// block by block (1,024 rows), so a long sequence needs no frame buffer of its own length.
+Eigen::MatrixXd TdnnSequenceActivations(const std::vector<Tdnn>& nets,
+                                        const FeatureMatrix& features,
+                                        const FeatureScaling& scaling,
+                                        std::optional<TdnnIsa> isa = {});
 
 }  // namespace rpd::analysis
