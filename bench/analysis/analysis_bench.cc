@@ -1,5 +1,6 @@
 // Analysis benchmarks: training the seed's five-net TDNN bank with Table 1's epochs on 10 synthetic
-// pick&place sequences (single thread), bank inference throughput, filtering.
+// pick&place sequences (single thread), backprop epochs of one net, bank inference throughput,
+// filtering. The TDNN benchmarks' label is the kernels' instruction set (RPD_TDNN_ISA chooses it).
 //
 //   bench_analysis [google benchmark flags]
 //   bench_analysis --export-training-set FILE   writes the training set (raw features + labels)
@@ -51,8 +52,38 @@ void BM_TrainBankTable1(benchmark::State& state) {
     benchmark::DoNotOptimize(model.nets.data());
   }
   state.counters["training_vectors"] = static_cast<double>(vectors);
+  state.SetLabel(std::string(TdnnIsaName(ActiveTdnnIsa())));
 }
 BENCHMARK(BM_TrainBankTable1)->Unit(benchmark::kSecond)->Iterations(1);
+
+// backprop epochs of one Table 1 net (state.range(0): BO index) on the training set, 200 per
+// iteration (the counter counts the two layer-1 products per epoch, 4 N (5 delays) hidden flops)
+void BM_TdnnEpochs(benchmark::State& state) {
+  const TdnnShape shape = BankShape(trace::BoFromIndex(static_cast<int>(state.range(0))));
+  std::vector<FeatureMatrix> features;
+  std::vector<int> targets;
+  for (const FilteredTrace& f : TrainingSet()) {
+    features.push_back(ComputeFeatures(f));
+    for (trace::BoKind k : f.Labels()) targets.push_back(trace::BoIndex(k) == state.range(0));
+  }
+  const FeatureScaling scaling = FeatureScaling::Fit(features);
+  const TdnnFrames frames(features, scaling, 15);
+  TdnnTrainOptions options;
+  options.epochs = 200;
+  for (auto _ : state) {
+    core::RandomGenerator rng(1);
+    Tdnn net(shape);
+    net.Initialize(rng);
+    benchmark::DoNotOptimize(net.Train(frames, targets, options));
+  }
+  const double flops =
+      4.0 * static_cast<double>(frames.rows()) * shape.window_size() * shape.hidden;
+  state.counters["flops"] =
+      benchmark::Counter(flops * options.epochs * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(TdnnIsaName(ActiveTdnnIsa())));
+}
+BENCHMARK(BM_TdnnEpochs)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 const SegmenterModel& ShortModel() {
   static const SegmenterModel model = [] {
@@ -77,6 +108,7 @@ void BM_BankInference(benchmark::State& state) {
     benchmark::DoNotOptimize(a.data());
   }
   state.SetItemsProcessed(state.iterations() * n);
+  state.SetLabel(std::string(TdnnIsaName(ActiveTdnnIsa())));
 }
 BENCHMARK(BM_BankInference)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Side-by-side: the TDNN bank (seed Table 1 epochs, 10 sequences, one thread) trained by rpd's Eigen
-# code and by PyTorch (Debian python3-torch, CPU, one thread). Prints both medians and the ratio,
-# then rpd's bank inference throughput (vectors per second).
+# Side-by-side: the TDNN bank (seed Table 1 epochs, 10 sequences, one thread) trained by rpd's
+# kernels and by PyTorch (Debian python3-torch, CPU, one thread). Prints both medians and the ratio,
+# then rpd's bank inference throughput (vectors per second). rpd uses the best instruction set the
+# CPU runs; RPD_TDNN_ISA=generic|avx2|avx512 in the environment chooses another (printed).
 #   bench/analysis/compare_torch.sh BUILD_DIR [REPETITIONS]
 set -euo pipefail
 build=${1:?usage: compare_torch.sh BUILD_DIR [REPETITIONS]}
@@ -28,12 +29,14 @@ ours_s, ours_cpu = med["real_time"] * scale, med["cpu_time"] * scale
 lines = open(sys.argv[3]).read().split("\n")
 value = lambda key: [float(l.split()[1]) for l in lines if l.startswith(key + " ")][0]
 torch_s, torch_cpu = value("torch_median_s"), value("torch_median_cpu_s")
-print(f"rpd (Eigen) bank training median: {ours_s:.3f} s wall, {ours_cpu:.3f} s CPU")
-print(f"PyTorch bank training median:     {torch_s:.3f} s wall, {torch_cpu:.3f} s CPU")
+isa = med.get("label", "?")
+print(f"rpd ({isa}) bank training median: {ours_s:.3f} s wall, {ours_cpu:.3f} s CPU")
+print(f"PyTorch bank training median: {torch_s:.3f} s wall, {torch_cpu:.3f} s CPU")
 print(f"ratio PyTorch / rpd: {torch_cpu / ours_cpu:.1f}x CPU time, {torch_s / ours_s:.1f}x wall "
-      f"(target >= 5x)")
+      f"(target >= 24x)")
 inf = json.load(open(sys.argv[2]))
 for b in inf["benchmarks"]:
     if b["name"].endswith("_median"):
-        print(f"{b['name']}: {b['items_per_second']:.3g} vectors/s (target >= 1e6)")
+        print(f"{b['name']} ({b.get('label', '?')}): {b['items_per_second']:.3g} vectors/s "
+              f"(target >= 1e7)")
 PY

@@ -71,21 +71,22 @@ inline V Sigmoid(V z) { return Div(Set1(1.0f), Add(Set1(1.0f), Exp(Sub(Zero(), z
 // ---- scratch layout (floats, each part a multiple of 16, the whole 64-byte aligned)
 
 struct Scratch {
-  float* z1;   // hidden x (kTT * 16): layer-1 pre-activations of a block of tiles
-  float* a;    // hidden x 16: activations of one tile
-  float* z2;   // outputs x 16: output pre-activations, then activations, of one tile
-  float* d2;   // outputs x 16
-  float* gb1;  // hidden x 16: lane partial sums of the b1 gradient
-  float* gw2;  // (outputs * hidden) x 16
-  float* gb2;  // outputs x 16
-  float* d1;   // hidden x (tiles * 16): dLoss / dz1 (training)
+  float* z1;    // hidden x (kTT * 16): layer-1 pre-activations of a block of tiles
+  float* a;     // hidden x 16: activations of one tile
+  float* z2;    // outputs x 16: output pre-activations, then activations, of one tile
+  float* d2;    // outputs x 16
+  float* gb1;   // hidden x 16: lane partial sums of the b1 gradient
+  float* gw2;   // (outputs * hidden) x 16
+  float* gb2;   // outputs x 16
+  float* gacc;  // (delays * kHB2 * 5) x 16: lane partial sums of a block of the W1 gradient
+  float* d1;    // hidden x (tiles * 16): dLoss / dz1 (training)
   long ld1;
 };
 
 inline std::size_t ScratchFloatsFor(const TdnnKernelNet& n, long tiles) {
   const long h = n.hidden, k = n.outputs;
-  return static_cast<std::size_t>(kL + h * kTT * kL + h * kL + 2 * k * kL + h * kL + k * h * kL +
-                                  k * kL + h * tiles * kL);
+  return static_cast<std::size_t>(kL + 2 * h * kTT * kL + 2 * k * kTT * kL + h * kL + k * h * kL +
+                                  k * kL + n.delays * kHB2 * kF * kL + h * tiles * kL);
 }
 
 inline Scratch LayOut(const TdnnKernelNet& n, long tiles, float* raw) {
@@ -95,17 +96,19 @@ inline Scratch LayOut(const TdnnKernelNet& n, long tiles, float* raw) {
   s.z1 = p;
   p += h * kTT * kL;
   s.a = p;
-  p += h * kL;
+  p += h * kTT * kL;
   s.z2 = p;
-  p += k * kL;
+  p += k * kTT * kL;
   s.d2 = p;
-  p += k * kL;
+  p += k * kTT * kL;
   s.gb1 = p;
   p += h * kL;
   s.gw2 = p;
   p += k * h * kL;
   s.gb2 = p;
   p += k * kL;
+  s.gacc = p;
+  p += n.delays * kHB2 * kF * kL;
   s.d1 = p;
   s.ld1 = tiles * kL;
   return s;
@@ -172,114 +175,165 @@ void Z1Tiles(const TdnnKernelNet& n, const TdnnKernelFrames& fr, long i0, float*
   });
 }
 
-// ---- one tile after layer 1: activations, outputs
+// ---- a block of tiles after layer 1: activations, outputs, backward (tile t of the block in
+// columns t * 16 of each [unit][kTT * 16] scratch row; the TT tiles' chains interleave)
 
-// a = tanh(z1) of the tile whose pre-activations start at z1 (row stride kTT * 16); z2 = b2 + W2 a
-inline void TileOutputs(const TdnnKernelNet& n, const float* z1, const Scratch& s) {
-  for (int h = 0; h < n.hidden; ++h) Store(s.a + h * kL, Tanh(Load(z1 + h * kTT * kL)));
+constexpr long kLd = kTT * kL;  // row stride of the block scratch
+
+// a = tanh(z1); z2 = b2 + W2 a (the sum in hidden-unit order)
+template <int TT>
+void BlockOutputs(const TdnnKernelNet& n, const Scratch& s) {
+  for (int h = 0; h < n.hidden; ++h) {
+    for (int t = 0; t < TT; ++t) Store(s.a + h * kLd + t * kL, Tanh(Load(s.z1 + h * kLd + t * kL)));
+  }
   for (int k = 0; k < n.outputs; ++k) {
-    V acc = Set1(n.b2[k]);
+    V acc[TT];
+    for (int t = 0; t < TT; ++t) acc[t] = Set1(n.b2[k]);
     for (int h = 0; h < n.hidden; ++h) {
-      acc = Fma(Set1(n.w2[k + static_cast<long>(n.outputs) * h]), Load(s.a + h * kL), acc);
+      const V w = Set1(n.w2[k + static_cast<long>(n.outputs) * h]);
+      for (int t = 0; t < TT; ++t) acc[t] = Fma(w, Load(s.a + h * kLd + t * kL), acc[t]);
     }
-    Store(s.z2 + k * kL, acc);
+    for (int t = 0; t < TT; ++t) Store(s.z2 + k * kLd + t * kL, acc[t]);
   }
 }
 
 // output activations in place of s.z2 (sigmoid per output, or softmax over the outputs)
-inline void TileActivate(const TdnnKernelNet& n, const Scratch& s) {
-  if (!n.softmax) {
-    for (int k = 0; k < n.outputs; ++k) Store(s.z2 + k * kL, Sigmoid(Load(s.z2 + k * kL)));
-    return;
+template <int TT>
+void BlockActivate(const TdnnKernelNet& n, const Scratch& s) {
+  for (int t = 0; t < TT; ++t) {
+    float* z2 = s.z2 + t * kL;
+    if (!n.softmax) {
+      for (int k = 0; k < n.outputs; ++k) Store(z2 + k * kLd, Sigmoid(Load(z2 + k * kLd)));
+      continue;
+    }
+    V m = Load(z2);
+    for (int k = 1; k < n.outputs; ++k) m = Max(m, Load(z2 + k * kLd));
+    V sum = Zero();
+    for (int k = 0; k < n.outputs; ++k) {
+      const V e = Exp(Sub(Load(z2 + k * kLd), m));
+      Store(z2 + k * kLd, e);
+      sum = Add(sum, e);
+    }
+    for (int k = 0; k < n.outputs; ++k) Store(z2 + k * kLd, Div(Load(z2 + k * kLd), sum));
   }
-  V m = Load(s.z2);
-  for (int k = 1; k < n.outputs; ++k) m = Max(m, Load(s.z2 + k * kL));
-  V sum = Zero();
-  for (int k = 0; k < n.outputs; ++k) {
-    const V e = Exp(Sub(Load(s.z2 + k * kL), m));
-    Store(s.z2 + k * kL, e);
-    sum = Add(sum, e);
-  }
-  for (int k = 0; k < n.outputs; ++k) Store(s.z2 + k * kL, Div(Load(s.z2 + k * kL), sum));
 }
 
-// backward through the outputs and the tanh of tile i: d2 = weight (p - y), the lane partial sums
-// of the b2, W2 and b1 gradients, and d1 = (W2^T d2) (1 - a^2) into s.d1
-inline void TileBackward(const TdnnKernelNet& n, const TdnnKernelTargets& tg, long i,
-                         const Scratch& s) {
-  const V w = Load(tg.weight + i * kL);
+// backward through the outputs and the tanh of tiles i0 .. i0 + TT - 1: d2 = weight (p - y), the
+// lane partial sums of the b2, W2 and b1 gradients (tile after tile), and d1 = (W2^T d2)
+// (1 - a^2) into s.d1
+template <int TT>
+void BlockBackward(const TdnnKernelNet& n, const TdnnKernelTargets& tg, long i0, const Scratch& s) {
   for (int k = 0; k < n.outputs; ++k) {
-    const V d2 = Mul(Sub(Load(s.z2 + k * kL), Load(tg.y + k * tg.ld + i * kL)), w);
-    Store(s.d2 + k * kL, d2);
-    Store(s.gb2 + k * kL, Add(Load(s.gb2 + k * kL), d2));
+    V gb2 = Load(s.gb2 + k * kL);
+    for (int t = 0; t < TT; ++t) {
+      const long i = i0 + t;
+      const V d2 = Mul(Sub(Load(s.z2 + k * kLd + t * kL), Load(tg.y + k * tg.ld + i * kL)),
+                       Load(tg.weight + i * kL));
+      Store(s.d2 + k * kLd + t * kL, d2);
+      gb2 = Add(gb2, d2);
+    }
+    Store(s.gb2 + k * kL, gb2);
   }
   const V one = Set1(1.0f);
   for (int h = 0; h < n.hidden; ++h) {
-    const V a = Load(s.a + h * kL);
-    V back = Zero();
-    for (int k = 0; k < n.outputs; ++k) {
-      const V d2 = Load(s.d2 + k * kL);
-      float* g = s.gw2 + (static_cast<long>(k) * n.hidden + h) * kL;
-      Store(g, Fma(d2, a, Load(g)));
-      back = Fma(Set1(n.w2[k + static_cast<long>(n.outputs) * h]), d2, back);
+    V a[TT], back[TT];
+    for (int t = 0; t < TT; ++t) {
+      a[t] = Load(s.a + h * kLd + t * kL);
+      back[t] = Zero();
     }
-    const V d1 = Mul(back, Fnma(a, a, one));
-    Store(s.d1 + h * s.ld1 + i * kL, d1);
-    Store(s.gb1 + h * kL, Add(Load(s.gb1 + h * kL), d1));
+    for (int k = 0; k < n.outputs; ++k) {
+      float* g = s.gw2 + (static_cast<long>(k) * n.hidden + h) * kL;
+      V gw2 = Load(g);
+      const V w = Set1(n.w2[k + static_cast<long>(n.outputs) * h]);
+      for (int t = 0; t < TT; ++t) {
+        const V d2 = Load(s.d2 + k * kLd + t * kL);
+        gw2 = Fma(d2, a[t], gw2);
+        back[t] = Fma(w, d2, back[t]);
+      }
+      Store(g, gw2);
+    }
+    V gb1 = Load(s.gb1 + h * kL);
+    for (int t = 0; t < TT; ++t) {
+      const V d1 = Mul(back[t], Fnma(a[t], a[t], one));
+      Store(s.d1 + h * s.ld1 + (i0 + t) * kL, d1);
+      gb1 = Add(gb1, d1);
+    }
+    Store(s.gb1 + h * kL, gb1);
   }
 }
 
 // ---- layer-1 gradient: gW1[h, 5 d + c] = sum over rows of d1[h] x[5 d + c], from the frames
 
+// tiles are taken in chunks whose d1 and frames (~20 KB) stay in the L1 cache while every delay
+// reads them; the accumulators of all delays wait in s.gacc between chunks (the sums run over the
+// tiles in order all the same)
+constexpr long kChunkTiles = 32;
+
 template <int HB>
 void GradW1Block(const TdnnKernelNet& n, const TdnnKernelFrames& fr, const Scratch& s, int h0,
-                 int d, float* gw1) {
-  V acc[HB][kF];
-  for (int j = 0; j < HB; ++j) {
-    for (int c = 0; c < kF; ++c) acc[j][c] = Zero();
-  }
-  const float* base = fr.data + fr.row_begin + n.first_offset + d;
-  for (long i = 0; i < fr.tiles; ++i) {
-    V dv[HB];
-    for (int j = 0; j < HB; ++j) dv[j] = Load(s.d1 + (h0 + j) * s.ld1 + i * kL);
-    for (int c = 0; c < kF; ++c) {
-      const V f = Load(base + c * fr.stride + i * kL);
-      for (int j = 0; j < HB; ++j) acc[j][c] = Fma(dv[j], f, acc[j][c]);
+                 float* gw1) {
+  for (long q = 0; q < static_cast<long>(n.delays) * HB * kF * kL; ++q) s.gacc[q] = 0;
+  for (long c0 = 0; c0 < fr.tiles; c0 += kChunkTiles) {
+    const long c1 = c0 + kChunkTiles < fr.tiles ? c0 + kChunkTiles : fr.tiles;
+    for (int d = 0; d < n.delays; ++d) {
+      float* mem = s.gacc + static_cast<long>(d) * HB * kF * kL;
+      V acc[HB][kF];
+      for (int j = 0; j < HB; ++j) {
+        for (int c = 0; c < kF; ++c) acc[j][c] = Load(mem + (j * kF + c) * kL);
+      }
+      const float* base = fr.data + fr.row_begin + n.first_offset + d;
+      for (long i = c0; i < c1; ++i) {
+        V dv[HB];
+        for (int j = 0; j < HB; ++j) dv[j] = Load(s.d1 + (h0 + j) * s.ld1 + i * kL);
+        for (int c = 0; c < kF; ++c) {
+          const V f = Load(base + c * fr.stride + i * kL);
+          for (int j = 0; j < HB; ++j) acc[j][c] = Fma(dv[j], f, acc[j][c]);
+        }
+      }
+      for (int j = 0; j < HB; ++j) {
+        for (int c = 0; c < kF; ++c) Store(mem + (j * kF + c) * kL, acc[j][c]);
+      }
     }
   }
   const long hidden = n.hidden;
-  for (int j = 0; j < HB; ++j) {
-    for (int c = 0; c < kF; ++c) gw1[h0 + j + hidden * (kF * d + c)] = Hsum(acc[j][c]);
+  for (int d = 0; d < n.delays; ++d) {
+    const float* mem = s.gacc + static_cast<long>(d) * HB * kF * kL;
+    for (int j = 0; j < HB; ++j) {
+      for (int c = 0; c < kF; ++c) {
+        gw1[h0 + j + hidden * (kF * d + c)] = Hsum(Load(mem + (j * kF + c) * kL));
+      }
+    }
   }
 }
 
 template <int HB>
 void GradW1BlockOfSize(int size, const TdnnKernelNet& n, const TdnnKernelFrames& fr,
-                       const Scratch& s, int h0, int d, float* gw1) {
+                       const Scratch& s, int h0, float* gw1) {
   if constexpr (HB > 1) {
     if (size < HB) {
-      GradW1BlockOfSize<HB - 1>(size, n, fr, s, h0, d, gw1);
+      GradW1BlockOfSize<HB - 1>(size, n, fr, s, h0, gw1);
       return;
     }
   }
-  GradW1Block<HB>(n, fr, s, h0, d, gw1);
+  GradW1Block<HB>(n, fr, s, h0, gw1);
 }
 
 // ---- the kernels
 
 std::size_t ScratchFloats(const TdnnKernelNet& n, long tiles) { return ScratchFloatsFor(n, tiles); }
 
-// runs fn(tile index, pre-activations of that tile) over all tiles, layer 1 in blocks of kTT
+// runs fn.template operator()<TT>(first tile) over blocks of kTT tiles (then single tiles), with
+// the block's layer-1 pre-activations in s.z1
 template <typename Fn>
-void ForEachTile(const TdnnKernelNet& n, const TdnnKernelFrames& fr, const Scratch& s, Fn&& fn) {
+void ForEachBlock(const TdnnKernelNet& n, const TdnnKernelFrames& fr, const Scratch& s, Fn&& fn) {
   long i0 = 0;
   for (; i0 + kTT <= fr.tiles; i0 += kTT) {
     Z1Tiles<kTT>(n, fr, i0, s.z1);
-    for (int t = 0; t < kTT; ++t) fn(i0 + t, s.z1 + t * kL);
+    fn.template operator()<kTT>(i0);
   }
   for (; i0 < fr.tiles; ++i0) {
     Z1Tiles<1>(n, fr, i0, s.z1);
-    fn(i0, s.z1);
+    fn.template operator()<1>(i0);
   }
 }
 
@@ -291,14 +345,18 @@ void LossAndGradient(const TdnnKernelNet& n, const TdnnKernelFrames& fr,
   for (long q = 0; q < hidden * kL; ++q) s.gb1[q] = 0;
   for (long q = 0; q < outputs * hidden * kL; ++q) s.gw2[q] = 0;
   for (long q = 0; q < outputs * kL; ++q) s.gb2[q] = 0;
-  ForEachTile(n, fr, s, [&](long i, const float* z1) {
-    TileOutputs(n, z1, s);
+  ForEachBlock(n, fr, s, [&]<int TT>(long i0) {
+    BlockOutputs<TT>(n, s);
     if (z2_out != nullptr) {
-      for (long k = 0; k < outputs; ++k) Store(z2_out + k * ld_out + i * kL, Load(s.z2 + k * kL));
+      for (long k = 0; k < outputs; ++k) {
+        for (int t = 0; t < TT; ++t) {
+          Store(z2_out + k * ld_out + (i0 + t) * kL, Load(s.z2 + k * kLd + t * kL));
+        }
+      }
     }
     if (grad == nullptr) return;
-    TileActivate(n, s);
-    TileBackward(n, tg, i, s);
+    BlockActivate<TT>(n, s);
+    BlockBackward<TT>(n, tg, i0, s);
   });
   if (grad == nullptr) return;
   for (long k = 0; k < outputs; ++k) {
@@ -308,17 +366,20 @@ void LossAndGradient(const TdnnKernelNet& n, const TdnnKernelFrames& fr,
     }
   }
   for (long h = 0; h < hidden; ++h) grad->b1[h] = Hsum(Load(s.gb1 + h * kL));
-  ForHiddenBlocks(n.hidden, kHB2, [&](int h0, int size) {
-    for (int d = 0; d < n.delays; ++d) GradW1BlockOfSize<kHB2>(size, n, fr, s, h0, d, grad->w1);
-  });
+  ForHiddenBlocks(n.hidden, kHB2,
+                  [&](int h0, int size) { GradW1BlockOfSize<kHB2>(size, n, fr, s, h0, grad->w1); });
 }
 
 void Forward(const TdnnKernelNet& n, const TdnnKernelFrames& fr, float* out, long ld_out,
              float* scratch) {
   const Scratch s = LayOut(n, 0, scratch);
-  ForEachTile(n, fr, s, [&](long i, const float* z1) {
-    TileOutputs(n, z1, s);
-    TileActivate(n, s);
-    for (int k = 0; k < n.outputs; ++k) Store(out + k * ld_out + i * kL, Load(s.z2 + k * kL));
+  ForEachBlock(n, fr, s, [&]<int TT>(long i0) {
+    BlockOutputs<TT>(n, s);
+    BlockActivate<TT>(n, s);
+    for (int k = 0; k < n.outputs; ++k) {
+      for (int t = 0; t < TT; ++t) {
+        Store(out + k * ld_out + (i0 + t) * kL, Load(s.z2 + k * kLd + t * kL));
+      }
+    }
   });
 }
