@@ -14,6 +14,9 @@ namespace rpd::analysis {
 namespace {
 
 bool CpuRuns(TdnnIsa isa) {
+#if RPD_TDNN_X86
+  __builtin_cpu_init();  // in case this runs from a static initializer before libgcc's
+#endif
   switch (isa) {
     case TdnnIsa::kGeneric:
       return true;
