@@ -128,7 +128,7 @@ class TdnnFrames {
   template <typename Fn>
   void ForEachRowIn(long begin, long end, Fn&& fn) const {
     long row = 0;
-    for (size_t s = 0; s < starts_.size(); ++s) {
+    for (std::size_t s = 0; s < starts_.size(); ++s) {
       const long first = std::max(begin, starts_[s]);
       const long last = std::min(end, starts_[s] + lengths_[s]);
       for (long p = first; p < last; ++p) fn(row + p - starts_[s], p);
