@@ -20,6 +20,7 @@ mkdir -p "${out}/work-corpus" "${out}/artifacts"
 
 sources=(
   "${root}/framework/core/error.cc"
+  "${root}/framework/trace/bo_kind.cc"
   "${root}/framework/language/term.cc"
   "${root}/framework/language/condition.cc"
   "${root}/framework/language/symbolic_state.cc"
