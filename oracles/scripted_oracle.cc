@@ -29,7 +29,7 @@ class Locator {
   Locator(const std::string& file, const YAML::Node& root) : file_(file), root_(root) {}
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const {
-    const std::string where = node ? core::internal::Where(file_, node.Mark()) : file_;
+    const std::string where = node ? core::YamlLocation(file_, node.Mark()) : file_;
     throw ConfigError(fmt::format("{}: {}: {}", where, path, message));
   }
   const std::string& file() const { return file_; }
@@ -149,7 +149,7 @@ std::vector<dialog::VariableChoice> Variables(const Locator& loc, const YAML::No
       }
     }
     if (it == names->end()) {
-      (*names)[vars[i].name] = {offered[k], core::internal::Where(loc.file(), node.Mark())};
+      (*names)[vars[i].name] = {offered[k], core::YamlLocation(loc.file(), node.Mark())};
     }
     out.push_back({k, vars[i].name});
   }
@@ -183,7 +183,7 @@ ScriptedOracle::ScriptedOracle(const ScriptedOracleOptions& options)
 ScriptedOracle::ScriptedOracle(std::string_view text, std::string file_name,
                                double position_tolerance)
     : file_(std::move(file_name)), tolerance_(position_tolerance) {
-  root_ = core::internal::ParseYaml(text, file_);
+  root_ = core::ParseYaml(text, file_);
   core::LoadYamlNode(root_, file_, "", &answers_);
 }
 

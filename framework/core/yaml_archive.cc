@@ -5,30 +5,41 @@
 #include <cmath>
 #include <cstdlib>
 
-namespace rpd::core::internal {
+namespace rpd::core {
 
-std::string Where(std::string_view file, const YAML::Mark& mark) {
+std::string YamlLocation(std::string_view file, const YAML::Mark& mark) {
   if (mark.is_null()) return std::string(file);
   return FormatLocation(file, mark.line + 1, mark.column + 1);
 }
 
-std::string DescribeNode(const YAML::Node& node) {
+std::string DescribeYamlNode(const YAML::Node& node) {
   if (!node || node.IsNull()) return "null";
   if (node.IsSequence()) return "a sequence";
   if (node.IsMap()) return "a map";
   return fmt::format("'{}'", node.Scalar());
 }
 
-std::string JoinPath(std::string_view parent, std::string_view key) {
+std::string JoinKeyPath(std::string_view parent, std::string_view key) {
   if (parent.empty()) return std::string(key);
   return fmt::format("{}.{}", parent, key);
 }
 
-void ThrowAt(std::string_view file, const YAML::Mark& mark, std::string_view path,
-             std::string_view message) {
-  if (path.empty()) throw ConfigError(fmt::format("{}: {}", Where(file, mark), message));
-  throw ConfigError(fmt::format("{}: {}: {}", Where(file, mark), path, message));
+void ThrowConfigErrorAt(std::string_view file, const YAML::Mark& mark, std::string_view path,
+                        std::string_view message) {
+  if (path.empty()) throw ConfigError(fmt::format("{}: {}", YamlLocation(file, mark), message));
+  throw ConfigError(fmt::format("{}: {}: {}", YamlLocation(file, mark), path, message));
 }
+
+YAML::Node ParseYaml(std::string_view text, std::string_view file_name) {
+  try {
+    return YAML::Load(std::string(text));
+  } catch (const YAML::ParserException& e) {
+    throw ParseError(
+        fmt::format("{}: YAML syntax error: {}", YamlLocation(file_name, e.mark), e.msg));
+  }
+}
+
+namespace internal {
 
 std::string FormatChoices(const std::vector<std::string>& choices) {
   return fmt::format("[{}]", fmt::join(choices, ", "));
@@ -51,7 +62,8 @@ struct DistributionFields {
 const std::string& ScalarOrThrow(const YAML::Node& n, std::string_view file, std::string_view path,
                                  std::string_view expected) {
   if (!n.IsScalar()) {
-    ThrowAt(file, n.Mark(), path, fmt::format("expected {}; got {}", expected, DescribeNode(n)));
+    ThrowConfigErrorAt(file, n.Mark(), path,
+                       fmt::format("expected {}; got {}", expected, DescribeYamlNode(n)));
   }
   return n.Scalar();
 }
@@ -65,10 +77,11 @@ void ReadInteger(const YAML::Node& n, std::string_view file, std::string_view pa
   if (!s.empty() && s[0] == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec == std::errc::result_out_of_range) {
-    ThrowAt(file, n.Mark(), path, fmt::format("expected an integer in range; got '{}'", s));
+    ThrowConfigErrorAt(file, n.Mark(), path,
+                       fmt::format("expected an integer in range; got '{}'", s));
   }
   if (ec != std::errc() || ptr != end || begin == end) {
-    ThrowAt(file, n.Mark(), path, fmt::format("expected an integer; got '{}'", s));
+    ThrowConfigErrorAt(file, n.Mark(), path, fmt::format("expected an integer; got '{}'", s));
   }
   *out = value;
 }
@@ -82,7 +95,7 @@ void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view pat
   } else if (s == "false") {
     *out = false;
   } else {
-    ThrowAt(file, n.Mark(), path, fmt::format("expected true or false; got '{}'", s));
+    ThrowConfigErrorAt(file, n.Mark(), path, fmt::format("expected true or false; got '{}'", s));
   }
 }
 
@@ -96,8 +109,8 @@ void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view pat
 void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view path,
                 std::uint64_t* out) {
   if (n.IsScalar() && !n.Scalar().empty() && n.Scalar()[0] == '-') {
-    ThrowAt(file, n.Mark(), path,
-            fmt::format("expected a non-negative integer; got '{}'", n.Scalar()));
+    ThrowConfigErrorAt(file, n.Mark(), path,
+                       fmt::format("expected a non-negative integer; got '{}'", n.Scalar()));
   }
   ReadInteger(n, file, path, out);
 }
@@ -118,7 +131,7 @@ void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view pat
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec != std::errc() || ptr != end || begin == end || std::isnan(value)) {
-    ThrowAt(file, n.Mark(), path, fmt::format("expected a number; got '{}'", s));
+    ThrowConfigErrorAt(file, n.Mark(), path, fmt::format("expected a number; got '{}'", s));
   }
   *out = value;
 }
@@ -139,10 +152,11 @@ void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view pat
   }
   const std::vector<std::string> kTags = {"!Uniform", "!Gaussian", "!TruncatedGaussian"};
   if (!n.IsMap() || (tag != kTags[0] && tag != kTags[1] && tag != kTags[2])) {
-    ThrowAt(file, n.Mark(), path,
-            fmt::format("expected a number or one of [!Uniform {{min, max}}, !Gaussian {{mean, "
-                        "stddev}}, !TruncatedGaussian {{mean, stddev, min, max}}]; got {}{}",
-                        tag.empty() || tag == "?" ? "" : tag + " ", DescribeNode(n)));
+    ThrowConfigErrorAt(
+        file, n.Mark(), path,
+        fmt::format("expected a number or one of [!Uniform {{min, max}}, !Gaussian {{mean, "
+                    "stddev}}, !TruncatedGaussian {{mean, stddev, min, max}}]; got {}{}",
+                    tag.empty() || tag == "?" ? "" : tag + " ", DescribeYamlNode(n)));
   }
   DistributionFields f;
   YamlReadArchive archive(n, file, path);
@@ -150,9 +164,11 @@ void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view pat
   archive.CheckNoUnknownKeys();
   const auto need = [&](const std::optional<double>& v, std::string_view key,
                         bool wanted) -> double {
-    if (wanted && !v) ThrowAt(file, n.Mark(), JoinPath(path, key), "required key is missing");
+    if (wanted && !v)
+      ThrowConfigErrorAt(file, n.Mark(), JoinKeyPath(path, key), "required key is missing");
     if (!wanted && v) {
-      ThrowAt(file, n.Mark(), JoinPath(path, key), fmt::format("unknown key for {}", tag));
+      ThrowConfigErrorAt(file, n.Mark(), JoinKeyPath(path, key),
+                         fmt::format("unknown key for {}", tag));
     }
     return v.value_or(0.0);
   };
@@ -179,7 +195,7 @@ void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view pat
       *out = Distribution::TruncatedGaussian(mu, sd, lo, hi);
     }
   } catch (const ConfigError& e) {
-    ThrowAt(file, n.Mark(), path, e.what());
+    ThrowConfigErrorAt(file, n.Mark(), path, e.what());
   }
 }
 
@@ -247,12 +263,12 @@ YamlReadArchive::YamlReadArchive(const YAML::Node& node, std::string_view file,
   std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     if (!it->first.IsScalar()) {
-      ThrowAt(file_, it->first.Mark(), path_,
-              fmt::format("expected a plain key; got {}", DescribeNode(it->first)));
+      ThrowConfigErrorAt(file_, it->first.Mark(), path_,
+                         fmt::format("expected a plain key; got {}", DescribeYamlNode(it->first)));
     }
     const std::string& key = it->first.Scalar();
     if (!seen.insert(key).second) {
-      ThrowAt(file_, it->first.Mark(), JoinPath(path_, key), "duplicate key");
+      ThrowConfigErrorAt(file_, it->first.Mark(), JoinKeyPath(path_, key), "duplicate key");
     }
   }
 }
@@ -267,7 +283,7 @@ YAML::Node YamlReadArchive::Find(const std::string& key) const {
 
 void YamlReadArchive::Fail(std::string_view key, std::string_view message) const {
   const YAML::Node child = Find(std::string(key));
-  ThrowAt(file_, child ? child.Mark() : node_.Mark(), JoinPath(path_, key), message);
+  ThrowConfigErrorAt(file_, child ? child.Mark() : node_.Mark(), JoinKeyPath(path_, key), message);
 }
 
 void YamlReadArchive::CheckNoUnknownKeys() const {
@@ -275,18 +291,11 @@ void YamlReadArchive::CheckNoUnknownKeys() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string& key = it->first.Scalar();
     if (std::find(visited_.begin(), visited_.end(), key) == visited_.end()) {
-      ThrowAt(file_, it->first.Mark(), JoinPath(path_, key),
-              fmt::format("unknown key; expected one of {}", FormatChoices(visited_)));
+      ThrowConfigErrorAt(file_, it->first.Mark(), JoinKeyPath(path_, key),
+                         fmt::format("unknown key; expected one of {}", FormatChoices(visited_)));
     }
   }
 }
 
-YAML::Node ParseYaml(std::string_view text, std::string_view file_name) {
-  try {
-    return YAML::Load(std::string(text));
-  } catch (const YAML::ParserException& e) {
-    throw ParseError(fmt::format("{}: YAML syntax error: {}", Where(file_name, e.mark), e.msg));
-  }
-}
-
-}  // namespace rpd::core::internal
+}  // namespace internal
+}  // namespace rpd::core

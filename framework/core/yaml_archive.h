@@ -70,6 +70,22 @@ struct FieldDescription {
   bool required = false;
 };
 
+// Reading YAML by hand (for files whose structure a Serialize cannot express: a scenario's world,
+// an experiment's sweep, a scripted oracle's answers), with the same messages as the archive's.
+
+/// Parses YAML text. Throws ParseError "file:line:col: YAML syntax error: ..." (1-based).
+YAML::Node ParseYaml(std::string_view text, std::string_view file_name);
+/// "file:line:col" of a node's mark (1-based; yaml-cpp's marks are 0-based).
+std::string YamlLocation(std::string_view file, const YAML::Mark& mark);
+/// What a node holds, for "got ..." in messages: 'text' for a scalar, "a sequence", "a map",
+/// "null".
+std::string DescribeYamlNode(const YAML::Node& node);
+/// The key path of `key` under `parent` ("parent.key"; "key" when parent is empty).
+std::string JoinKeyPath(std::string_view parent, std::string_view key);
+/// Throws ConfigError "file:line:col: path: message" (without "path: " when path is empty).
+[[noreturn]] void ThrowConfigErrorAt(std::string_view file, const YAML::Mark& mark,
+                                     std::string_view path, std::string_view message);
+
 namespace internal {
 
 template <typename T>
@@ -100,15 +116,6 @@ struct HasSerialize<
     : std::true_type {};
 template <typename T>
 constexpr bool Serializable = HasSerialize<T>::value;
-
-/// "file:line:col" of a node's mark (1-based; yaml-cpp's marks are 0-based).
-std::string Where(std::string_view file, const YAML::Mark& mark);
-/// What a node holds, for "got ..." in messages: 'text' for a scalar, "a sequence", "a map",
-/// "null".
-std::string DescribeNode(const YAML::Node& node);
-std::string JoinPath(std::string_view parent, std::string_view key);
-[[noreturn]] void ThrowAt(std::string_view file, const YAML::Mark& mark, std::string_view path,
-                          std::string_view message);
 
 void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view path, bool* out);
 void ReadScalar(const YAML::Node& n, std::string_view file, std::string_view path, int* out);
@@ -147,14 +154,15 @@ void CheckValue(const YAML::Node& n, std::string_view file, std::string_view pat
   if constexpr (kIsNumber<T>) {
     const double x = static_cast<double>(v);
     if (!(x >= range.min && x <= range.max)) {
-      ThrowAt(file, n.Mark(), path,
-              fmt::format("expected a value in [{}, {}]; got {}", range.min, range.max, v));
+      ThrowConfigErrorAt(
+          file, n.Mark(), path,
+          fmt::format("expected a value in [{}, {}]; got {}", range.min, range.max, v));
     }
   } else if constexpr (std::is_same_v<T, Distribution>) {
     if (!(v.Min() >= range.min && v.Max() <= range.max)) {
-      ThrowAt(file, n.Mark(), path,
-              fmt::format("expected values in [{}, {}]; got {} (range [{}, {}])", range.min,
-                          range.max, v.ToString(), v.Min(), v.Max()));
+      ThrowConfigErrorAt(file, n.Mark(), path,
+                         fmt::format("expected values in [{}, {}]; got {} (range [{}, {}])",
+                                     range.min, range.max, v.ToString(), v.Min(), v.Max()));
     }
   } else if constexpr (IsVector<T>::value) {
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -180,8 +188,9 @@ void CheckValue(const YAML::Node& n, std::string_view file, std::string_view pat
     for (const auto& c : one_of.choices) {
       if (c == v) return;
     }
-    ThrowAt(file, n.Mark(), path,
-            fmt::format("expected one of {}; got '{}'", FormatChoices(one_of.choices), v));
+    ThrowConfigErrorAt(
+        file, n.Mark(), path,
+        fmt::format("expected one of {}; got '{}'", FormatChoices(one_of.choices), v));
   } else if constexpr (IsVector<T>::value) {
     for (std::size_t i = 0; i < v.size(); ++i) {
       CheckValue(n[i], file, fmt::format("{}[{}]", path, i), v[i], one_of);
@@ -213,12 +222,12 @@ class YamlReadArchive {
   void Visit(std::string_view key, T* value, const Options&... options) {
     const std::string k(key);
     if (std::find(visited_.begin(), visited_.end(), k) == visited_.end()) visited_.push_back(k);
-    const std::string path = JoinPath(path_, key);
+    const std::string path = JoinKeyPath(path_, key);
     const YAML::Node child = Find(k);
     if (!child) {
       constexpr bool kRequired = (std::is_same_v<Options, Required> || ...);
       if constexpr (kRequired) {
-        ThrowAt(file_, node_.Mark(), path, "required key is missing");
+        ThrowConfigErrorAt(file_, node_.Mark(), path, "required key is missing");
       }
       return;
     }
@@ -255,7 +264,8 @@ void ReadValue(const YAML::Node& n, std::string_view file, std::string_view path
     *out = std::move(v);
   } else if constexpr (IsVector<T>::value) {
     if (!n.IsSequence()) {
-      ThrowAt(file, n.Mark(), path, fmt::format("expected a sequence; got {}", DescribeNode(n)));
+      ThrowConfigErrorAt(file, n.Mark(), path,
+                         fmt::format("expected a sequence; got {}", DescribeYamlNode(n)));
     }
     T result;
     result.reserve(n.size());
@@ -267,14 +277,15 @@ void ReadValue(const YAML::Node& n, std::string_view file, std::string_view path
     *out = std::move(result);
   } else if constexpr (IsEigenVector<T>::value) {
     if (!n.IsSequence()) {
-      ThrowAt(file, n.Mark(), path,
-              fmt::format("expected a sequence of numbers; got {}", DescribeNode(n)));
+      ThrowConfigErrorAt(
+          file, n.Mark(), path,
+          fmt::format("expected a sequence of numbers; got {}", DescribeYamlNode(n)));
     }
     if (T::SizeAtCompileTime != Eigen::Dynamic &&
         n.size() != static_cast<std::size_t>(T::SizeAtCompileTime)) {
-      ThrowAt(file, n.Mark(), path,
-              fmt::format("expected {} numbers; got {}", static_cast<int>(T::SizeAtCompileTime),
-                          n.size()));
+      ThrowConfigErrorAt(file, n.Mark(), path,
+                         fmt::format("expected {} numbers; got {}",
+                                     static_cast<int>(T::SizeAtCompileTime), n.size()));
     }
     T result(static_cast<Eigen::Index>(n.size()));
     for (std::size_t i = 0; i < n.size(); ++i) {
@@ -283,22 +294,24 @@ void ReadValue(const YAML::Node& n, std::string_view file, std::string_view path
     *out = result;
   } else if constexpr (IsStringMap<T>::value) {
     if (!n.IsMap()) {
-      ThrowAt(file, n.Mark(), path, fmt::format("expected a map; got {}", DescribeNode(n)));
+      ThrowConfigErrorAt(file, n.Mark(), path,
+                         fmt::format("expected a map; got {}", DescribeYamlNode(n)));
     }
     T result;
     for (auto it = n.begin(); it != n.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (result.count(key)) {
-        ThrowAt(file, it->first.Mark(), JoinPath(path, key), "duplicate key");
+        ThrowConfigErrorAt(file, it->first.Mark(), JoinKeyPath(path, key), "duplicate key");
       }
       typename T::mapped_type v{};
-      ReadValue(it->second, file, JoinPath(path, key), &v);
+      ReadValue(it->second, file, JoinKeyPath(path, key), &v);
       result.emplace(key, std::move(v));
     }
     *out = std::move(result);
   } else if constexpr (Serializable<T>) {
     if (!n.IsMap() && !n.IsNull()) {
-      ThrowAt(file, n.Mark(), path, fmt::format("expected a map; got {}", DescribeNode(n)));
+      ThrowConfigErrorAt(file, n.Mark(), path,
+                         fmt::format("expected a map; got {}", DescribeYamlNode(n)));
     }
     YamlReadArchive archive(n, file, path);
     out->Serialize(&archive);
@@ -378,7 +391,7 @@ class DescribeArchive {
   template <typename T, typename... Options>
   void Visit(std::string_view key, T* value, const Options&... options) {
     FieldDescription d;
-    d.path = JoinPath(path_, key);
+    d.path = JoinKeyPath(path_, key);
     d.type = TypeName<T>();
     d.required = (std::is_same_v<Options, Required> || ...);
     (Apply(&d, options), ...);
@@ -451,9 +464,6 @@ class DescribeArchive {
   std::vector<FieldDescription>* out_;
 };
 
-/// Parses YAML text, turning yaml-cpp's syntax errors into ParseError with file:line:col.
-YAML::Node ParseYaml(std::string_view text, std::string_view file_name);
-
 }  // namespace internal
 
 /// Reads `*out` from a YAML node that was parsed from `file_name`; `key_path` prefixes messages.
@@ -466,7 +476,7 @@ void LoadYamlNode(const YAML::Node& node, std::string_view file_name, std::strin
 /// Parses `text` (named `file_name` in messages) into a T whose defaults fill absent keys.
 template <typename T>
 T LoadYamlString(std::string_view text, std::string_view file_name = "<string>") {
-  const YAML::Node root = internal::ParseYaml(text, file_name);
+  const YAML::Node root = ParseYaml(text, file_name);
   T result{};
   LoadYamlNode(root, file_name, "", &result);
   return result;

@@ -82,7 +82,7 @@ void CheckInputFiles(const ExperimentConfig& config, const YAML::Node& original_
       std::string message = e.what();
       const std::string prefix = "scenario: ";
       if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
-      core::internal::ThrowAt(file_name, mark("scenario"), "scenario", message);
+      core::ThrowConfigErrorAt(file_name, mark("scenario"), "scenario", message);
     }
     world::LoadScenario(scenario_path);  // a malformed scenario: its own file:line:col message
   }
@@ -91,10 +91,10 @@ void CheckInputFiles(const ExperimentConfig& config, const YAML::Node& original_
     if (value.empty() || !checked->insert(path + "=" + value).second) return;
     const std::string resolved = demo::ResolveDataPath(value);
     if (!fs::is_regular_file(resolved)) {
-      core::internal::ThrowAt(file_name, mark(path), path,
-                              fmt::format("expected {} file; got '{}' (not found; relative paths "
-                                          "are tried in the working folder, then in {})",
-                                          what, value, demo::DataRoot()));
+      core::ThrowConfigErrorAt(file_name, mark(path), path,
+                               fmt::format("expected {} file; got '{}' (not found; relative paths "
+                                           "are tried in the working folder, then in {})",
+                                           what, value, demo::DataRoot()));
     }
   };
   check("robot", config.robot, "a robot URDF");
@@ -116,11 +116,11 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
   Experiment experiment;
   experiment.path = file_name;
   experiment.text = text;
-  YAML::Node root = core::internal::ParseYaml(text, file_name);
+  YAML::Node root = core::ParseYaml(text, file_name);
   if (!root.IsMap()) {
-    core::internal::ThrowAt(
+    core::ThrowConfigErrorAt(
         file_name, root.Mark(), "",
-        fmt::format("expected a map of settings; got {}", core::internal::DescribeNode(root)));
+        fmt::format("expected a map of settings; got {}", core::DescribeYamlNode(root)));
   }
 
   // take the sweep out: the rest is the base config
@@ -136,29 +136,30 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
   std::vector<YAML::Node> sweep_values;  // per path, the sequence node
   if (sweep_node && !sweep_node.IsNull()) {
     if (!sweep_node.IsMap()) {
-      core::internal::ThrowAt(file_name, sweep_node.Mark(), "sweep",
-                              fmt::format("expected a map of config path to list of values; got {}",
-                                          core::internal::DescribeNode(sweep_node)));
+      core::ThrowConfigErrorAt(
+          file_name, sweep_node.Mark(), "sweep",
+          fmt::format("expected a map of config path to list of values; got {}",
+                      core::DescribeYamlNode(sweep_node)));
     }
     for (auto it = sweep_node.begin(); it != sweep_node.end(); ++it) {
       const std::string path = it->first.Scalar();
       const std::string where = "sweep." + path;
       if (std::find(sweepable.begin(), sweepable.end(), path) == sweepable.end()) {
-        core::internal::ThrowAt(file_name, it->first.Mark(), where,
-                                "unknown config path; see `rpd list config` for the valid paths");
+        core::ThrowConfigErrorAt(file_name, it->first.Mark(), where,
+                                 "unknown config path; see `rpd list config` for the valid paths");
       }
       if (path == "name" || path == "seed" || path == "trials") {
-        core::internal::ThrowAt(file_name, it->first.Mark(), where,
-                                "expected a config path other than name, seed or trials");
+        core::ThrowConfigErrorAt(file_name, it->first.Mark(), where,
+                                 "expected a config path other than name, seed or trials");
       }
       for (const auto& [done, values] : experiment.sweep) {
         if (done == path)
-          core::internal::ThrowAt(file_name, it->first.Mark(), where, "duplicate key");
+          core::ThrowConfigErrorAt(file_name, it->first.Mark(), where, "duplicate key");
       }
       if (!it->second.IsSequence() || it->second.size() == 0) {
-        core::internal::ThrowAt(file_name, it->second.Mark(), where,
-                                fmt::format("expected a non-empty list of values; got {}",
-                                            core::internal::DescribeNode(it->second)));
+        core::ThrowConfigErrorAt(file_name, it->second.Mark(), where,
+                                 fmt::format("expected a non-empty list of values; got {}",
+                                             core::DescribeYamlNode(it->second)));
       }
       std::vector<std::string> values;
       for (std::size_t i = 0; i < it->second.size(); ++i) values.push_back(YamlText(it->second[i]));

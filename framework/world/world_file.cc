@@ -22,7 +22,7 @@ bool AllPositive(const Eigen::VectorXd& v) {
 
 void FailAt(const YAML::Node& node, std::string_view file, std::string_view path,
             std::string_view message) {
-  core::internal::ThrowAt(file, node ? node.Mark() : YAML::Mark::null_mark(), path, message);
+  core::ThrowConfigErrorAt(file, node ? node.Mark() : YAML::Mark::null_mark(), path, message);
 }
 
 YAML::Node Child(const YAML::Node& node, std::string_view key) {
@@ -79,7 +79,7 @@ Eigen::Quaterniond OrientationOf(const std::optional<Eigen::Vector4d>& orientati
 }
 
 std::string JoinKey(std::string_view path, std::string_view key) {
-  return core::internal::JoinPath(path, key);
+  return core::JoinKeyPath(path, key);
 }
 
 }  // namespace
@@ -293,7 +293,7 @@ WorldConfig DescribeWorld(const World& world) {
 }
 
 World LoadWorldString(std::string_view text, std::string_view file_name) {
-  const YAML::Node root = core::internal::ParseYaml(text, file_name);
+  const YAML::Node root = core::ParseYaml(text, file_name);
   WorldConfig config;
   core::LoadYamlNode(root, file_name, "", &config);
   return internal::BuildWorld(config, root, file_name, "");

@@ -53,8 +53,7 @@ std::string ExpectFullRoundTrip(const T& value, const T& defaults) {
   T back;  // read in place (assigning a returned large aggregate trips GCC 12's
            // -Wmaybe-uninitialized)
   try {
-    core::LoadYamlNode(core::internal::ParseYaml(text, "round_trip.yaml"), "round_trip.yaml", "",
-                       &back);
+    core::LoadYamlNode(core::ParseYaml(text, "round_trip.yaml"), "round_trip.yaml", "", &back);
   } catch (const std::exception& e) {
     ADD_FAILURE() << "reading back failed: " << e.what() << "\n" << text;
     return text;
