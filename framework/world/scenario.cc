@@ -1,5 +1,7 @@
 #include "framework/world/scenario.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "framework/core/atomic_file.h"
@@ -176,7 +178,7 @@ std::string_view ManipulationRoleName(ManipulationRole role) {
 }
 
 Scenario LoadScenarioString(std::string_view text, std::string_view file_name) {
-  const YAML::Node root = core::internal::ParseYaml(text, file_name);
+  const YAML::Node root = core::ParseYaml(text, file_name);
   Scenario scenario;
   core::LoadYamlNode(root, file_name, "", &scenario.config);
   scenario.world =
@@ -187,6 +189,21 @@ Scenario LoadScenarioString(std::string_view text, std::string_view file_name) {
 
 Scenario LoadScenario(const std::string& path) {
   return LoadScenarioString(core::ReadFile(path), path);
+}
+
+bool IsScenarioFile(const std::string& path) {
+  return static_cast<bool>(Child(core::ParseYaml(core::ReadFile(path), path), "world"));
+}
+
+std::vector<std::string> Scenario::EnablingObjects() const {
+  std::vector<std::string> out;
+  for (const ManipulationConfig& m : script()) {
+    if (m.role == ManipulationRoleName(ManipulationRole::kEnabling) &&
+        std::find(out.begin(), out.end(), m.object) == out.end()) {
+      out.push_back(m.object);
+    }
+  }
+  return out;
 }
 
 Pose ManipulationTarget(const World& world, const ManipulationConfig& manipulation) {

@@ -285,6 +285,10 @@ struct Scenario {
   const std::vector<ManipulationConfig>& script() const { return config.script; }
   const IntentionConfig& intention() const { return config.intention; }
   const VariationsConfig& variations() const { return config.variations; }
+  /// The objects of the script's `enabling` manipulations, in script order (each once): what the
+  /// demonstration moved out of the way, so what a test world's goal may need moved again
+  /// (execution::GoalFeasible's movable blockers).
+  std::vector<std::string> EnablingObjects() const;
 };
 
 /// Reads a scenario file and checks it against its world: script objects are movable objects,
@@ -294,6 +298,9 @@ struct Scenario {
 Scenario LoadScenario(const std::string& path);
 /// The same from text; `file_name` is used in messages.
 Scenario LoadScenarioString(std::string_view text, std::string_view file_name = "<string>");
+/// Whether the YAML file at `path` is a scenario (its top level is a map with a `world:` key)
+/// rather than a world file. Throws rpd::IoError (unreadable) or rpd::ParseError (not YAML).
+bool IsScenarioFile(const std::string& path);
 
 /// The target pose of a manipulation in `world`: the compartment's place point (with the
 /// container's yaw unless to_yaw is given) or to_position (with to_yaw or the object's current

@@ -266,4 +266,12 @@ World SampleTestWorld(const Scenario& scenario, core::RandomGenerator& rng,
   return world;
 }
 
+std::string TestWorldName(int index) { return fmt::format("world{}", index); }
+
+World DrawTestWorld(const Scenario& scenario, std::uint64_t world_seed, int index,
+                    const TestWorldOptions& options) {
+  core::RandomGenerator rng = core::DeriveStream(world_seed, TestWorldName(index), "test_world");
+  return SampleTestWorld(scenario, rng, options);
+}
+
 }  // namespace rpd::world

@@ -20,6 +20,9 @@
 // then the other objects of the type in world order are kept up to the count, the rest removed,
 // and copies of the template (named name_prefix + k, default the type) make up any shortfall.
 
+#include <cstdint>
+#include <string>
+
 #include "framework/core/random.h"
 #include "framework/world/relations.h"
 #include "framework/world/scenario.h"
@@ -39,5 +42,16 @@ struct TestWorldOptions {
 /// drawn.
 World SampleTestWorld(const Scenario& scenario, core::RandomGenerator& rng,
                       const TestWorldOptions& options = {});
+
+/// "world<index>" (index from 0): the name of test world `index` of a world seed.
+std::string TestWorldName(int index);
+
+/// Test world `index` of `world_seed`: SampleTestWorld on the stream
+/// core::DeriveStream(world_seed, TestWorldName(index), "test_world"). The one way test worlds are
+/// drawn: an experiment trial scores on worlds 0..N-1 of its world seed
+/// (experiment::TrialWorldSeed), `rpd worlds --seed K --count N` writes worlds 0..N-1 of K, and
+/// `rpd world sample --seed K --index I` world I of K. Throws what SampleTestWorld throws.
+World DrawTestWorld(const Scenario& scenario, std::uint64_t world_seed, int index,
+                    const TestWorldOptions& options = {});
 
 }  // namespace rpd::world

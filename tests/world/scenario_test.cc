@@ -11,6 +11,7 @@
 #include "framework/core/error.h"
 #include "framework/world/manipulation.h"
 #include "framework/world/relations.h"
+#include "framework/world/world_file.h"
 
 namespace rpd::world {
 namespace {
@@ -237,6 +238,25 @@ std::string ErrorOf(const std::string& from, const std::string& to) {
 
 // the error with the second manipulation replaced by `line`
 std::string ErrorOf(const std::string& line) { return ErrorOf(kLine, line); }
+
+// the objects the demonstration moved out of the way: paper_case's manipulation 2 (cub1 out of
+// shelf10, enabling manipulation 4); none in a scenario without enabling manipulations
+TEST(WorldScenarioTest, EnablingObjectsAreTheScriptsEnablingManipulations) {
+  EXPECT_EQ(LoadScenario(kScenarios + "/paper_case.yaml").EnablingObjects(),
+            std::vector<std::string>{"cub1"});
+  EXPECT_EQ(LoadScenario(kScenarios + "/pallet.yaml").EnablingObjects(),
+            std::vector<std::string>{});
+}
+
+TEST(WorldScenarioTest, IsScenarioFileTellsScenariosFromWorlds) {
+  EXPECT_TRUE(IsScenarioFile(kScenarios + "/paper_case.yaml"));
+  const std::string world_file =
+      (std::filesystem::temp_directory_path() / "rpd_is_scenario_file_world.yaml").string();
+  SaveWorldFile(LoadScenario(kScenarios + "/paper_case.yaml").world, world_file);
+  EXPECT_FALSE(IsScenarioFile(world_file));
+  std::filesystem::remove(world_file);
+  EXPECT_THROW(IsScenarioFile(kScenarios + "/nowhere.yaml"), IoError);
+}
 
 TEST(WorldScenarioTest, BaseIsValid) { EXPECT_EQ(ErrorOf(kLine), "no error"); }
 

@@ -118,6 +118,19 @@ TEST(WorldTestWorldTest, EveryScenarioSamples) {
   }
 }
 
+// test world i of a world seed: the draw on the stream (seed, "world<i>", "test_world"), named so
+TEST(WorldTestWorldTest, DrawTestWorldIsTheSeedsStreamForItsName) {
+  const Scenario s = LoadScenario(kScenarios + "paper_case.yaml");
+  const std::uint64_t seed = TestSeed();
+  EXPECT_EQ(TestWorldName(0), "world0");
+  EXPECT_EQ(TestWorldName(12), "world12");
+  for (int i = 0; i < 3; ++i) {
+    core::RandomGenerator rng = core::DeriveStream(seed, "world" + std::to_string(i), "test_world");
+    EXPECT_EQ(SaveWorldString(DrawTestWorld(s, seed, i)), SaveWorldString(SampleTestWorld(s, rng)));
+  }
+  EXPECT_NE(SaveWorldString(DrawTestWorld(s, seed, 0)), SaveWorldString(DrawTestWorld(s, seed, 1)));
+}
+
 TEST(WorldTestWorldTest, ImpossiblePlacementThrows) {
   Scenario scenario = LoadScenario(kScenarios + "paper_case.yaml");
   // a region off the tray: nothing to rest on
