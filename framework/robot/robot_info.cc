@@ -1,6 +1,8 @@
 #include "framework/robot/robot_info.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -49,6 +51,15 @@ std::string DescribeRobot(const RobotModel& model) {
       "tool pose at q = 0: position ({:.4f}, {:.4f}, {:.4f}) m, rpy ({:.2f}, {:.2f}, {:.2f}) deg, "
       "quaternion (w {:.6f}, x {:.6f}, y {:.6f}, z {:.6f})\n",
       p.x(), p.y(), p.z(), ypr[2] * kDeg, ypr[1] * kDeg, ypr[0] * kDeg, q.w(), q.x(), q.y(), q.z());
+  std::vector<std::string> home;
+  for (int i = 0; i < model.home.size(); ++i) {
+    home.push_back(fmt::format("{:.4f}", model.home[i]));
+  }
+  const Eigen::Vector3d p_home = chain.CalcToolPose(model.home).translation();
+  out += fmt::format(
+      "home configuration: ({}) (rad / m, <rpd:home>; default zeros), tool at ({:.4f}, {:.4f}, "
+      "{:.4f}) m\n",
+      fmt::join(home, ", "), p_home.x(), p_home.y(), p_home.z());
   out += fmt::format(
       "estimated reach: {:.4f} m (largest shoulder-to-tool distance over 4096 sampled "
       "configurations)\n",

@@ -231,6 +231,31 @@ class Loader {
       ik_solver_ = s;
       ik_where_ = At(ik);
     }
+    if (const TiXmlElement* home = robot->FirstChildElement("rpd:home")) {
+      home_where_ = At(home);
+      if (home->NextSiblingElement("rpd:home")) {
+        throw ParseError(fmt::format("{}: <rpd:home>: expected one; got a second at {}",
+                                     home_where_, At(home->NextSiblingElement("rpd:home"))));
+      }
+      for (const TiXmlAttribute* a = home->FirstAttribute(); a != nullptr; a = a->Next()) {
+        if (std::string(a->Name()) != "q") {
+          throw ParseError(fmt::format("{}: <rpd:home>: unknown attribute '{}' (expected q)",
+                                       home_where_, a->Name()));
+        }
+      }
+      const char* q = home->Attribute("q");
+      if (!q) {
+        throw ParseError(fmt::format(
+            "{}: <rpd:home> needs q=\"...\" (one value per joint of the chain)", home_where_));
+      }
+      std::istringstream in(q);
+      std::string token;
+      std::vector<double> values;
+      while (in >> token) {
+        values.push_back(ParseNumber(home_where_, "<rpd:home> q", token.c_str()));
+      }
+      home_q_ = values;
+    }
     if (const TiXmlElement* g = robot->FirstChildElement("rpd:gripper")) {
       GripperParams p;
       const std::string where = At(g);
@@ -457,6 +482,31 @@ class Loader {
     out->ik_solver = (ik_solver_ != "numeric" && closed_form_possible)
                          ? IkSolverKind::kClosedFormSphericalWrist
                          : IkSolverKind::kNumeric;
+    out->home = HomeConfiguration(out->chain);
+  }
+
+  // <rpd:home q="...">: one value per chain joint, each within its joint's limits; absent: zeros
+  // clamped into the limits
+  Eigen::VectorXd HomeConfiguration(const KinematicChain& chain) const {
+    const int n = chain.num_joints();
+    if (!home_q_) return chain.Clamp(Eigen::VectorXd::Zero(n));
+    if (static_cast<int>(home_q_->size()) != n) {
+      throw DataError(fmt::format(
+          "{}: <rpd:home> q: expected {} values (one per joint of the chain {} -> {}); got {}",
+          home_where_, n, chain.base_link(), chain.tool_link(), home_q_->size()));
+    }
+    Eigen::VectorXd q(n);
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& j = chain.joint(i);
+      q[i] = (*home_q_)[static_cast<size_t>(i)];
+      if (!(q[i] >= j.lower && q[i] <= j.upper)) {
+        throw DataError(
+            fmt::format("{}: <rpd:home> q: value {} ({}) is outside joint '{}''s "
+                        "limits [{}, {}]",
+                        home_where_, i + 1, q[i], j.name, j.lower, j.upper));
+      }
+    }
+    return q;
   }
 
   std::string file_;
@@ -467,6 +517,8 @@ class Loader {
   std::string ik_solver_ = "auto";
   std::string ik_where_;
   std::optional<GripperParams> gripper_;
+  std::optional<std::vector<double>> home_q_;
+  std::string home_where_;
 };
 
 }  // namespace

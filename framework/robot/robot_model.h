@@ -16,6 +16,9 @@
 //                finger_length="0.03" finger_depth="0.02"/>
 //   <rpd:ik solver="auto|closed_form|numeric"/>   (default auto: closed form when the structure
 //                                                  allows it, see inverse_kinematics.h)
+//   <rpd:home q="0.8 0.5 -1.8 0 1.3 0"/>  the home configuration (one value per chain joint, rad or
+//                                        m, within the limits; default: zeros clamped into them):
+//                                        where IK searches start from rest (execution's start pose)
 
 #include <optional>
 #include <string>
@@ -58,6 +61,9 @@ struct RobotModel {
   KinematicChain chain;
   std::optional<GripperParams> gripper;
   IkSolverKind ik_solver = IkSolverKind::kNumeric;
+  /// The home configuration (<rpd:home q="...">; absent: zeros clamped into the joint limits), one
+  /// value per chain joint (rad or m): the seed of IK searches that start from rest.
+  Eigen::VectorXd home;
   std::vector<std::string>
       warnings;  ///< non-fatal findings (e.g. a link without <inertial> welded)
 };

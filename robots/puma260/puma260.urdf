@@ -173,4 +173,8 @@
                counts_offset="445" counts_per_metre="56175" closing_axis="0 1 0"
                finger_length="0.03" finger_depth="0.02"/>
   <rpd:ik solver="closed_form"/>
+  <!-- home: shoulder right, elbow up, wrist bent so that the tool points down over the work area
+       in front of the robot (tool at about (0.25, 0.19, 0.55) m); IK searches from rest start here,
+       so execution's solutions stay on this branch -->
+  <rpd:home q="0.8 0.5 -1.8 0 1.3 0"/>
 </robot>

@@ -41,6 +41,7 @@ TEST(RobotCliTest, InfoPrintsThePuma) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("chain: base_link -> tcp, 6 joints"));
   EXPECT_THAT(r.output, HasSubstr("tool pose at q = 0: position (0.2032, 0.1270, 0.6119) m"));
+  EXPECT_THAT(r.output, HasSubstr("home configuration: (0.8000, 0.5000, -1.8000, 0.0000, 1.3000"));
   EXPECT_THAT(r.output, HasSubstr("estimated reach:"));
 }
 

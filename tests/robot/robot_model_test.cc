@@ -222,6 +222,48 @@ TEST(RobotModelTest, RejectsAClosedFormMarkerOnAnArmWithoutTheStructure) {
                "arm.urdf:14:3: <rpd:ik solver=\"closed_form\">: the chain is not a 6R arm", false);
 }
 
+// <rpd:home>: the PUMA's and the test arm's homes; without the element, zeros clamped into the
+// limits; malformed homes are errors at the element
+TEST(RobotModelTest, HomeConfigurationComesFromTheDescription) {
+  Eigen::VectorXd puma(6);
+  puma << 0.8, 0.5, -1.8, 0.0, 1.3, 0.0;
+  EXPECT_EQ(LoadRobotModel(PumaUrdf()).home, puma);
+  Eigen::VectorXd arm4(4);
+  arm4 << 0.0, 0.075, 0.0, 0.0;
+  EXPECT_EQ(LoadRobotModel(Arm4Urdf()).home, arm4);
+  EXPECT_EQ(ParseRobotModel(Arm(), "arm.urdf").home, Eigen::VectorXd::Zero(2));
+  // a joint whose range excludes zero: the default home is clamped into it
+  const RobotModel lifted = ParseRobotModel(
+      Arm("prismatic", "<limit lower=\"0.1\" upper=\"0.3\" effort=\"1\" velocity=\"1\"/>"),
+      "arm.urdf");
+  EXPECT_EQ(lifted.home, Eigen::Vector2d(0.0, 0.1));
+  const std::string inertial =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+      "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>";
+  const std::string limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
+  EXPECT_EQ(ParseRobotModel(Arm("revolute", limit, inertial, "  <rpd:home q=\" 0.5  -0.25 \"/>\n"),
+                            "arm.urdf")
+                .home,
+            Eigen::Vector2d(0.5, -0.25));
+  ExpectThrows(Arm("revolute", limit, inertial, "  <rpd:home q=\"0.5\"/>\n"),
+               "arm.urdf:14:3: <rpd:home> q: expected 2 values (one per joint of the chain base "
+               "-> l2); got 1",
+               false);
+  ExpectThrows(Arm("revolute", limit, inertial, "  <rpd:home q=\"0.5 1.5\"/>\n"),
+               "arm.urdf:14:3: <rpd:home> q: value 2 (1.5) is outside joint 'j2''s limits [-1, 1]",
+               false);
+  ExpectThrows(Arm("revolute", limit, inertial, "  <rpd:home q=\"0.5 zero\"/>\n"),
+               "arm.urdf:14:3: <rpd:home> q: expected a number; got 'zero'", true);
+  ExpectThrows(Arm("revolute", limit, inertial, "  <rpd:home/>\n"),
+               "arm.urdf:14:3: <rpd:home> needs q=\"...\" (one value per joint of the chain)",
+               true);
+  ExpectThrows(Arm("revolute", limit, inertial, "  <rpd:home q=\"0 0\" joints=\"j1 j2\"/>\n"),
+               "arm.urdf:14:3: <rpd:home>: unknown attribute 'joints' (expected q)", true);
+  ExpectThrows(
+      Arm("revolute", limit, inertial, "  <rpd:home q=\"0 0\"/>\n  <rpd:home q=\"0 0\"/>\n"),
+      "arm.urdf:14:3: <rpd:home>: expected one; got a second at arm.urdf:15:3", true);
+}
+
 TEST(RobotModelTest, DescribeRobotListsJointsMassesToolPoseAndReach) {
   const std::string text = DescribeRobot(LoadRobotModel(PumaUrdf()));
   EXPECT_THAT(text, HasSubstr("robot: puma260"));
@@ -229,6 +271,8 @@ TEST(RobotModelTest, DescribeRobotListsJointsMassesToolPoseAndReach) {
   EXPECT_THAT(text, HasSubstr("joint4"));
   EXPECT_THAT(text, HasSubstr("-580.0 deg"));
   EXPECT_THAT(text, HasSubstr("tool pose at q = 0: position (0.2032, 0.1270, 0.6119) m"));
+  EXPECT_THAT(text, HasSubstr("home configuration: (0.8000, 0.5000, -1.8000, 0.0000, 1.3000, "
+                              "0.0000) (rad / m, <rpd:home>; default zeros)"));
   EXPECT_THAT(text, HasSubstr("estimated reach: 0.503"));
   EXPECT_THAT(text, HasSubstr("inverse kinematics: closed form"));
   EXPECT_THAT(text, HasSubstr("encoder counts = 445 + 56175 * width (open 4939)"));

@@ -82,4 +82,6 @@
     <origin xyz="0.05 0.01 0.02" rpy="0.2 0.1 0"/>
   </joint>
   <link name="tool0"/>
+  <!-- home: the lift at mid-stroke, the other joints at zero -->
+  <rpd:home q="0 0.075 0 0"/>
 </robot>
