@@ -1,5 +1,17 @@
-# rpd::execution: plan selection, instantiation, sequencing, execution (symbolic and on the Simbody
-# robot), baselines and metrics (README.md).
+# rpd::execution: plan selection, instantiation, the plan interpreter, the backends (symbolic and
+# the Simbody robot), scoring, test worlds and the plan check (README.md).
 rpd_add_library(execution
-  SOURCES execution.cc
+  SOURCES
+    execution_options.cc
+    selection.cc
+    instantiation.cc
+    sequencing.cc
+    executor.cc
+    backend.cc
+    simulation_backend.cc
+    outcome.cc
+    scoring.cc
+    test_worlds.cc
+    plan_check.cc
+    execution.cc
   PUBLIC_DEPS rpd::core rpd::world rpd::language rpd::robot rpd::induction fmt::fmt)

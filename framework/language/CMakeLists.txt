@@ -8,4 +8,5 @@ rpd_add_library(language
     json_format.cc
     translator.cc
     plan_check.cc
+    world_state.cc
   PUBLIC_DEPS rpd::core rpd::world Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)

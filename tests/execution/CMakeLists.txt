@@ -1,1 +1,4 @@
 rpd_add_test(execution_execution_test SOURCES execution_test.cc DEPS rpd::execution rpd::oracles)
+# the plan check and, through it, the induction's properties on every scenario
+rpd_add_test(execution_plan_check_test SOURCES plan_check_test.cc DEPS rpd::execution rpd::oracles)
+rpd_add_test(execution_test_worlds_test SOURCES test_worlds_test.cc DEPS rpd::execution)

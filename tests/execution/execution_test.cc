@@ -18,9 +18,9 @@
 #include "framework/dialog/session.h"
 #include "framework/execution/execution.h"
 #include "framework/induction/knowledge_base.h"
-#include "framework/induction/plan_check.h"
 #include "framework/language/symbolic_state.h"
 #include "framework/language/text_format.h"
+#include "framework/language/world_state.h"
 #include "framework/world/test_world.h"
 #include "framework/world/world_file.h"
 #include "oracles/accept_all_oracle.h"
@@ -257,7 +257,7 @@ TEST(ExecutionPaperCaseTest, Shelf9BlockedIsCorrectlyRefused) {
   EXPECT_FALSE(GoalFeasible(w, Paper().goal, {"cub1"}, {}, &why));
   EXPECT_THAT(why, HasSubstr("(-68 240 530) mm is not free for cyl1"));
   EXPECT_TRUE(GoalFeasible(Paper().s.world, Paper().goal, {"cub1"}));
-  const AggregateMetrics m = Aggregate({r}, {LabelledWorld{"blocked", w, false}});
+  const AggregateMetrics m = Aggregate({r}, {LabelledWorld{"blocked", w, false, ""}});
   EXPECT_EQ(m.correctly_refused, 1);
   EXPECT_EQ(m.refused, 1);
 }
@@ -395,7 +395,7 @@ TEST(ExecutionPalletTest, LoopFillsPalletsOf2To12SlotsAndStops) {
       EXPECT_EQ(r.sequenced.loop_iterations, std::min(slots, cubes)) << slots << " slots";
       EXPECT_EQ(CountInSlots(r.final_world), std::min(slots, cubes));
       // it stopped by its end condition: the loop condition is false at the end
-      EXPECT_FALSE(language::Holds(loop, induction::StateOf(r.final_world))) << slots;
+      EXPECT_FALSE(language::Holds(loop, language::StateOf(r.final_world))) << slots;
     }
   }
 }
@@ -492,9 +492,9 @@ TEST(ExecutionFailureTest, EveryClassFromAWorldMadeForIt) {
 
 TEST(ExecutionMetricsTest, AggregateCountsOutcomes) {
   const auto& p = Paper();
-  std::vector<LabelledWorld> worlds = {{"demo", p.s.world, true},
-                                       {"free", Shelf10Free(), true},
-                                       {"blocked", Shelf9Blocked(), false}};
+  std::vector<LabelledWorld> worlds = {{"demo", p.s.world, true, ""},
+                                       {"free", Shelf10Free(), true, ""},
+                                       {"blocked", Shelf9Blocked(), false, ""}};
   std::vector<ExecutionOutcome> outcomes;
   const AggregateMetrics m = EvaluatePlans({p.plan}, worlds, p.goal, Options(false), &outcomes);
   EXPECT_EQ(m.worlds, 3);
@@ -550,14 +550,7 @@ TEST(ExecutionTestWorldsTest, LabelledDrawsAreRefusedOrExecuted) {
   if (const char* env = std::getenv("RPD_TEST_SEED")) seed = std::strtoull(env, nullptr, 10);
   std::printf("RPD_TEST_SEED=%llu\n", static_cast<unsigned long long>(seed));
   const auto& p = Paper();
-  std::vector<LabelledWorld> worlds;
-  for (int i = 0; i < 40; ++i) {
-    const std::string name = "world" + std::to_string(i);
-    core::RandomGenerator rng = core::DeriveStream(seed, name, "test_world");
-    LabelledWorld lw{name, world::SampleTestWorld(p.s, rng), std::nullopt};
-    lw.feasible = GoalFeasible(lw.world, p.goal, {"cub1"});
-    worlds.push_back(std::move(lw));
-  }
+  const std::vector<LabelledWorld> worlds = DrawTestWorlds(p.s, p.goal, 40, seed);
   std::vector<ExecutionOutcome> outcomes;
   const AggregateMetrics m = EvaluatePlans({p.plan}, worlds, p.goal, Options(false), &outcomes);
   int feasible = 0, refused_infeasible = 0;

@@ -8,8 +8,8 @@
 #include "framework/induction/knowledge_base.h"
 #include "framework/language/symbolic_state.h"
 #include "framework/language/text_format.h"
+#include "framework/language/world_state.h"
 #include "oracles/perfect_oracle.h"
-#include "framework/induction/plan_check.h"
 
 namespace rpd::induction {
 namespace {
@@ -45,15 +45,16 @@ TEST(KnowledgeBaseTest, StoredPlanHasOnlyVariablesForObjects) {
             (std::vector<std::string>{"cyl1", "cub1", "cyl2", "p2", "p7"}));
   EXPECT_EQ(stored.entry.disjuncts, 2);
   EXPECT_THAT(text, HasSubstr("plan paper_case(?cyl1,?cub1,?cyl2,?p2,?p7) {"));
-  EXPECT_THAT(text, HasSubstr("paper_case_OG1(?cyl1,?p2) ;\n    if not space(cylinder,(-70 180 530)) "
-                              "then paper_case_OG2(?cub1) ;\n    paper_case_OG4(?cyl2,?p7)"));
+  EXPECT_THAT(text,
+              HasSubstr("paper_case_OG1(?cyl1,?p2) ;\n    if not space(cylinder,(-70 180 530)) "
+                        "then paper_case_OG2(?cub1) ;\n    paper_case_OG4(?cyl2,?p7)"));
   EXPECT_TRUE(language::Validate(stored.file).empty());
   ASSERT_EQ(stored.entry.groups.size(), 3u);
   EXPECT_EQ(stored.entry.groups[1].role, "conditioned");
   EXPECT_EQ(stored.entry.groups[0].place_support, "shelf9");
   EXPECT_NEAR(stored.entry.groups[0].grasp_offset.z(), 0.02, 1e-9);
   // the stored precondition unifies with the demonstration's world: the objects are found again
-  const auto bindings = language::Unify(stored.file.plans[0].pre, StateOf(s.world));
+  const auto bindings = language::Unify(stored.file.plans[0].pre, language::StateOf(s.world));
   ASSERT_FALSE(bindings.empty());
   EXPECT_EQ(language::FormatTerm(bindings[0].at("cyl1")), "cyl1");
   EXPECT_EQ(language::FormatTerm(bindings[0].at("cub1")), "cub1");
@@ -77,8 +78,8 @@ TEST(KnowledgeBaseTest, StoreLoadAndUseAsMacro) {
   EXPECT_EQ(paper.plans.size(), 4u);
   // a plan that calls both stored plans as macros validates against the library
   language::PlanFile outer;
-  language::Operator both = language::Operator::Plan(
-      "both", {kb.Macro("paper_case"), kb.Macro("pallet")});
+  language::Operator both =
+      language::Operator::Plan("both", {kb.Macro("paper_case"), kb.Macro("pallet")});
   outer.plans.push_back(both);
   std::vector<std::string> known;
   for (const auto& p : kb.Library().plans) known.push_back(p.name);

@@ -1,7 +1,9 @@
-// Properties of the induction on every scenario and many seeds: the induced precondition holds in
-// the demonstration's initial world, walking the plan on the world model reaches the intention,
-// and the dropped groups are never executed (so never needed). Seeds vary the demonstration (the
-// BO positions jittered by up to 0.4 mm, as a demonstrator would) and the noisy oracle.
+// The plan check (framework/execution/plan_check.h: the induced plan executed on its
+// demonstration's world model) and, through it, properties of the induction on every scenario and
+// many seeds: the induced precondition holds in the demonstration's initial world, executing the
+// plan there reaches the intention, and the dropped groups are never executed (so never needed).
+// Seeds vary the demonstration (the BO positions jittered by up to 0.4 mm, as a demonstrator
+// would) and the noisy oracle.
 
 #include <cstdlib>
 #include <filesystem>
@@ -15,15 +17,22 @@
 #include "framework/core/random.h"
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
-#include "framework/induction/plan_check.h"
+#include "framework/execution/plan_check.h"
 #include "framework/language/text_format.h"
 #include "framework/world/relations.h"
 #include "oracles/accept_all_oracle.h"
 #include "oracles/noisy_oracle.h"
 #include "oracles/perfect_oracle.h"
 
-namespace rpd::induction {
+namespace rpd::execution {
 namespace {
+
+using induction::BoSequence;
+using induction::GroundTruthFromScenario;
+using induction::GroupRole;
+using induction::Induce;
+using induction::InducedLoop;
+using induction::InductionResult;
 
 std::vector<std::string> ScenarioFiles() {
   std::vector<std::string> out;
@@ -63,7 +72,7 @@ void ExpectProperties(const world::Scenario& s, const BoSequence& bos, dialog::O
   const InductionResult r = Induce(s.world, bos, session);
   ASSERT_TRUE(r.ok) << r.reason;
   const PlanCheck check = CheckPlan(r.plan, s.world);
-  EXPECT_TRUE(check.precondition_holds) << FormatPrecondition(r.plan);
+  EXPECT_TRUE(check.precondition_holds) << induction::FormatPrecondition(r.plan);
   // the demonstration without its dropped groups reaches the intention: none is needed
   EXPECT_TRUE(check.reached_without_dropped) << check.without_dropped_reason;
   if (loop_may_overrun && !check.ok && check.loop_iterations_beyond_demonstration > 0) {
@@ -71,7 +80,7 @@ void ExpectProperties(const world::Scenario& s, const BoSequence& bos, dialog::O
     return;
   }
   EXPECT_TRUE(check.intention_reached)
-      << check.reason << "\nplan: " << FormatPlanOutline(r.plan)
+      << check.reason << "\nplan: " << induction::FormatPlanOutline(r.plan)
       << "\nintention: " << language::FormatConjunction(r.plan.intention);
   EXPECT_TRUE(check.ok) << check.reason << "\n" << language::FormatPlanFile(r.plan.plans);
   for (int k : check.executed_groups) {
@@ -291,4 +300,4 @@ TEST(PlanCheckTest, DroppedGroupsAreNotNeededButANeededOneIs) {
 }
 
 }  // namespace
-}  // namespace rpd::induction
+}  // namespace rpd::execution

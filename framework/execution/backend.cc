@@ -1,0 +1,82 @@
+#include "framework/execution/backend.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "framework/core/error.h"
+#include "framework/execution/simulation_backend.h"
+#include "framework/language/translator.h"
+#include "framework/robot/inverse_kinematics.h"
+#include "framework/world/relations.h"
+
+namespace rpd::execution::internal {
+
+using language::BoKind;
+
+Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = language::ToolDownOrientation().toRotationMatrix();
+  X.translation() = p;
+  return X;
+}
+
+Eigen::Isometry3d IsometryOf(const world::Pose& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = X.rotation.toRotationMatrix();
+  out.translation() = X.position;
+  return out;
+}
+
+world::Pose ToolPose(const Eigen::Vector3d& p) {
+  return world::Pose(p, language::ToolDownOrientation());
+}
+
+MoveReport SymbolicBackend::Start(const world::World& w) {
+  if (!check_ik_) return {};
+  q_ = o_.robot->home;
+  return Reach(w.manipulator().X_WT.position, "the initial tool pose");
+}
+
+MoveReport SymbolicBackend::Move(BoKind kind, const Eigen::Vector3d& from,
+                                 const Eigen::Vector3d& to) {
+  MoveReport r;
+  r.duration = (to - from).norm() / o_.estimate_speed;
+  if (!check_ik_) return r;
+  const bool linear = kind != BoKind::kTransfer;
+  const int n = linear ? std::max(1, int(std::ceil((to - from).norm() / 0.02))) : 1;
+  for (int i = 1; i <= n; ++i) {
+    const Eigen::Vector3d p = from + (to - from) * (double(i) / n);
+    MoveReport ik = Reach(p, fmt::format("{} target", language::BoName(kind)));
+    if (!ik.ok) return ik;
+  }
+  return r;
+}
+
+std::optional<std::string> SymbolicBackend::Grip(const world::World& w, double* duration) {
+  *duration = o_.estimate_grip_time;
+  return world::FindObjectAtTool(w, o_.relations);
+}
+
+MoveReport SymbolicBackend::Reach(const Eigen::Vector3d& p, const std::string& what) {
+  const robot::IkResult ik = robot::SolveIk(*o_.robot, ToIsometry(p), q_);
+  if (!ik.ok()) {
+    return {false, OutcomeClass::kIkUnreachable,
+            fmt::format("{} {} mm: {}", what, world::FormatPositionMm(p), ik.reason), 0.0};
+  }
+  q_ = ik.q;
+  return {};
+}
+
+std::unique_ptr<Backend> MakeBackend(const ExecutionOptions& o, bool dry_run) {
+  if (!dry_run && o.simulate) {
+    if (o.robot == nullptr) {
+      throw ConfigError("execution: simulate is set but no robot model is given");
+    }
+    return MakeSimulationBackend(o);
+  }
+  return std::make_unique<SymbolicBackend>(o, !dry_run && o.robot != nullptr);
+}
+
+}  // namespace rpd::execution::internal

@@ -1,0 +1,81 @@
+#pragma once
+
+// Where the BOs of a program go (internal to framework/execution): the Backend interface and
+// the symbolic backend (the world model only; IK checked along every motion when a robot is
+// given). The simulated one (the Simbody PUMA) is in simulation_backend.h.
+//   in:  BO motions (kind, from, to: TCP positions in metres, tool pointing down), grips, ungrips,
+//        the world model as the executor keeps it;
+//   out: MoveReport (ok, or a failure class and reason; the duration in seconds), the gripped
+//        object's name, a released object's pose when the backend knows it.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "framework/execution/execution_options.h"
+#include "framework/execution/outcome.h"
+#include "framework/language/operator.h"
+#include "framework/world/world.h"
+
+namespace rpd::execution::internal {
+
+/// The tool pointing down (language::ToolDownOrientation) at p.
+Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p);
+/// A pose as an isometry.
+Eigen::Isometry3d IsometryOf(const world::Pose& X);
+/// The world model's tool pose pointing down at p.
+world::Pose ToolPose(const Eigen::Vector3d& p);
+
+struct MoveReport {
+  bool ok = true;
+  OutcomeClass failure = OutcomeClass::kSucceeded;
+  std::string reason;
+  double duration = 0.0;
+};
+
+// Where motions go: the world model alone or the Simbody robot.
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual MoveReport Start(const world::World& w) = 0;
+  virtual MoveReport Move(language::BoKind kind, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& to) = 0;
+  // The gripped object's name or nullopt; `w` is the world model before the grip.
+  virtual std::optional<std::string> Grip(const world::World& w, double* duration) = 0;
+  virtual void Ungrip(double* duration) = 0;
+  // The pose of a released object (reference point), when the backend knows it.
+  virtual std::optional<world::Pose> ObjectPose(const world::World& w, const std::string& name) = 0;
+};
+
+/// The world model only: durations from the symbolic time model (ExecutionOptions::
+/// estimate_speed, estimate_grip_time); with `check_ik`, every motion's target (and points every
+/// 2 cm along straight lines) must have an IK solution, searched from the previous one, starting
+/// at the robot's home configuration.
+class SymbolicBackend final : public Backend {
+ public:
+  SymbolicBackend(const ExecutionOptions& o, bool check_ik) : o_(o), check_ik_(check_ik) {}
+  MoveReport Start(const world::World& w) override;
+  MoveReport Move(language::BoKind kind, const Eigen::Vector3d& from,
+                  const Eigen::Vector3d& to) override;
+  std::optional<std::string> Grip(const world::World& w, double* duration) override;
+  void Ungrip(double* duration) override { *duration = o_.estimate_grip_time; }
+  std::optional<world::Pose> ObjectPose(const world::World&, const std::string&) override {
+    return std::nullopt;
+  }
+
+ private:
+  MoveReport Reach(const Eigen::Vector3d& p, const std::string& what);
+  const ExecutionOptions& o_;
+  bool check_ik_;
+  Eigen::VectorXd q_;
+};
+
+/// The backend of a run: the simulated robot when options.simulate (and not a dry run), else the
+/// symbolic one, checking IK when a robot is given (and not a dry run). Throws rpd::ConfigError
+/// when simulate is set without a robot.
+std::unique_ptr<Backend> MakeBackend(const ExecutionOptions& options, bool dry_run);
+
+}  // namespace rpd::execution::internal

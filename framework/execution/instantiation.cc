@@ -1,0 +1,161 @@
+#include "framework/execution/instantiation.h"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+#include "framework/world/relations.h"
+
+namespace rpd::execution {
+
+using language::Binding;
+using language::Condition;
+using language::Conjunction;
+using language::Literal;
+using language::Term;
+
+std::vector<Binding> Instantiations(const Condition& pre, const Binding& initial,
+                                    const language::SymbolicState& state,
+                                    std::size_t max_bindings) {
+  language::UnifyOptions uo;
+  uo.max_bindings = max_bindings;
+  std::vector<Binding> bs;
+  const Condition bound = language::Substitute(pre, initial);
+  for (const Conjunction& d : bound.disjuncts()) {
+    for (Binding& b : language::Unify(d, state, {}, uo)) {
+      internal::MergeBinding(initial, &b);
+      bs.push_back(std::move(b));
+    }
+  }
+  std::sort(bs.begin(), bs.end(),
+            [](const Binding& a, const Binding& b) { return language::CompareBindings(a, b) < 0; });
+  bs.erase(std::unique(bs.begin(), bs.end(),
+                       [](const Binding& a, const Binding& b) {
+                         return language::CompareBindings(a, b) == 0;
+                       }),
+           bs.end());
+  return bs;
+}
+
+namespace internal {
+
+std::vector<Literal> AllLiterals(const Condition& c) {
+  std::vector<Literal> out;
+  for (const Conjunction& d : c.disjuncts()) out.insert(out.end(), d.begin(), d.end());
+  return out;
+}
+
+}  // namespace internal
+
+std::map<std::string, std::string> MapLoopVariables(const Condition& loop,
+                                                    const language::Operator& body) {
+  using internal::AllLiterals;
+  std::vector<Literal> loop_lits = AllLiterals(loop);
+  std::stable_partition(loop_lits.begin(), loop_lits.end(),
+                        [](const Literal& l) { return !l.negated; });
+  std::vector<Literal> body_lits = AllLiterals(body.pre);
+  for (const auto& l : AllLiterals(body.post)) body_lits.push_back(l);
+  std::map<std::string, std::string> map;
+  std::set<std::string> used;
+  for (const auto& l : loop_lits) {
+    for (const auto& g : body_lits) {
+      if (g.atom.predicate != l.atom.predicate || g.atom.args.size() != l.atom.args.size()) {
+        continue;
+      }
+      bool compatible = true;
+      for (size_t i = 0; i < l.atom.args.size() && compatible; ++i) {
+        const Term& a = l.atom.args[i];
+        const Term& b = g.atom.args[i];
+        if (a.is_variable() != b.is_variable()) compatible = false;
+        if (!a.is_variable() && !language::TermsMatch(a, b)) compatible = false;
+      }
+      if (!compatible) continue;
+      for (size_t i = 0; i < l.atom.args.size(); ++i) {
+        const Term& a = l.atom.args[i];
+        const Term& b = g.atom.args[i];
+        if (!a.is_variable() || map.count(a.name()) || used.count(b.name())) continue;
+        map[a.name()] = b.name();
+        used.insert(b.name());
+      }
+    }
+  }
+  return map;
+}
+
+namespace internal {
+
+std::size_t ChooseIndex(std::size_t n, InstantiationPolicy policy, core::RandomGenerator* rng) {
+  if (n <= 1 || policy != InstantiationPolicy::kRandom || rng == nullptr) return 0;
+  return static_cast<std::size_t>(core::UniformInt(*rng, 0, static_cast<std::int64_t>(n) - 1));
+}
+
+void MergeBinding(const Binding& from, Binding* into) {
+  for (const auto& [k, v] : from) into->emplace(k, v);
+}
+
+namespace {
+
+// Where the group's object goes in compartment c: its place point when that is free, else the
+// free spot nearest to it on the compartment's floor (a bin takes several parts: "any place in
+// the bin will do"), searched on a 5 mm grid with the object's footprint inside the floor. The
+// place point itself when nothing is free (the collision check then reports it).
+Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& c,
+                            const std::string& object, const world::RelationOptions& relations) {
+  const Eigen::Vector3d place = c.PlacePose().position;
+  const world::Object* obj = w.FindObject(object);
+  if (obj == nullptr) return place;
+  const std::vector<std::string> ignore = {object};
+  if (world::HasSpace(w, obj->type, place, relations, ignore)) return place;
+  const world::Aabb box = world::ComputeAabb(obj->shape, world::Pose(Eigen::Vector3d::Zero()));
+  const Eigen::Vector2d half = 0.5 * (box.max - box.min).head<2>();
+  const Eigen::Vector2d room = 0.5 * c.compartment->size.head<2>() - half;
+  if (room.minCoeff() < 0.0) return place;
+  const world::Pose floor = c.FloorPose();
+  const double step = 0.005;
+  std::optional<Eigen::Vector3d> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (double x = -room.x(); x <= room.x() + 1e-9; x += step) {
+    for (double y = -room.y(); y <= room.y() + 1e-9; y += step) {
+      Eigen::Vector3d p = floor * Eigen::Vector3d(x, y, 0.0);
+      p.z() = place.z();
+      const double d = (p - place).norm();
+      if (d < best_distance && world::HasSpace(w, obj->type, p, relations, ignore)) {
+        best = p;
+        best_distance = d;
+      }
+    }
+  }
+  return best ? *best : place;
+}
+
+}  // namespace
+
+Eigen::Vector3d TargetPlace(const world::World& w, const language::Operator& group,
+                            const induction::KnowledgeGroup& kg, const Binding& gb,
+                            const world::RelationOptions& relations) {
+  const Condition post = language::Substitute(group.post, gb);
+  const std::string object = gb.at(kg.object).name();
+  std::optional<Eigen::Vector3d> place;
+  for (const Literal& l : AllLiterals(post)) {
+    if (l.negated || l.atom.args.size() != 2) continue;
+    const Term& o = l.atom.args[0];
+    if (o.is_variable() || o.name() != object) continue;
+    const Term& t = l.atom.args[1];
+    if (l.atom.predicate == "in" && t.is_symbol()) {
+      if (auto c = w.FindCompartment(t.name())) place = FreePlaceIn(w, *c, object, relations);
+    }
+  }
+  if (!place) {
+    for (const Literal& l : AllLiterals(post)) {
+      if (l.negated || l.atom.predicate != "position" || l.atom.args.size() != 2) continue;
+      if (l.atom.args[1].kind() == Term::Kind::kPosition && !l.atom.args[0].is_variable() &&
+          l.atom.args[0].name() == object) {
+        place = l.atom.args[1].position();
+      }
+    }
+  }
+  return place ? *place : kg.place;
+}
+
+}  // namespace internal
+}  // namespace rpd::execution

@@ -1,0 +1,145 @@
+#include "framework/execution/selection.h"
+
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "framework/core/random.h"
+#include "framework/execution/instantiation.h"
+#include "framework/execution/sequencing.h"
+#include "framework/language/world_state.h"
+
+namespace rpd::execution {
+
+using language::Binding;
+using language::Condition;
+using language::Conjunction;
+using language::Literal;
+using language::Operator;
+using language::Term;
+
+namespace {
+
+// Extends `b` so that plan literal `p` (plan variables) equals goal literal `g` (goal variables
+// match anything). false when impossible.
+bool MatchLiteral(const Literal& p, const Literal& g, Binding* b) {
+  if (p.negated != g.negated || p.atom.predicate != g.atom.predicate ||
+      p.atom.args.size() != g.atom.args.size()) {
+    return false;
+  }
+  Binding out = *b;
+  for (size_t i = 0; i < p.atom.args.size(); ++i) {
+    const Term& pt = p.atom.args[i];
+    const Term& gt = g.atom.args[i];
+    if (gt.is_variable()) continue;
+    if (pt.is_variable()) {
+      auto it = out.find(pt.name());
+      if (it == out.end()) {
+        out[pt.name()] = gt;
+      } else if (!language::TermsMatch(it->second, gt)) {
+        return false;
+      }
+    } else if (!language::TermsMatch(pt, gt)) {
+      return false;
+    }
+  }
+  *b = std::move(out);
+  return true;
+}
+
+bool MatchAll(const Conjunction& post, const std::vector<const Literal*>& goal, size_t k,
+              Binding* b) {
+  if (k == goal.size()) return true;
+  for (const Literal& p : post) {
+    Binding trial = *b;
+    if (MatchLiteral(p, *goal[k], &trial) && MatchAll(post, goal, k + 1, &trial)) {
+      *b = std::move(trial);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<Binding> MatchGoal(const Condition& post, const Condition& goal) {
+  for (const Conjunction& gd : goal.disjuncts()) {
+    std::vector<const Literal*> wanted;
+    for (const Literal& l : gd) {
+      if (!l.negated) wanted.push_back(&l);
+    }
+    for (const Conjunction& pd : post.disjuncts()) {
+      Binding b;
+      if (MatchAll(pd, wanted, 0, &b)) return b;
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// the dry-run TCP path of the plan under `b` (infinite when the dry run fails)
+double EstimateCost(const ExecutablePlan& plan, const Binding& b, const world::World& world,
+                    const Condition& goal, const ExecutionOptions& o) {
+  const ExecutionOutcome r = internal::RunInstantiated(plan, b, world, goal, o, /*dry_run=*/true);
+  if (r.outcome != OutcomeClass::kSucceeded) return std::numeric_limits<double>::infinity();
+  return r.path_length;
+}
+
+}  // namespace
+
+Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::World& world,
+                     const Condition& goal, const ExecutionOptions& options) {
+  ExecutionOptions o = options;
+  if (o.macros == nullptr) o.macros = &plans;
+  Selection best;
+  best.estimated_cost = std::numeric_limits<double>::infinity();
+  const language::SymbolicState state = language::StateOf(world, o.relations);
+  core::RandomGenerator rng = core::DeriveStream(o.seed, o.key, "instantiation");
+  for (size_t i = 0; i < plans.size(); ++i) {
+    const Operator& main = plans[i].main();
+    const std::optional<Binding> initial = MatchGoal(main.post, goal);
+    if (!initial) continue;
+    ++best.goal_matches;
+    const std::vector<Binding> bs = Instantiations(main.pre, *initial, state, o.max_bindings);
+    if (bs.empty()) continue;
+    ++best.applicable_plans;
+    size_t chosen = 0;
+    double cost = 0.0;
+    if (o.instantiation == InstantiationPolicy::kCheapest) {
+      cost = std::numeric_limits<double>::infinity();
+      for (size_t k = 0; k < bs.size() && k < o.max_bindings; ++k) {
+        const double c = EstimateCost(plans[i], bs[k], world, goal, o);
+        if (c < cost) {
+          cost = c;
+          chosen = k;
+        }
+      }
+    } else {
+      chosen = internal::ChooseIndex(bs.size(), o.instantiation, &rng);
+      if (o.selection == SelectionPolicy::kCost) {
+        cost = EstimateCost(plans[i], bs[chosen], world, goal, o);
+      }
+    }
+    if (best.plan_index < 0 || cost < best.estimated_cost) {
+      best.applicable = true;
+      best.plan_index = static_cast<int>(i);
+      best.binding = bs[chosen];
+      best.bindings = bs.size();
+      best.estimated_cost = cost;
+    }
+    if (o.selection == SelectionPolicy::kGreedy) break;
+  }
+  if (!best.applicable) {
+    best.reason =
+        best.goal_matches == 0
+            ? fmt::format("no plan's postcondition matches the goal ({} plans)", plans.size())
+            : fmt::format(
+                  "the precondition of none of the {} plans matching the goal "
+                  "holds in the world",
+                  best.goal_matches);
+  }
+  return best;
+}
+
+}  // namespace rpd::execution

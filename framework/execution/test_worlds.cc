@@ -1,0 +1,84 @@
+#include "framework/execution/test_worlds.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "framework/core/error.h"
+#include "framework/world/test_world.h"
+#include "framework/world/world_file.h"
+
+namespace rpd::execution {
+
+namespace fs = std::filesystem;
+
+std::vector<LabelledWorld> DrawTestWorlds(const world::Scenario& scenario,
+                                          const language::Condition& goal, int count,
+                                          std::uint64_t world_seed) {
+  const std::vector<std::string> blockers = scenario.EnablingObjects();
+  std::vector<LabelledWorld> worlds;
+  for (int i = 0; i < count; ++i) {
+    LabelledWorld w{world::TestWorldName(i), world::DrawTestWorld(scenario, world_seed, i),
+                    std::nullopt, ""};
+    w.feasible = GoalFeasible(w.world, goal, blockers, {}, &w.reason);
+    if (*w.feasible) w.reason.clear();
+    worlds.push_back(std::move(w));
+  }
+  return worlds;
+}
+
+void SaveLabelledWorlds(const std::vector<LabelledWorld>& worlds, const std::string& scenario,
+                        std::uint64_t world_seed, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create the folder: {}", dir, ec.message()));
+  WorldLabels labels;
+  labels.scenario = scenario;
+  labels.seed = world_seed;
+  for (const LabelledWorld& w : worlds) {
+    WorldLabel l;
+    l.file = w.name + ".yaml";
+    l.feasible = w.feasible.value_or(true);
+    l.reason = w.reason;
+    world::SaveWorldFile(w.world, (fs::path(dir) / l.file).string());
+    labels.worlds.push_back(std::move(l));
+  }
+  core::SaveYamlFile(labels, (fs::path(dir) / "labels.yaml").string());
+}
+
+std::vector<LabelledWorld> LoadLabelledWorlds(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw IoError(fmt::format("{}: not a folder", dir));
+  const fs::path labels_path = fs::path(dir) / "labels.yaml";
+  WorldLabels labels;
+  if (fs::exists(labels_path)) labels = core::LoadYamlFile<WorldLabels>(labels_path.string());
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string f = entry.path().filename().string();
+    if (entry.path().extension() == ".yaml" && f != "labels.yaml") files.push_back(f);
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<LabelledWorld> out;
+  const auto load = [&](const std::string& f) {
+    return LabelledWorld{fs::path(f).stem().string(),
+                         world::LoadWorldFile((fs::path(dir) / f).string()), std::nullopt, ""};
+  };
+  for (const WorldLabel& l : labels.worlds) {
+    if (std::find(files.begin(), files.end(), l.file) == files.end()) {
+      throw IoError(
+          fmt::format("{}: lists {}, which is not in {}", labels_path.string(), l.file, dir));
+    }
+    LabelledWorld w = load(l.file);
+    w.feasible = l.feasible;
+    w.reason = l.reason;
+    out.push_back(std::move(w));
+  }
+  for (const std::string& f : files) {
+    const bool listed = std::any_of(labels.worlds.begin(), labels.worlds.end(),
+                                    [&](const WorldLabel& l) { return l.file == f; });
+    if (!listed) out.push_back(load(f));
+  }
+  return out;
+}
+
+}  // namespace rpd::execution
