@@ -19,17 +19,27 @@ const std::vector<OracleInfo>& OracleRegistry() {
       {"accept_all", "takes every proposal: induction without dialog", {}},
       {"scripted", "answers read from a YAML answers file (regression tests)",
        core::DescribeConfig<ScriptedOracleOptions>()},
-      {"console", "a person answers at the terminal (numbered items; end of input is an error)",
+      {"console",
+       "a person answers at the terminal (numbered items; end of input is an error)",
        {}},
   };
   return registry;
+}
+
+std::vector<std::string> OracleKinds(bool with_console) {
+  std::vector<std::string> out;
+  for (const auto& info : OracleRegistry()) {
+    if (with_console || info.name != "console") out.push_back(info.name);
+  }
+  return out;
 }
 
 std::unique_ptr<dialog::Oracle> MakeOracle(const OracleConfig& config,
                                            const OracleContext& context) {
   const std::string& k = config.kind;
   if ((k == "perfect" || k == "noisy") && !context.scenario) {
-    throw ConfigError(fmt::format("oracle {}: expected a scenario (its true intention); got none", k));
+    throw ConfigError(
+        fmt::format("oracle {}: expected a scenario (its true intention); got none", k));
   }
   if (k == "perfect") {
     return std::make_unique<PerfectOracle>(*context.scenario, context.ground_truth, config.perfect);
@@ -46,6 +56,26 @@ std::unique_ptr<dialog::Oracle> MakeOracle(const OracleConfig& config,
   std::string choices;
   for (const auto& info : OracleRegistry()) choices += (choices.empty() ? "" : ", ") + info.name;
   throw ConfigError(fmt::format("oracle: expected one of [{}]; got '{}'", choices, k));
+}
+
+std::unique_ptr<dialog::Oracle> MakeInductionOracle(
+    const InductionOracleOptions& options, const world::Scenario& scenario,
+    const std::vector<dialog::ReviewItem>& ground_truth, std::istream& in, std::ostream& out) {
+  if (options.kind == "scripted" && options.answers.empty()) {
+    throw ConfigError("oracle scripted: expected an answers file; got none");
+  }
+  OracleConfig config;
+  config.kind = options.kind;
+  config.noisy.error_rate = options.error_rate;
+  config.noisy.seed = options.seed;
+  config.noisy.key = options.key;
+  config.scripted.answers = options.answers;
+  OracleContext context;
+  context.scenario = &scenario;
+  context.ground_truth = ground_truth;
+  context.in = &in;
+  context.out = &out;
+  return MakeOracle(config, context);
 }
 
 }  // namespace rpd::oracles

@@ -9,6 +9,7 @@
 //     noisy: {error_rate: 0.1, seed: 7, key: trial-3}
 //     scripted: {answers: tests/data/induction/paper_case_answers.yaml}
 
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -23,6 +24,10 @@
 
 namespace rpd::oracles {
 
+/// The names of OracleRegistry() in its order; without the console oracle unless `with_console`
+/// (a batch run has no person to ask).
+std::vector<std::string> OracleKinds(bool with_console = true);
+
 struct OracleConfig {
   std::string kind = "perfect";
   PerfectOracleOptions perfect;
@@ -30,13 +35,14 @@ struct OracleConfig {
   ScriptedOracleOptions scripted;
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("kind", &kind, core::OneOf{{"perfect", "noisy", "accept_all", "scripted", "console"}},
+    a->Visit("kind", &kind, core::OneOf{OracleKinds()},
              core::Doc{"which oracle answers the dialog"});
     a->Visit("perfect", &perfect);
     a->Visit("noisy", &noisy);
     a->Visit("scripted", &scripted);
     if (a->reading() && kind == "scripted" && scripted.answers.empty()) {
-      a->Fail("scripted", "expected scripted.answers (the answers file) for kind scripted; got none");
+      a->Fail("scripted",
+              "expected scripted.answers (the answers file) for kind scripted; got none");
     }
   }
 };
@@ -53,10 +59,10 @@ const std::vector<OracleInfo>& OracleRegistry();
 
 /// What oracles may need besides their options.
 struct OracleContext {
-  const world::Scenario* scenario = nullptr;   // perfect, noisy: the true intention
+  const world::Scenario* scenario = nullptr;     // perfect, noisy: the true intention
   std::vector<dialog::ReviewItem> ground_truth;  // perfect, noisy: the true segmentation
-  std::istream* in = nullptr;                  // console (default std::cin)
-  std::ostream* out = nullptr;                 // console (default std::cerr)
+  std::istream* in = nullptr;                    // console (default std::cin)
+  std::ostream* out = nullptr;                   // console (default std::cerr)
 };
 
 /// Builds the oracle `config.kind`. Throws rpd::ConfigError for an unknown kind (listing the
@@ -64,5 +70,27 @@ struct OracleContext {
 /// scripted oracle reads its file here).
 std::unique_ptr<dialog::Oracle> MakeOracle(const OracleConfig& config,
                                            const OracleContext& context);
+
+/// The oracle settings of one induction, as `rpd induce` and an experiment's `oracle:` section
+/// give them.
+struct InductionOracleOptions {
+  std::string kind = "perfect";  ///< a name of OracleRegistry()
+  double error_rate = 0.1;       ///< noisy: probability of flipping an answered item
+  std::uint64_t seed = 0;        ///< noisy: the seed of its stream
+  std::string key;               ///< noisy: the trial key of its stream
+  std::string answers;           ///< scripted: the answers file (required for scripted)
+};
+
+/// The oracle of an induction from a demonstration of `scenario`: the perfect and noisy oracles
+/// answer from its true intention and from `ground_truth` (the true segmentation, for the
+/// segmentation review; empty when unknown); the noisy one draws from
+/// core::DeriveStream(options.seed, options.key, "oracle.noisy"); the console oracle asks on `in`
+/// and prompts on `out`. The one way `rpd induce` and the experiment pipeline make their oracle.
+/// Throws rpd::ConfigError for an unknown kind ("oracle: expected one of [...]") or a scripted
+/// oracle without answers ("oracle scripted: expected an answers file; got none"), and what
+/// MakeOracle throws.
+std::unique_ptr<dialog::Oracle> MakeInductionOracle(
+    const InductionOracleOptions& options, const world::Scenario& scenario,
+    const std::vector<dialog::ReviewItem>& ground_truth, std::istream& in, std::ostream& out);
 
 }  // namespace rpd::oracles

@@ -19,7 +19,6 @@ constexpr const char* kModelFormat = "rpd-segmenter-model";
 constexpr int kModelVersion = 1;
 
 bool IsBank(const std::string& kind) { return kind == "tdnn" || kind == "tdnn_viterbi"; }
-bool IsTrained(const std::string& kind) { return IsBank(kind) || kind == "tdnn_multiclass"; }
 
 std::vector<int> GripEvents(const FilteredTrace& f) {
   std::vector<int> events;
@@ -73,6 +72,13 @@ const std::vector<SegmenterInfo>& SegmenterRegistry() {
   return kRegistry;
 }
 
+bool IsTrainedSegmenter(std::string_view kind) {
+  for (const SegmenterInfo& info : SegmenterRegistry()) {
+    if (info.name == kind) return info.trained;
+  }
+  return false;
+}
+
 std::string FormatSegmenterList() {
   std::string out;
   for (const SegmenterInfo& info : SegmenterRegistry()) {
@@ -117,7 +123,7 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
                     "tdnn_multiclass, foa, rules, ground_truth",
                     config.kind));
   }
-  if (!IsTrained(config.kind)) return model;
+  if (!IsTrainedSegmenter(config.kind)) return model;
 
   std::vector<FeatureMatrix> features;
   std::vector<std::vector<BoKind>> labels;
@@ -192,7 +198,7 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
 }
 
 Eigen::MatrixXd ComputeActivations(const SegmenterModel& model, const FeatureMatrix& features) {
-  RPD_DEMAND(IsTrained(model.config.kind), "ComputeActivations needs a TDNN segmenter");
+  RPD_DEMAND(IsTrainedSegmenter(model.config.kind), "ComputeActivations needs a TDNN segmenter");
   const Eigen::Index n = features.rows();
   Eigen::MatrixXd a(n, trace::kNumBoKinds);
   if (IsBank(model.config.kind)) {
@@ -438,8 +444,9 @@ SegmenterModel ParseSegmenterModel(const std::string& text, const std::string& f
 
   const nlohmann::json& nets = Field(j, "nets", file, "");
   if (!nets.is_array()) throw ModelError(file, "field 'nets': expected a list");
-  const size_t expected_nets =
-      IsBank(model.config.kind) ? trace::kNumBoKinds : (IsTrained(model.config.kind) ? 1 : 0);
+  const size_t expected_nets = IsBank(model.config.kind)
+                                   ? trace::kNumBoKinds
+                                   : (IsTrainedSegmenter(model.config.kind) ? 1 : 0);
   if (nets.size() != expected_nets) {
     throw ModelError(file, fmt::format("segmenter '{}' needs {} nets; the file has {}",
                                        model.config.kind, expected_nets, nets.size()));

@@ -27,6 +27,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -102,6 +103,8 @@ struct SegmenterInfo {
 
 /// Every segmenter kind, in a fixed order.
 const std::vector<SegmenterInfo>& SegmenterRegistry();
+/// Whether segmenter `kind` is trained (its registry entry says so; false for an unknown kind).
+bool IsTrainedSegmenter(std::string_view kind);
 
 /// Text listing of the registry (name, help, then one indented line per option).
 std::string FormatSegmenterList();

@@ -5,9 +5,10 @@
 //   Prints one line per world (outcome class, plan, reason, path length, time) and the aggregate;
 //   --valii writes the VAL II program of the (last) world's executed program.
 // rpd worlds --scenario FILE --count N --seed K --out DIR
-//   Draws N test worlds (DIR/world_0001.yaml, ...) and DIR/labels.yaml, which says for each world
-//   whether the scenario's goal can be reached in it (execution::GoalFeasible, checked on the
-//   world's geometry).
+//   Draws worlds 0..N-1 of world seed K (DIR/world0.yaml, ...: execution::DrawTestWorlds, the
+//   draw an experiment trial with world seed K scores on) and DIR/labels.yaml, which says for
+//   each world whether the scenario's goal can be reached in it (execution::GoalFeasible, checked
+//   on the world's geometry).
 
 #include <algorithm>
 #include <cstdio>
@@ -15,29 +16,21 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "framework/cli/command_registry.h"
-#include "framework/cli/world_labels.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
-#include "framework/core/random.h"
 #include "framework/core/yaml_archive.h"
 #include "framework/demo/generate.h"
 #include "framework/execution/execution.h"
 #include "framework/language/text_format.h"
 #include "framework/world/scenario.h"
-#include "framework/world/test_world.h"
 #include "framework/world/world_file.h"
 
 namespace rpd::cli {
 namespace {
-
-std::vector<std::string> Blockers(const world::Scenario& s) {
-  std::vector<std::string> out;
-  for (const auto& m : s.script()) {
-    if (m.role == "enabling") out.push_back(m.object);
-  }
-  return out;
-}
 
 void AddExecuteCommands(CLI::App& app) {
   auto* cmd = app.add_subcommand("execute", "select, instantiate and execute plans in test worlds");
@@ -54,8 +47,12 @@ void AddExecuteCommands(CLI::App& app) {
   cmd->add_option("--goal", goal_text, "goal condition (planning-language text, mm)");
   cmd->add_option("--scenario", scenario_path,
                   "take the goal from this scenario's intention (a name or a file)");
-  cmd->add_option("--select", select, "greedy | cost");
-  cmd->add_option("--instantiate", instantiate, "random | first | cheapest");
+  cmd->add_option("--select", select,
+                  fmt::format("{}", fmt::join(execution::SelectionPolicyNames(), " | ")))
+      ->check(CLI::IsMember(execution::SelectionPolicyNames()));
+  cmd->add_option("--instantiate", instantiate,
+                  fmt::format("{}", fmt::join(execution::InstantiationPolicyNames(), " | ")))
+      ->check(CLI::IsMember(execution::InstantiationPolicyNames()));
   cmd->add_flag("--simulate", simulate, "run on the Simbody PUMA (default: world model only)");
   cmd->add_option("--seed", seed, "seed of the random instantiation");
   cmd->add_option("--robot", robot_path, "robot URDF");
@@ -97,26 +94,10 @@ void AddExecuteCommands(CLI::App& app) {
     }
     std::vector<execution::LabelledWorld> worlds;
     if (!world_path.empty()) {
-      worlds.push_back(
-          {fs::path(world_path).stem().string(), world::LoadWorldFile(world_path), std::nullopt});
+      worlds.push_back({fs::path(world_path).stem().string(), world::LoadWorldFile(world_path),
+                        std::nullopt, ""});
     } else {
-      const std::string labels_path = worlds_dir + "/labels.yaml";
-      WorldLabels labels;
-      if (fs::exists(labels_path)) labels = core::LoadYamlFile<WorldLabels>(labels_path);
-      std::vector<std::string> files;
-      for (const auto& entry : fs::directory_iterator(worlds_dir)) {
-        const std::string f = entry.path().filename().string();
-        if (entry.path().extension() == ".yaml" && f != "labels.yaml") files.push_back(f);
-      }
-      std::sort(files.begin(), files.end());
-      for (const std::string& f : files) {
-        execution::LabelledWorld lw{fs::path(f).stem().string(),
-                                    world::LoadWorldFile(worlds_dir + "/" + f), std::nullopt};
-        for (const auto& l : labels.worlds) {
-          if (l.file == f) lw.feasible = l.feasible;
-        }
-        worlds.push_back(std::move(lw));
-      }
+      worlds = execution::LoadLabelledWorlds(worlds_dir);
     }
     const robot::RobotModel robot = robot::LoadRobotModel(demo::ResolveDataPath(robot_path));
     execution::ExecutionOptions o;
@@ -152,28 +133,21 @@ void AddExecuteCommands(CLI::App& app) {
   static int w_count = 10;
   static std::uint64_t w_seed = 0;
   worlds_cmd->add_option("--scenario", w_scenario, "scenario name or file")->required();
-  worlds_cmd->add_option("--count", w_count, "number of worlds")->required();
-  worlds_cmd->add_option("--seed", w_seed, "seed")->required();
+  worlds_cmd->add_option("--count", w_count, "number of worlds")
+      ->required()
+      ->check(CLI::Range(0, 1000000));
+  worlds_cmd
+      ->add_option("--seed", w_seed,
+                   "world seed (an experiment trial's: `rpd table RESULTS --trials`)")
+      ->required();
   worlds_cmd->add_option("--out", w_out, "output folder")->required();
   worlds_cmd->callback([] {
     const world::Scenario s = world::LoadScenario(demo::ResolveScenarioPath(w_scenario));
-    const language::Condition goal = execution::TaskGoal(s);
-    std::filesystem::create_directories(w_out);
-    WorldLabels labels;
-    labels.scenario = s.name();
-    for (int i = 1; i <= w_count; ++i) {
-      const std::string name = fmt::format("world_{:04d}", i);
-      core::RandomGenerator rng = core::DeriveStream(w_seed, name, "test_world");
-      const world::World w = world::SampleTestWorld(s, rng);
-      WorldLabel l;
-      l.file = name + ".yaml";
-      l.feasible = execution::GoalFeasible(w, goal, Blockers(s), {}, &l.reason);
-      world::SaveWorldFile(w, w_out + "/" + l.file);
-      labels.worlds.push_back(l);
-    }
-    core::SaveYamlFile(labels, w_out + "/labels.yaml");
+    const std::vector<execution::LabelledWorld> worlds =
+        execution::DrawTestWorlds(s, execution::TaskGoal(s), w_count, w_seed);
+    execution::SaveLabelledWorlds(worlds, s.name(), w_seed, w_out);
     int feasible = 0;
-    for (const auto& l : labels.worlds) feasible += l.feasible ? 1 : 0;
+    for (const auto& w : worlds) feasible += w.feasible.value_or(false) ? 1 : 0;
     std::printf("%d worlds in %s (%d feasible)\n", w_count, w_out.c_str(), feasible);
   });
 }

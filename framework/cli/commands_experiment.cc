@@ -14,6 +14,7 @@
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/logging.h"
+#include "framework/demo/trace_plot.h"
 #include "framework/experiment/mpi_transport.h"
 #include "framework/experiment/pipeline.h"
 #include "framework/experiment/plot.h"
@@ -54,7 +55,7 @@ void WriteReports(const std::string& results_dir, const std::string& title,
         (std::filesystem::path(results_dir) / fmt::format("table.{}", ext)).string(), text);
     if (print && format == "md") std::fputs(text.c_str(), stdout);
   }
-  if (experiment::PlottingAvailable() && !table.rows.empty() && !table.metrics.empty()) {
+  if (demo::PlottingAvailable() && !table.rows.empty() && !table.metrics.empty()) {
     experiment::PlotTable(table, (std::filesystem::path(results_dir) / "plots").string(), title);
   }
 }
@@ -65,6 +66,7 @@ void AddExperimentCommands(CLI::App& app) {
     int jobs = 0;
     std::string shard;
     bool fresh = false;
+    bool save_worlds = false;
     std::string results_root = "results";
   };
   auto run_args = std::make_shared<RunArgs>();
@@ -78,6 +80,9 @@ void AddExperimentCommands(CLI::App& app) {
                   "I/N: run every N-th trial (0-based I) into results/NAME/shard-I-of-N.sqlite");
   run->add_flag("--fresh", run_args->fresh, "delete stored results first (a changed config)");
   run->add_option("--results", run_args->results_root, "results root folder (default: results)");
+  run->add_flag("--save-worlds", run_args->save_worlds,
+                "also write each trial's labelled test worlds to "
+                "results/NAME/worlds/cell<C>/trial<T>/ (as `rpd worlds` writes them)");
   run->callback([run_args] {
     const experiment::Experiment e = experiment::LoadExperiment(run_args->config);
     experiment::RunOptions options;
@@ -101,16 +106,24 @@ void AddExperimentCommands(CLI::App& app) {
       }
     }
     experiment::PipelineCache cache;
+    experiment::PipelineOptions pipeline;
+    const std::string worlds_dir = (std::filesystem::path(options.results_dir) / "worlds").string();
+    // worlds of an earlier run are stale once its results are deleted
+    if (options.fresh && experiment::MpiContext::Get().rank == 0) {
+      std::filesystem::remove_all(worlds_dir);
+    }
+    if (run_args->save_worlds) pipeline.worlds_dir = worlds_dir;
     const experiment::RunSummary summary = experiment::RunExperiment(
         e,
-        [&cache](const experiment::Cell& cell, int trial, std::uint64_t seed) {
-          return experiment::RunPipelineTrial(cell, trial, seed, cache);
+        [&cache, &pipeline](const experiment::Cell& cell, int trial, std::uint64_t seed) {
+          return experiment::RunPipelineTrial(cell, trial, seed, cache, pipeline);
         },
         options);
     if (experiment::MpiContext::Get().rank != 0) return;
     std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed: %s\n", summary.ran,
                  summary.skipped, summary.crashed, summary.database.c_str());
-    if (options.shard_count == 1) WriteReports(options.results_dir, e.base.name, e.base.report, true);
+    if (options.shard_count == 1)
+      WriteReports(options.results_dir, e.base.name, e.base.report, true);
     if (summary.crashed > 0) throw ExitCode{3};
   });
 
@@ -119,6 +132,7 @@ void AddExperimentCommands(CLI::App& app) {
     std::string format = "md";
     std::vector<std::string> group_by;
     std::vector<std::string> metrics;
+    bool trials = false;
   };
   auto args = std::make_shared<TableArgs>();
   auto* table = app.add_subcommand(
@@ -128,8 +142,15 @@ void AddExperimentCommands(CLI::App& app) {
       ->check(CLI::IsMember({"md", "csv", "latex"}));
   table->add_option("--group-by", args->group_by, "config paths naming a row (default: the sweep)");
   table->add_option("--metrics", args->metrics, "metric columns (default: all)");
+  table->add_flag("--trials", args->trials,
+                  "one row per trial instead: cell, key, trial, seed, world seed (`rpd worlds "
+                  "--seed`), status (md or csv)");
   table->callback([args] {
     const experiment::ResultsDb db(DatabaseIn(args->dir), true);
+    if (args->trials) {
+      std::fputs(experiment::FormatTrials(db, args->format).c_str(), stdout);
+      return;
+    }
     std::fputs(experiment::FormatTable(experiment::BuildTable(db, args->group_by, args->metrics),
                                        args->format)
                    .c_str(),

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "framework/analysis/bo_sequence.h"
 #include "framework/analysis/evaluation.h"
@@ -45,10 +46,9 @@ void AddInduceCommand(CLI::App& app) {
       "--ground-truth", truth_path,
       "labelled trace CSV: its ground-truth BOs (neither: the scenario script's BOs)");
   trace_opt->excludes(truth_opt);
-  std::vector<std::string> kinds;
-  for (const auto& info : oracles::OracleRegistry()) kinds.push_back(info.name);
+  const std::vector<std::string> kinds = oracles::OracleKinds();
   cmd->add_option("--oracle", oracle_kind,
-                  "who answers: perfect, noisy, accept_all, scripted, console")
+                  "who answers: " + fmt::format("{}", fmt::join(kinds, ", ")))
       ->check(CLI::IsMember(kinds));
   cmd->add_option("--error-rate", error_rate, "noisy: probability of flipping an item")
       ->check(CLI::Range(0.0, 1.0));
@@ -86,21 +86,12 @@ void AddInduceCommand(CLI::App& app) {
       bos = induction::GroundTruthFromScenario(scenario);
     }
 
-    oracles::OracleConfig config;
-    config.kind = oracle_kind;
-    config.noisy.error_rate = error_rate;
-    config.noisy.seed = seed;
-    config.noisy.key = scenario.name();
-    config.scripted.answers = answers;
     if (oracle_kind == "scripted" && answers.empty()) {
       throw ConfigError("rpd induce: --oracle scripted needs --answers FILE");
     }
-    oracles::OracleContext context;
-    context.scenario = &scenario;
-    context.ground_truth = truth;
-    context.in = &std::cin;
-    context.out = &std::cerr;
-    auto oracle = oracles::MakeOracle(config, context);
+    auto oracle =
+        oracles::MakeInductionOracle({oracle_kind, error_rate, seed, scenario.name(), answers},
+                                     scenario, truth, std::cin, std::cerr);
     dialog::Session session(*oracle);
     const induction::InductionResult r =
         induction::Induce(scenario.world, bos, session, options, segmented ? &*segmented : nullptr);

@@ -1,8 +1,10 @@
 // rpd world relations FILE: print the relations of a world file or of a scenario's initial world
 // (with --after-script: of the world after its demonstration script), one atom per line in the
 // seed's notation (positions in millimetres).
-// rpd world sample SCENARIO --seed N [--out FILE]: draw a test world from the scenario's variation
-// ranges and write it as a world file (stdout without --out).
+// rpd world sample SCENARIO --seed K [--index I] [--out FILE]: test world I (default 0) of world
+// seed K (world::DrawTestWorld: the world `rpd worlds --seed K` writes as worlds/worldI.yaml, and
+// that an experiment trial with world seed K scores on as its world I), as a world file (stdout
+// without --out).
 // rpd world check FILE: read a world or scenario file strictly; print "ok" or the located error.
 //
 // A file is a scenario when its top level has a `world:` key. Errors (file:line:col: key: ...)
@@ -14,8 +16,6 @@
 
 #include "framework/cli/command_registry.h"
 #include "framework/core/atomic_file.h"
-#include "framework/core/random.h"
-#include "framework/core/yaml_archive.h"
 #include "framework/world/manipulation.h"
 #include "framework/world/relations.h"
 #include "framework/world/scenario.h"
@@ -26,11 +26,6 @@ namespace rpd::cli {
 namespace {
 
 using namespace rpd::world;
-
-bool IsScenario(const std::string& path) {
-  const YAML::Node root = core::internal::ParseYaml(core::ReadFile(path), path);
-  return static_cast<bool>(world::internal::Child(root, "world"));
-}
 
 void AddWorldCommands(CLI::App& app) {
   auto* cmd = app.add_subcommand("world", "world and scenario files: relations, sample, check");
@@ -44,7 +39,7 @@ void AddWorldCommands(CLI::App& app) {
                       "apply the scenario's demonstration script first");
   relations->callback([] {
     World w;
-    if (IsScenario(relations_file)) {
+    if (IsScenarioFile(relations_file)) {
       const Scenario scenario = LoadScenario(relations_file);
       w = scenario.world;
       if (after_script) {
@@ -68,14 +63,16 @@ void AddWorldCommands(CLI::App& app) {
   auto* sample = cmd->add_subcommand("sample", "draw a test world from a scenario's variations");
   static std::string sample_file;
   static std::uint64_t seed = 1;
+  static int index = 0;
   static std::string out;
   sample->add_option("SCENARIO", sample_file, "scenario file")->required();
-  sample->add_option("--seed", seed, "random seed of the draw");
+  sample->add_option("--seed", seed, "world seed of the draw (as `rpd worlds --seed`)");
+  sample->add_option("--index", index, "which world of the seed (0-based, as worldI.yaml)")
+      ->check(CLI::Range(0, 1000000));
   sample->add_option("--out", out, "world file to write (default: stdout)");
   sample->callback([] {
     const Scenario scenario = LoadScenario(sample_file);
-    core::RandomGenerator rng = core::DeriveStream(seed, scenario.name(), "test_world");
-    const World w = SampleTestWorld(scenario, rng);
+    const World w = DrawTestWorld(scenario, seed, index);
     if (out.empty()) {
       std::printf("%s", SaveWorldString(w).c_str());
     } else {
@@ -87,7 +84,7 @@ void AddWorldCommands(CLI::App& app) {
   static std::string check_file;
   check->add_option("FILE", check_file, "world file or scenario file")->required();
   check->callback([] {
-    if (IsScenario(check_file)) {
+    if (IsScenarioFile(check_file)) {
       LoadScenario(check_file);
     } else {
       LoadWorldFile(check_file);

@@ -17,7 +17,7 @@
 
 namespace rpd::demo {
 
-bool HavePlotting() {
+bool PlottingAvailable() {
 #ifdef RPD_HAVE_PLPLOT
   return true;
 #else

@@ -16,8 +16,10 @@ struct TracePlotOptions {
   std::string title;  ///< default: "<scenario> seed <seed> (<profile>)" or the file name
 };
 
-/// True when this build has PLplot (otherwise PlotTrace throws).
-bool HavePlotting();
+/// Whether rpd was built with PLplot (otherwise PlotTrace and experiment::PlotTable throw): one
+/// answer for every figure of rpd, since framework/demo and framework/experiment link PLplot under
+/// the same condition.
+bool PlottingAvailable();
 
 /// Draws `trace` into `out_path`; the device follows the extension (.png: pngcairo, .svg:
 /// svgcairo). Throws ConfigError for another extension or an empty trace, IoError when the file

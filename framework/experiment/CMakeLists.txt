@@ -1,6 +1,6 @@
 rpd_add_library(experiment
   SOURCES experiment_config.cc mpi_transport.cc pipeline.cc plot.cc report.cc results_db.cc runner.cc
-  PUBLIC_DEPS rpd::core rpd::analysis rpd::induction rpd::dialog
+  PUBLIC_DEPS rpd::core rpd::analysis rpd::induction rpd::dialog rpd::execution rpd::oracles
   PRIVATE_DEPS rpd::world rpd::trace rpd::demo rpd::robot rpd::dialog rpd::oracles rpd::induction rpd::execution rpd::language
                SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
 if(MPI_C_FOUND)

@@ -13,6 +13,8 @@
 
 #include "framework/analysis/segmenter.h"
 #include "framework/core/yaml_archive.h"
+#include "framework/execution/execution_options.h"
+#include "oracles/registry.h"
 
 namespace rpd::experiment {
 
@@ -47,7 +49,7 @@ struct OracleSettings {
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("kind", &kind, core::OneOf{{"perfect", "noisy", "accept_all", "scripted"}},
+    a->Visit("kind", &kind, core::OneOf{oracles::OracleKinds(/*with_console=*/false)},
              core::Doc{"simulated user answering the dialogs"});
     a->Visit("error_rate", &error_rate, core::Range{0.0, 1.0},
              core::Doc{"noisy oracle: probability of flipping each answered item"});
@@ -79,8 +81,9 @@ struct EvaluationSettings {
   template <class A>
   void Serialize(A* a) {
     a->Visit("worlds", &worlds, core::Range{0, 100000}, core::Doc{"test worlds per trial"});
-    a->Visit("select", &select, core::OneOf{{"greedy", "cost"}}, core::Doc{"plan selection"});
-    a->Visit("instantiate", &instantiate, core::OneOf{{"random", "cheapest"}},
+    a->Visit("select", &select, core::OneOf{execution::SelectionPolicyNames()},
+             core::Doc{"plan selection"});
+    a->Visit("instantiate", &instantiate, core::OneOf{execution::InstantiationPolicyNames()},
              core::Doc{"variable binding choice"});
     a->Visit("simulate", &simulate, core::Doc{"execute plans on the simulated PUMA"});
   }

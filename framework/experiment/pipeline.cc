@@ -1,5 +1,6 @@
 #include "framework/experiment/pipeline.h"
 
+#include <filesystem>
 #include <future>
 #include <iostream>
 
@@ -20,7 +21,6 @@
 #include "framework/induction/bo_sequence.h"
 #include "framework/induction/induce.h"
 #include "framework/induction/knowledge_base.h"
-#include "framework/induction/plan_check.h"
 #include "framework/language/operator.h"
 #include "framework/language/text_format.h"
 #include "framework/robot/robot_model.h"
@@ -56,10 +56,6 @@ PipelineCache::~PipelineCache() = default;
 
 namespace {
 
-bool IsTrained(const std::string& kind) {
-  return kind == "tdnn" || kind == "tdnn_viterbi" || kind == "tdnn_multiclass";
-}
-
 // trains (or, for the untrained kinds, just wraps) the cell's segmenter on its training
 // demonstrations; one model per (segmenter, scenario, demonstrations, experiment seed)
 std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& config,
@@ -67,7 +63,7 @@ std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& co
                                                       const robot::RobotModel& robot,
                                                       const demo::OperatorProfile& profile,
                                                       PipelineCache::Impl& cache) {
-  const bool trained = IsTrained(config.segmenter.kind);
+  const bool trained = analysis::IsTrainedSegmenter(config.segmenter.kind);
   const std::string key =
       fmt::format("{}|{}|{}|{}|{}|{}", core::SaveYamlString(config.segmenter), config.scenario,
                   config.demonstrations.profile, trained ? config.demonstrations.training : 0,
@@ -126,20 +122,13 @@ Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& confi
                    const world::Scenario& scenario, const induction::BoSequence& bos,
                    const std::vector<dialog::ReviewItem>& truth, const trace::Trace* segmented,
                    std::uint64_t seed) {
-  oracles::OracleConfig oracle;
-  oracle.kind = oracle_kind;
-  oracle.noisy.error_rate = config.oracle.error_rate;
-  oracle.noisy.seed = core::DeriveSeed(seed, "", "oracle");
-  oracle.noisy.key = "induction";
-  oracle.scripted.answers =
+  const std::string answers =
       config.oracle.answers.empty() ? std::string() : demo::ResolveDataPath(config.oracle.answers);
-  oracles::OracleContext context;
-  context.scenario = &scenario;
-  context.ground_truth = truth;
   std::istringstream no_input;  // a console oracle in a batch run ends at once, with an error
-  context.in = &no_input;
-  context.out = &std::cerr;
-  auto o = oracles::MakeOracle(oracle, context);
+  auto o =
+      oracles::MakeInductionOracle({oracle_kind, config.oracle.error_rate,
+                                    core::DeriveSeed(seed, "", "oracle"), "induction", answers},
+                                   scenario, truth, no_input, std::cerr);
   dialog::Session session(*o);
   induction::InductionOptions options;
   options.review_segmentation = segmented != nullptr && config.dialog.segmentation_review;
@@ -175,29 +164,9 @@ void AddPlanMetrics(const Induced& induced, const world::World& initial, SystemR
   result->metrics["groups_dropped"] = dropped;
   result->metrics["loops"] = static_cast<double>(plan.loops.size());
   result->metrics["precondition_disjuncts"] = static_cast<double>(plan.precondition.size());
-  const induction::PlanCheck check = induction::CheckPlan(plan, initial);
+  const execution::PlanCheck check = execution::CheckPlan(plan, initial);
   result->metrics["reproduces_demonstration"] = check.ok ? 1.0 : 0.0;
   if (!check.ok) result->failures.push_back({"demonstration", "plan_check", check.reason});
-}
-
-// the trial's test worlds, drawn from the scenario's variation ranges, labelled feasible or not
-// by checking their geometry (objects the demonstration moved out of the way may be moved again)
-std::vector<execution::LabelledWorld> TestWorlds(const world::Scenario& scenario,
-                                                 const language::Condition& goal, int count,
-                                                 std::uint64_t seed) {
-  std::vector<std::string> blockers;
-  for (const auto& m : scenario.script()) {
-    if (m.role == "enabling") blockers.push_back(m.object);
-  }
-  std::vector<execution::LabelledWorld> worlds;
-  for (int i = 0; i < count; ++i) {
-    const std::string name = fmt::format("world{}", i);
-    core::RandomGenerator rng = core::DeriveStream(seed, name, "test_world");
-    execution::LabelledWorld w{name, world::SampleTestWorld(scenario, rng), std::nullopt};
-    w.feasible = execution::GoalFeasible(w.world, goal, blockers);
-    worlds.push_back(std::move(w));
-  }
-  return worlds;
 }
 
 // execution metrics of one system over the test worlds
@@ -265,9 +234,16 @@ induction::BoSequence BosFromSegmentation(const analysis::FilteredTrace& filtere
   return bos;
 }
 
+std::uint64_t TrialWorldSeed(std::uint64_t trial_seed) {
+  return core::DeriveSeed(trial_seed, "", "worlds");
+}
+
+std::string TrialWorldsFolder(int cell, int trial) {
+  return fmt::format("cell{}/trial{}", cell, trial);
+}
+
 TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
-                             PipelineCache& cache_handle) {
-  (void)trial;
+                             PipelineCache& cache_handle, const PipelineOptions& options) {
   PipelineCache::Impl& cache = cache_handle.impl();
   const ExperimentConfig& config = cell.config;
   const std::string scenario_path = demo::ResolveScenarioPath(config.scenario);
@@ -282,6 +258,7 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
   const auto model = Model(config, *scenario, *robot, *profile, cache);
 
   TrialResult result;
+  result.world_seed = TrialWorldSeed(seed);
   std::vector<SystemResult> systems;
   for (const auto& name : config.baselines) systems.push_back(SystemResult{name, {}, {}, {}});
   const auto fail_all = [&](const std::string& kind, const std::string& reason) {
@@ -329,10 +306,16 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     segmented = &demonstration.trace;
   }
 
-  // the varied test worlds and how plans run in them
+  // the varied test worlds (labelled feasible or not by their geometry) and how plans run in them
   const language::Condition goal = execution::TaskGoal(*scenario);
   const auto worlds =
-      TestWorlds(*scenario, goal, config.evaluation.worlds, core::DeriveSeed(seed, "", "worlds"));
+      execution::DrawTestWorlds(*scenario, goal, config.evaluation.worlds, result.world_seed);
+  if (!options.worlds_dir.empty()) {
+    execution::SaveLabelledWorlds(
+        worlds, scenario->name(), result.world_seed,
+        (std::filesystem::path(options.worlds_dir) / TrialWorldsFolder(cell.index, trial))
+            .string());
+  }
   execution::ExecutionOptions exec;
   exec.selection = execution::ParseSelectionPolicy(config.evaluation.select);
   exec.instantiation = execution::ParseInstantiationPolicy(config.evaluation.instantiate);

@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "framework/analysis/filter.h"
 #include "framework/analysis/segmenter.h"
@@ -49,9 +50,26 @@ induction::BoSequence BosFromSegmentation(const analysis::FilteredTrace& filtere
 /// The BOs as the segmentation-review dialog shows them (kind and raw sample span).
 std::vector<dialog::ReviewItem> ReviewItems(const induction::BoSequence& bos);
 
+/// The seed of a trial's test worlds: core::DeriveSeed(trial_seed, "", "worlds"). The trial scores
+/// on worlds 0..N-1 of it (execution::DrawTestWorlds, N = evaluation.worlds), so
+/// `rpd worlds --scenario S --seed WORLD_SEED --count N` writes exactly those worlds; it is stored
+/// in the trial's row of the results database (trials.world_seed, `rpd table --trials`).
+std::uint64_t TrialWorldSeed(std::uint64_t trial_seed);
+
+/// "cell<C>/trial<T>": where PipelineOptions::worlds_dir keeps a trial's worlds.
+std::string TrialWorldsFolder(int cell, int trial);
+
+struct PipelineOptions {
+  /// When set, every trial writes its labelled test worlds to
+  /// worlds_dir/TrialWorldsFolder(cell, trial) (execution::SaveLabelledWorlds: world files and
+  /// labels.yaml, as `rpd worlds` writes them).
+  std::string worlds_dir;
+};
+
 /// Runs trial `trial` of `cell` with `seed` (see the file comment). Expected failures (a
 /// demonstration that fails, a trace that is not segmentable, no plan induced, a plan not
 /// applicable) are recorded as Failures; bad configs throw ConfigError.
-TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed, PipelineCache& cache);
+TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed, PipelineCache& cache,
+                             const PipelineOptions& options = {});
 
 }  // namespace rpd::experiment

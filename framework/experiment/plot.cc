@@ -20,14 +20,6 @@ namespace rpd::experiment {
 
 namespace fs = std::filesystem;
 
-bool PlottingAvailable() {
-#ifdef RPD_HAVE_PLPLOT
-  return true;
-#else
-  return false;
-#endif
-}
-
 #ifdef RPD_HAVE_PLPLOT
 namespace {
 

@@ -18,7 +18,4 @@ namespace rpd::experiment {
 std::vector<std::string> PlotTable(const Table& table, const std::string& out_dir,
                                    const std::string& title);
 
-/// Whether rpd was built with PLplot.
-bool PlottingAvailable();
-
 }  // namespace rpd::experiment

@@ -315,4 +315,38 @@ std::string FormatTable(const Table& table, const std::string& format) {
   return out;
 }
 
+std::string FormatTrials(const ResultsDb& db, const std::string& format) {
+  if (format != "md" && format != "csv") {
+    throw ConfigError(fmt::format("trials table: expected one of [md, csv]; got '{}'", format));
+  }
+  std::map<int, std::string> keys;
+  for (const auto& c : db.Cells()) keys[c.index] = c.key;
+  const std::vector<std::string> header = {"cell",       "key",    "trial", "seed",
+                                           "world_seed", "status", "error"};
+  std::vector<std::vector<std::string>> rows;
+  for (const StoredTrial& t : db.Trials()) {
+    rows.push_back({std::to_string(t.cell), keys[t.cell], std::to_string(t.trial),
+                    std::to_string(t.seed), std::to_string(t.result.world_seed),
+                    t.result.crashed ? "crashed" : "ok", t.result.error});
+  }
+  std::string out;
+  const auto line = [&](const std::vector<std::string>& cells) {
+    std::string l = format == "md" ? "|" : "";
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (format == "md") {
+        std::string cell = cells[i];
+        std::replace(cell.begin(), cell.end(), '\n', ' ');  // one row a line
+        l += fmt::format(" {} |", Escape(cell, format));
+      } else {
+        l += fmt::format("{}{}", i ? "," : "", Escape(cells[i], format));
+      }
+    }
+    return l + "\n";
+  };
+  out += line(header);
+  if (format == "md") out += "|---:|---|---:|---:|---:|---|---|\n";
+  for (const auto& r : rows) out += line(r);
+  return out;
+}
+
 }  // namespace rpd::experiment

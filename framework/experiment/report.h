@@ -3,7 +3,8 @@
 // Tables from a results database (the table step reads only stored results, never reruns): one row
 // per (cell, system) with the mean and the 95 % confidence interval of each metric over the cell's
 // trials (Student t, n - 1 degrees of freedom), the trial count, crashed trials and failed
-// outcomes; and a second table of failures by class. Markdown, CSV or LaTeX.
+// outcomes; and a second table of failures by class. Markdown, CSV or LaTeX. The trials
+// themselves (seeds, world seeds, status) as one row each.
 
 #include <map>
 #include <string>
@@ -51,5 +52,10 @@ Table BuildTable(const ResultsDb& db, std::vector<std::string> group_by = {},
 
 /// "md", "csv" or "latex"; throws ConfigError for another format.
 std::string FormatTable(const Table& table, const std::string& format);
+
+/// One row per stored trial (`rpd table RESULTS --trials`): cell, cell key, trial, seed, world
+/// seed (the seed of its test worlds: `rpd worlds --seed`), status and error. "md" or "csv";
+/// throws ConfigError for another format.
+std::string FormatTrials(const ResultsDb& db, const std::string& format);
 
 }  // namespace rpd::experiment

@@ -69,7 +69,8 @@ CREATE TABLE IF NOT EXISTS provenance(name TEXT PRIMARY KEY, value TEXT NOT NULL
 CREATE TABLE IF NOT EXISTS cells(cell INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE,
                                  parameters TEXT NOT NULL, config TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS trials(cell INTEGER NOT NULL, trial INTEGER NOT NULL,
-                                  seed TEXT NOT NULL, status TEXT NOT NULL, error TEXT NOT NULL,
+                                  seed TEXT NOT NULL, world_seed TEXT NOT NULL,
+                                  status TEXT NOT NULL, error TEXT NOT NULL,
                                   wall_seconds REAL NOT NULL, PRIMARY KEY(cell, trial));
 CREATE TABLE IF NOT EXISTS metrics(cell INTEGER NOT NULL, trial INTEGER NOT NULL,
                                    system TEXT NOT NULL, name TEXT NOT NULL, value REAL NOT NULL,
@@ -105,6 +106,14 @@ ResultsDb::ResultsDb(const std::string& path, bool read_only) : path_(path) {
     Exec("PRAGMA journal_mode=WAL;");
     Exec("PRAGMA synchronous=NORMAL;");
     Exec(kSchema);
+  }
+  // a database of another schema cannot be read or extended (its tables lack columns)
+  const std::string version = Meta("schema_version");
+  if (!version.empty() && version != std::to_string(kResultsSchemaVersion)) {
+    throw ConfigError(fmt::format(
+        "{}: results database schema version {}; this rpd reads and writes version {} (rerun "
+        "with --fresh to start over)",
+        path, version, kResultsSchemaVersion));
   }
 }
 
@@ -228,12 +237,13 @@ void ResultsDb::StoreTrial(int cell, int trial, std::uint64_t seed, const TrialR
   Exec("BEGIN IMMEDIATE");
   try {
     Statement t(db_,
-                "INSERT INTO trials(cell, trial, seed, status, error, wall_seconds) "
-                "VALUES(?, ?, ?, ?, ?, ?)",
+                "INSERT INTO trials(cell, trial, seed, world_seed, status, error, wall_seconds) "
+                "VALUES(?, ?, ?, ?, ?, ?, ?)",
                 path_);
     t.Bind(1, cell).Bind(2, trial).Bind(3, std::to_string(seed));
-    t.Bind(4, std::string(result.crashed ? "crashed" : "ok")).Bind(5, result.error);
-    t.Bind(6, result.wall_seconds).Run();
+    t.Bind(4, std::to_string(result.world_seed));
+    t.Bind(5, std::string(result.crashed ? "crashed" : "ok")).Bind(6, result.error);
+    t.Bind(7, result.wall_seconds).Run();
     Statement m(db_, "INSERT INTO metrics(cell, trial, system, name, value) VALUES(?, ?, ?, ?, ?)",
                 path_);
     Statement d(db_,
@@ -266,7 +276,7 @@ void ResultsDb::StoreTrial(int cell, int trial, std::uint64_t seed, const TrialR
 std::vector<StoredTrial> ResultsDb::Trials() const {
   std::vector<StoredTrial> out;
   Statement t(db_,
-              "SELECT cell, trial, seed, status, error, wall_seconds FROM trials "
+              "SELECT cell, trial, seed, world_seed, status, error, wall_seconds FROM trials "
               "ORDER BY cell, trial",
               path_);
   while (t.Step()) {
@@ -274,9 +284,10 @@ std::vector<StoredTrial> ResultsDb::Trials() const {
     s.cell = t.Int(0);
     s.trial = t.Int(1);
     s.seed = std::stoull(t.Text(2));
-    s.result.crashed = t.Text(3) == "crashed";
-    s.result.error = t.Text(4);
-    s.result.wall_seconds = t.Double(5);
+    s.result.world_seed = std::stoull(t.Text(3));
+    s.result.crashed = t.Text(4) == "crashed";
+    s.result.error = t.Text(5);
+    s.result.wall_seconds = t.Double(6);
     out.push_back(std::move(s));
   }
   const auto find = [&](int cell, int trial, const std::string& system) -> SystemResult& {
@@ -346,8 +357,8 @@ int ResultsDb::MergeFrom(const ResultsDb& other) {
     for (const StoredTrial& m : mine) {
       if (m.cell == t.cell && m.trial == t.trial) {
         present = true;
-        if (m.seed != t.seed || m.result.crashed != t.result.crashed ||
-            m.result.systems != t.result.systems) {
+        if (m.seed != t.seed || m.result.world_seed != t.result.world_seed ||
+            m.result.crashed != t.result.crashed || m.result.systems != t.result.systems) {
           throw DataError(fmt::format("{}: cell {} trial {} differs from the one in {}",
                                       other.path(), t.cell, t.trial, path_));
         }
@@ -365,6 +376,7 @@ std::string TrialResultToJson(const TrialResult& r) {
   j["crashed"] = r.crashed;
   j["error"] = r.error;
   j["wall_seconds"] = r.wall_seconds;
+  j["world_seed"] = r.world_seed;
   j["systems"] = nlohmann::json::array();
   for (const auto& s : r.systems) {
     nlohmann::json js;
@@ -385,6 +397,7 @@ TrialResult TrialResultFromJson(const std::string& text) {
     r.crashed = j.at("crashed").get<bool>();
     r.error = j.at("error").get<std::string>();
     r.wall_seconds = j.at("wall_seconds").get<double>();
+    r.world_seed = j.at("world_seed").get<std::uint64_t>();
     for (const auto& js : j.at("systems")) {
       SystemResult s;
       s.system = js.at("system").get<std::string>();

@@ -4,7 +4,8 @@
 //   meta(key, value)               schema_version, experiment, config (the file text), created
 //   provenance(name, value)        framework version, git revision, libraries, host, build type
 //   cells(cell, key, parameters, config)           the sweep grid; config = resolved YAML
-//   trials(cell, trial, seed, status, error, wall_seconds)   status: ok | crashed
+//   trials(cell, trial, seed, world_seed, status, error, wall_seconds)   status: ok | crashed;
+//                                  world_seed: the seed of the trial's test worlds (`rpd worlds`)
 //   metrics(cell, trial, system, name, value)
 //   dialog_cost(cell, trial, system, questions, items, corrections)
 //   failures(cell, trial, system, seq, world, class, reason)
@@ -25,7 +26,7 @@ struct sqlite3;
 
 namespace rpd::experiment {
 
-inline constexpr int kResultsSchemaVersion = 1;
+inline constexpr int kResultsSchemaVersion = 2;
 
 /// A finished trial as stored.
 struct StoredTrial {
@@ -37,7 +38,8 @@ struct StoredTrial {
 
 class ResultsDb {
  public:
-  /// Opens (creating if needed) the database at `path`. Throws IoError naming the path.
+  /// Opens (creating if needed) the database at `path`. Throws IoError naming the path, and
+  /// ConfigError for a database of another schema version.
   explicit ResultsDb(const std::string& path, bool read_only = false);
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;

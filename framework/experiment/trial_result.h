@@ -4,6 +4,7 @@
 // dialog cost and failures. Metrics are deterministic functions of (config, seed): wall-clock
 // times are kept apart (TrialResult::wall_seconds) so that results compare exactly between runs.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ struct TrialResult {
   bool crashed = false;  // the trial threw unexpectedly; `error` says what
   std::string error;
   std::vector<SystemResult> systems;
+  /// The seed of the trial's test worlds (experiment::TrialWorldSeed; 0 from a trial function
+  /// that draws none): `rpd worlds --seed` with it writes the worlds the trial scored on.
+  std::uint64_t world_seed = 0;
   double wall_seconds = 0.0;  // not compared
 };
 

@@ -72,7 +72,7 @@ TEST(GenerateTest, WritesTracesSidecarsAndTheResolvedSettingsThenPlotsOne) {
   EXPECT_EQ(c.sample_rate_hz, 5.0);
   EXPECT_EQ(core::LoadYamlFile<OperatorProfile>(o.out_dir + "/profile.yaml").name, "expert");
 
-  if (!HavePlotting()) GTEST_SKIP() << "built without PLplot";
+  if (!PlottingAvailable()) GTEST_SKIP() << "built without PLplot";
   const std::string png = o.out_dir + "/paper_case_0000.png";
   PlotTrace(t, png);
   const std::string bytes = core::ReadFile(png);
@@ -85,7 +85,7 @@ TEST(GenerateTest, WritesTracesSidecarsAndTheResolvedSettingsThenPlotsOne) {
 }
 
 TEST(TracePlotTest, PlotsAMinimalTraceWithoutLabels) {
-  if (!HavePlotting()) GTEST_SKIP() << "built without PLplot";
+  if (!PlottingAvailable()) GTEST_SKIP() << "built without PLplot";
   trace::Trace t;
   t.form = trace::TraceForm::kMinimal;
   for (int i = 0; i < 50; ++i) {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/atomic_file.h"
+#include "framework/core/error.h"
+#include "framework/demo/trace_plot.h"
 #include "framework/experiment/plot.h"
 
 namespace rpd::experiment {
@@ -60,6 +62,7 @@ std::string MakeDb() {
           s.failures.push_back({"w1", "needless", "x, \"y\""});
         r.systems.push_back(s);
       }
+      r.world_seed = 18446744073709551000ull + static_cast<std::uint64_t>(10 * c + t);
       db.StoreTrial(c, t, 100 + t, r);
     }
   }
@@ -87,6 +90,15 @@ TEST(ReportTest, LatexGolden) {
   CheckGolden(FormatTable(BuildTable(db), "latex"), "table.tex");
 }
 
+// one row per trial with its seed and world seed (the largest seeds survive the database)
+TEST(ReportTest, TrialsGolden) {
+  const ResultsDb db(MakeDb(), true);
+  CheckGolden(FormatTrials(db, "md"), "trials.md");
+  CheckGolden(FormatTrials(db, "csv"), "trials.csv");
+  EXPECT_EQ(db.Trials()[4].result.world_seed, 18446744073709551011ull);
+  EXPECT_THROW(FormatTrials(db, "latex"), ConfigError);
+}
+
 TEST(ReportTest, TableValues) {
   const ResultsDb db(MakeDb(), true);
   const Table t = BuildTable(db);
@@ -100,7 +112,7 @@ TEST(ReportTest, TableValues) {
 }
 
 TEST(PlotTest, WritesPngAndSvgPerMetric) {
-  if (!PlottingAvailable()) GTEST_SKIP() << "built without PLplot";
+  if (!demo::PlottingAvailable()) GTEST_SKIP() << "built without PLplot";
   const ResultsDb db(MakeDb(), true);
   const std::string dir = testing::TempDir() + "/rpd_plot_test";
   std::filesystem::remove_all(dir);

@@ -27,7 +27,7 @@ run_rpd(execute --plan kb/paper_case.plan --worlds worlds --scenario paper_case 
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rpd execute exited ${rc}:\n${out}\n${err}")
 endif()
-string(REGEX MATCHALL "world_000[1-6]: [a-z_]+" lines "${out}")
+string(REGEX MATCHALL "world[0-5]: [a-z_]+" lines "${out}")
 list(LENGTH lines n)
 if(NOT n EQUAL 6)
   message(FATAL_ERROR "expected an outcome line per world:\n${out}")
