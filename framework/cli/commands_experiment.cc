@@ -16,6 +16,7 @@
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/logging.h"
+#include "framework/demo/trace_plot.h"
 #include "framework/experiment/mpi_transport.h"
 #include "framework/experiment/pipeline.h"
 #include "framework/experiment/plot.h"
@@ -69,7 +70,7 @@ void WriteReports(const std::string& results_dir, const experiment::ReportSettin
     if (print && format == "md") std::fputs(text.c_str(), stdout);
   }
   std::vector<experiment::HtmlFigure> figures;
-  if (experiment::PlottingAvailable() && !headline.rows.empty() && !headline.metrics.empty()) {
+  if (demo::PlottingAvailable() && !headline.rows.empty() && !headline.metrics.empty()) {
     const fs::path plots = fs::path(results_dir) / "plots";
     const auto files = experiment::PlotTable(headline, plots.string(), db.Meta("experiment"));
     // figures of an earlier run (other metrics) would look current: remove them
@@ -96,6 +97,7 @@ void AddExperimentCommands(CLI::App& app) {
     int jobs = 0;
     std::string shard;
     bool fresh = false;
+    bool save_worlds = false;
     std::string results_root = "results";
   };
   auto run_args = std::make_shared<RunArgs>();
@@ -111,6 +113,9 @@ void AddExperimentCommands(CLI::App& app) {
                   "I/N: run every N-th trial (0-based I) into results/NAME/shard-I-of-N.sqlite");
   run->add_flag("--fresh", run_args->fresh, "delete stored results first (a changed config)");
   run->add_option("--results", run_args->results_root, "results root folder (default: results)");
+  run->add_flag("--save-worlds", run_args->save_worlds,
+                "also write each trial's labelled test worlds to "
+                "results/NAME/worlds/cell<C>/trial<T>/ (as `rpd worlds` writes them)");
   run->callback([run_args] {
     const experiment::Experiment e = experiment::LoadExperiment(run_args->config);
     experiment::RunOptions options;
@@ -134,10 +139,17 @@ void AddExperimentCommands(CLI::App& app) {
       }
     }
     experiment::PipelineCache cache;
+    experiment::PipelineOptions pipeline;
+    const std::string worlds_dir = (std::filesystem::path(options.results_dir) / "worlds").string();
+    // worlds of an earlier run are stale once its results are deleted
+    if (options.fresh && experiment::MpiContext::Get().rank == 0) {
+      std::filesystem::remove_all(worlds_dir);
+    }
+    if (run_args->save_worlds) pipeline.worlds_dir = worlds_dir;
     const experiment::RunSummary summary = experiment::RunExperiment(
         e,
-        [&cache](const experiment::Cell& cell, int trial, std::uint64_t seed) {
-          return experiment::RunPipelineTrial(cell, trial, seed, cache);
+        [&cache, &pipeline](const experiment::Cell& cell, int trial, std::uint64_t seed) {
+          return experiment::RunPipelineTrial(cell, trial, seed, cache, pipeline);
         },
         options);
     if (experiment::MpiContext::Get().rank != 0) return;
@@ -153,6 +165,7 @@ void AddExperimentCommands(CLI::App& app) {
     bool all = false;
     std::vector<std::string> group_by;
     std::vector<std::string> metrics;
+    bool trials = false;
   };
   auto args = std::make_shared<TableArgs>();
   auto* table = app.add_subcommand(
@@ -169,8 +182,15 @@ void AddExperimentCommands(CLI::App& app) {
                     "swept config paths naming a row (default: report.group_by, else the sweep)");
   table->add_option("--metrics", args->metrics,
                     "metric columns (default: the headline, or with --all every metric)");
+  table->add_flag("--trials", args->trials,
+                  "one row per trial instead: cell, key, trial, seed, world seed (`rpd worlds "
+                  "--seed`), status (md or csv)");
   table->callback([args] {
     const experiment::ResultsDb db(DatabaseIn(args->dir), true);
+    if (args->trials) {
+      std::fputs(experiment::FormatTrials(db, args->format).c_str(), stdout);
+      return;
+    }
     const experiment::ReportSettings report = experiment::StoredReportSettings(db);
     const auto group_by = args->group_by.empty() ? report.group_by : args->group_by;
     std::vector<std::string> metrics = args->metrics;

@@ -21,14 +21,6 @@ namespace rpd::experiment {
 
 namespace fs = std::filesystem;
 
-bool PlottingAvailable() {
-#ifdef RPD_HAVE_PLPLOT
-  return true;
-#else
-  return false;
-#endif
-}
-
 namespace {
 
 std::optional<double> AsNumber(const std::string& s) {

@@ -28,7 +28,4 @@ FigureKind FigureKindOf(const Table& table);
 std::vector<std::string> PlotTable(const Table& table, const std::string& out_dir,
                                    const std::string& title);
 
-/// Whether rpd was built with PLplot.
-bool PlottingAvailable();
-
 }  // namespace rpd::experiment

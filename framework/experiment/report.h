@@ -10,6 +10,8 @@
 // proportion of their events over the cell's trials with a 95 % Wilson score interval, which stays
 // inside [0, 1]; every other metric by its mean over the trials with a 95 % Student-t interval
 // (n - 1 degrees of freedom).
+//
+// The trials themselves (seeds, world seeds, status) as one row each.
 
 #include <map>
 #include <string>
@@ -110,5 +112,10 @@ std::string FormatSummary(const Summary& s);
 
 /// The column label of a metric in the headline style (its catalogue label, or its name).
 std::string MetricLabel(const std::string& metric);
+
+/// One row per stored trial (`rpd table RESULTS --trials`): cell, cell key, trial, seed, world
+/// seed (the seed of its test worlds: `rpd worlds --seed`), status and error. "md" or "csv";
+/// throws ConfigError for another format.
+std::string FormatTrials(const ResultsDb& db, const std::string& format);
 
 }  // namespace rpd::experiment

@@ -11,6 +11,7 @@
 
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
+#include "framework/demo/trace_plot.h"
 #include "framework/experiment/metric_catalogue.h"
 #include "framework/experiment/plot.h"
 
@@ -377,7 +378,7 @@ std::string FormatHtmlReport(const ResultsDb& db, const std::vector<HtmlFigure>&
 void WriteHtmlReport(const ResultsDb& db, const std::string& out_path,
                      const HtmlReportOptions& options) {
   std::vector<HtmlFigure> figures;
-  if (PlottingAvailable()) {
+  if (demo::PlottingAvailable()) {
     const ReportSettings settings = StoredReportSettings(db);
     const Table table =
         BuildTable(db, settings.group_by,

@@ -2,7 +2,7 @@ rpd_add_test(experiment_config_test SOURCES experiment_config_test.cc DEPS rpd::
 rpd_add_test(experiment_runner_test SOURCES runner_test.cc DEPS rpd::experiment)
 # the HTML page is parsed strictly as XML (TinyXML, which urdfdom already needs)
 rpd_add_test(experiment_report_test SOURCES report_test.cc
-             DEPS rpd::experiment ${RPD_TINYXML_LIBRARY})
+             DEPS rpd::experiment rpd::demo ${RPD_TINYXML_LIBRARY})
 rpd_add_test(experiment_config_round_trip_test SOURCES config_round_trip_test.cc DEPS rpd::experiment)
 
 # rpd report opened in headless chromium: every figure loads (report_browser_test.py)

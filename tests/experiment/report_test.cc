@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/atomic_file.h"
+#include "framework/core/error.h"
+#include "framework/demo/trace_plot.h"
 #include "framework/experiment/metric_catalogue.h"
 #include "framework/experiment/plot.h"
 #include "framework/experiment/report_html.h"
@@ -178,6 +180,7 @@ std::string MakeDb() {
         }
         r.systems.push_back(s);
       }
+      r.world_seed = 18446744073709551000ull + static_cast<std::uint64_t>(10 * c + t);
       db.StoreTrial(c, t, 100 + t, r);
     }
   }
@@ -218,6 +221,15 @@ TEST(ReportTest, HeadlineGoldenFitsOneHundredColumns) {
   for (std::string line; std::getline(lines, line);) {
     EXPECT_LE(line.size(), 100u) << line;  // bytes; "±" counts twice, so columns are fewer
   }
+}
+
+// one row per trial with its seed and world seed (the largest seeds survive the database)
+TEST(ReportTest, TrialsGolden) {
+  const ResultsDb db(MakeDb(), true);
+  CheckGolden(FormatTrials(db, "md"), "trials.md");
+  CheckGolden(FormatTrials(db, "csv"), "trials.csv");
+  EXPECT_EQ(db.Trials()[4].result.world_seed, 18446744073709551011ull);
+  EXPECT_THROW(FormatTrials(db, "latex"), ConfigError);
 }
 
 TEST(ReportTest, TableValues) {
@@ -286,7 +298,7 @@ TEST(ReportTest, UnknownFormatIsAnError) {
 }
 
 TEST(PlotTest, OneFigurePerMetricOfTheKindOfTheSweep) {
-  if (!PlottingAvailable()) GTEST_SKIP() << "built without PLplot";
+  if (!demo::PlottingAvailable()) GTEST_SKIP() << "built without PLplot";
   const ResultsDb db(MakeDb(), true);
   const std::string dir = testing::TempDir() + "/rpd_plot_test";
   std::filesystem::remove_all(dir);
