@@ -13,7 +13,7 @@
 
 namespace rpd::execution::internal {
 
-using language::BoKind;
+using trace::BoKind;
 
 Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -48,7 +48,7 @@ MoveReport SymbolicBackend::Move(BoKind kind, const Eigen::Vector3d& from,
   const int n = linear ? std::max(1, int(std::ceil((to - from).norm() / 0.02))) : 1;
   for (int i = 1; i <= n; ++i) {
     const Eigen::Vector3d p = from + (to - from) * (double(i) / n);
-    MoveReport ik = Reach(p, fmt::format("{} target", language::BoName(kind)));
+    MoveReport ik = Reach(p, fmt::format("{} target", trace::BoName(kind)));
     if (!ik.ok) return ik;
   }
   return r;

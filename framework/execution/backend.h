@@ -41,7 +41,7 @@ class Backend {
  public:
   virtual ~Backend() = default;
   virtual MoveReport Start(const world::World& w) = 0;
-  virtual MoveReport Move(language::BoKind kind, const Eigen::Vector3d& from,
+  virtual MoveReport Move(trace::BoKind kind, const Eigen::Vector3d& from,
                           const Eigen::Vector3d& to) = 0;
   // The gripped object's name or nullopt; `w` is the world model before the grip.
   virtual std::optional<std::string> Grip(const world::World& w, double* duration) = 0;
@@ -58,7 +58,7 @@ class SymbolicBackend final : public Backend {
  public:
   SymbolicBackend(const ExecutionOptions& o, bool check_ik) : o_(o), check_ik_(check_ik) {}
   MoveReport Start(const world::World& w) override;
-  MoveReport Move(language::BoKind kind, const Eigen::Vector3d& from,
+  MoveReport Move(trace::BoKind kind, const Eigen::Vector3d& from,
                   const Eigen::Vector3d& to) override;
   std::optional<std::string> Grip(const world::World& w, double* duration) override;
   void Ungrip(double* duration) override { *duration = o_.estimate_grip_time; }

@@ -12,7 +12,7 @@ namespace rpd::execution {
 
 using language::BasicOperation;
 using language::Binding;
-using language::BoKind;
+using trace::BoKind;
 using language::Condition;
 
 ExecutionOutcome ExecuteInstantiated(const ExecutablePlan& plan, const Binding& binding,
@@ -60,9 +60,9 @@ ExecutionOutcome ExecuteProgram(const language::Program& program, const world::W
   return out;
 }
 
-language::Program DirectRepetitionProgram(const induction::BoSequence& demonstration) {
+language::Program DirectRepetitionProgram(const trace::BoSequence& demonstration) {
   language::Program p;
-  for (const induction::DemoBo& bo : demonstration) {
+  for (const trace::DemoBo& bo : demonstration.bos) {
     if (bo.kind == BoKind::kGrip || bo.kind == BoKind::kUngrip) {
       p.push_back(BasicOperation::Grip(bo.kind, language::Frame{bo.p_end_W, {}},
                                        std::isnan(bo.grip_counts) ? 0.0 : bo.grip_counts));
@@ -74,7 +74,7 @@ language::Program DirectRepetitionProgram(const induction::BoSequence& demonstra
   return p;
 }
 
-ExecutionOutcome ExecuteDirectRepetition(const induction::BoSequence& demonstration,
+ExecutionOutcome ExecuteDirectRepetition(const trace::BoSequence& demonstration,
                                          const world::World& world, const Condition& goal,
                                          const ExecutionOptions& options) {
   ExecutionOutcome out =

@@ -11,7 +11,7 @@
 namespace rpd::execution::internal {
 
 using language::BasicOperation;
-using language::BoKind;
+using trace::BoKind;
 using language::Term;
 
 Executor::Executor(const world::World& initial, const ExecutionOptions& o, Backend* backend)

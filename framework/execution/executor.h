@@ -39,7 +39,7 @@ class Executor {
   /// closer) is lowered to the highest reachable one, by at most max_reach_lowering: the move
   /// still lifts and travels, and the collision check judges the lower path. Approaches and the
   /// places themselves are never moved.
-  Eigen::Vector3d WithinReach(language::BoKind kind, const Eigen::Vector3d& from,
+  Eigen::Vector3d WithinReach(trace::BoKind kind, const Eigen::Vector3d& from,
                               const Eigen::Vector3d& to) const;
 
   /// Runs one BO. false when the run is aborted (the outcome is set).

@@ -88,7 +88,7 @@ Binding DemonstrationBinding(const InducedPlan& plan, const ExecutablePlan& stor
 // position literals
 Condition BodySelection(const Operator& body) {
   for (const auto& op : body.body) {
-    if (op.kind == Operator::Kind::kBasic && op.basic.kind == language::BoKind::kGrip &&
+    if (op.kind == Operator::Kind::kBasic && op.basic.kind == trace::BoKind::kGrip &&
         !op.basic.selection.is_true()) {
       return op.basic.selection;
     }

@@ -13,7 +13,7 @@ namespace rpd::execution::internal {
 
 using language::BasicOperation;
 using language::Binding;
-using language::BoKind;
+using trace::BoKind;
 using language::Condition;
 using language::Conjunction;
 using language::Literal;

@@ -9,7 +9,7 @@
 namespace rpd::execution::internal {
 namespace {
 
-using language::BoKind;
+using trace::BoKind;
 
 class SimulationBackend final : public Backend {
  public:
@@ -63,7 +63,7 @@ class SimulationBackend final : public Backend {
     out.duration = robot_->time() - t0;
     if (r.status == robot::MotionStatus::kUnreachable) {
       return {false, OutcomeClass::kIkUnreachable,
-              fmt::format("{} to {} mm: {}", language::BoName(kind), world::FormatPositionMm(to),
+              fmt::format("{} to {} mm: {}", trace::BoName(kind), world::FormatPositionMm(to),
                           r.reason),
               out.duration};
     }

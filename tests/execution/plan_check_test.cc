@@ -27,7 +27,7 @@
 namespace rpd::execution {
 namespace {
 
-using induction::BoSequence;
+using trace::BoSequence;
 using induction::GroundTruthFromScenario;
 using induction::GroupRole;
 using induction::Induce;
