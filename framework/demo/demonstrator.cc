@@ -70,6 +70,31 @@ struct ManipulationGeometry {
 
 enum class Stage { kWaiting, kActive, kHesitating };
 
+// The last `capacity` values of a quantity sampled at every period start (index k at t = k h): what
+// the operator can look back at, kept in a ring so that memory does not grow with simulated time.
+template <class T>
+class History {
+ public:
+  explicit History(size_t capacity = 2) : ring_(std::max<size_t>(capacity, 2)) {}
+  void push_back(const T& v) { ring_[count_++ % ring_.size()] = v; }
+  const T& back() const { return ring_[(count_ - 1) % ring_.size()]; }
+  // the value at time t, linearly interpolated between period starts, clamped to what is kept
+  T At(double t, double h) const {
+    const size_t oldest = count_ > ring_.size() ? count_ - ring_.size() : 0;
+    if (t <= 0.0) return Get(oldest);
+    const double x = t / h;
+    const size_t i = std::max(oldest, std::min(static_cast<size_t>(x), count_ - 1));
+    if (i + 1 >= count_) return back();
+    const double f = std::max(0.0, x - static_cast<double>(i));
+    return (1 - f) * Get(i) + f * Get(i + 1);
+  }
+
+ private:
+  const T& Get(size_t i) const { return ring_[i % ring_.size()]; }
+  std::vector<T> ring_;
+  size_t count_ = 0;
+};
+
 class Run {
  public:
   Run(const world::Scenario& scenario, const robot::RobotModel& model,
@@ -85,6 +110,8 @@ class Run {
     core::RandomGenerator parameter_rng = core::DeriveStream(seed, "demo", "parameters");
     params_ = SampleOperatorParameters(profile, parameter_rng);
     world_ = scenario.world;
+    positions_ = History<Eigen::Vector3d>(LookBack());
+    widths_ = History<double>(LookBack());
   }
 
   Demonstration Execute() {
@@ -117,6 +144,15 @@ class Run {
         if (stop_after_sample) break;
       }
       if (finished_ && t >= finish_until_) stop_after_sample = true;
+      if (t > time_budget_) {
+        out.reason = fmt::format(
+            "t = {:.2f} s: the demonstration ran past its simulated-time budget of {:g} s ({} "
+            "manipulations x {:g} s, manipulation_time_budget) in the {} of manipulation {}",
+            t, time_budget_, scenario_.script().size(), config_.manipulation_time_budget,
+            trace::BoName(phase_.bo),
+            std::min<size_t>(manipulation_ + 1, scenario_.script().size()));
+        return Finish(std::move(out), false);
+      }
 
       // 2. the operator decides what to do over this period
       Eigen::Vector3d u = Eigen::Vector3d::Zero();
@@ -131,7 +167,8 @@ class Run {
       V_WT.tail<3>() = CommandedVelocity(config_.teach_bowl, counts);
       const robot::TeleopReport report = robot_->StepTeleop(V_WT, h_);
       if (report.status != robot::MotionStatus::kOk) {
-        out.reason = fmt::format("t = {:.2f} s: the robot simulation failed: {}", t, report.reason);
+        out.reason = fmt::format("t = {:.2f} s: the robot simulation failed ({}): {}", t,
+                                 robot::MotionStatusName(report.status), report.reason);
         return Finish(std::move(out), false);
       }
 
@@ -162,6 +199,11 @@ class Run {
     }
     robot::SimulationConfig sim = config_.simulation;
     sim.setpoint_rate_hz = config_.setpoint_rate_hz;
+    // the budget in all, derived from the script; the robot's own ends a little later, so that
+    // the demonstration's check (which names the phase) comes first
+    time_budget_ =
+        config_.manipulation_time_budget * static_cast<double>(scenario_.script().size());
+    sim.time_budget = std::min(sim.time_budget, time_budget_ + 1.0);
     const robot::KinematicChain& chain = model_.chain;
     Eigen::VectorXd seed = chain.Clamp(Eigen::VectorXd::Zero(chain.num_joints()));
     if (!config_.ik_seed.empty()) {
@@ -247,22 +289,11 @@ class Run {
   // ----- perception ----------------------------------------------------------------------------
 
   // the tool position the operator saw at time t (linear interpolation between periods)
-  Eigen::Vector3d PositionAt(double t) const { return Interpolate(positions_, t); }
-  double WidthAt(double t) const {
-    if (t <= 0.0) return widths_.front();
-    const double x = t / h_;
-    const size_t i = std::min(static_cast<size_t>(x), widths_.size() - 1);
-    if (i + 1 >= widths_.size()) return widths_.back();
-    const double f = x - static_cast<double>(i);
-    return (1 - f) * widths_[i] + f * widths_[i + 1];
-  }
-  Eigen::Vector3d Interpolate(const std::vector<Eigen::Vector3d>& v, double t) const {
-    if (t <= 0.0) return v.front();
-    const double x = t / h_;
-    const size_t i = std::min(static_cast<size_t>(x), v.size() - 1);
-    if (i + 1 >= v.size()) return v.back();
-    const double f = x - static_cast<double>(i);
-    return (1 - f) * v[i] + f * v[i + 1];
+  Eigen::Vector3d PositionAt(double t) const { return positions_.At(t, h_); }
+  double WidthAt(double t) const { return widths_.At(t, h_); }
+  // periods the operator looks back at: the perception delay, the stall window and a margin
+  size_t LookBack() const {
+    return static_cast<size_t>(std::ceil((params_.perception_delay + kStallTime + 0.5) / h_)) + 2;
   }
 
   // ----- phases --------------------------------------------------------------------------------
@@ -492,10 +523,18 @@ class Run {
         // a last look at the jaws: if they drifted off centre, align again first
         const Eigen::Vector3d off = geometry_.pick_tcp - PositionAt(t - tau);
         if (std::abs(off.dot(JawAxis())) > config_.jaw_alignment) {
+          if (++alignments_ > config_.max_alignments) {
+            *reason = fmt::format(
+                "t = {:.2f} s: the jaws drifted off centre of {} again after {} alignments "
+                "(max_alignments) in manipulation {}",
+                t, geometry_.object, config_.max_alignments, manipulation_ + 1);
+            return false;
+          }
           step_ = 1;
           BeginPhase(t);
           return true;
         }
+        alignments_ = 0;
       }
       stage_ = Stage::kActive;
       label_ = phase_.bo;
@@ -637,8 +676,8 @@ class Run {
   std::unique_ptr<OperatorDynamics> dynamics_;
   OdeStatistics ode_;
 
-  std::vector<Eigen::Vector3d> positions_;         // tool position at every period start
-  std::vector<double> widths_;                     // jaw width at every period start
+  History<Eigen::Vector3d> positions_;  // tool position at every period start (LookBack())
+  History<double> widths_;              // jaw width at every period start
   std::vector<Eigen::Vector3d> object_positions_;  // pick / place TCP points (sidecar)
 
   int manipulation_ = 0;
@@ -658,6 +697,8 @@ class Run {
   int group_ = 0;
   bool finished_ = false;
   double finish_until_ = 0.0;
+  double time_budget_ = 0.0;  // s of simulated time in all (manipulation_time_budget)
+  int alignments_ = 0;        // re-centrings before the coming grip
 };
 
 }  // namespace

@@ -78,8 +78,14 @@ struct DemonstratorConfig {
   double release_gap = 0.001;          ///< m: release at least this far above the rest height
   double object_mass = 0.05;           ///< kg, every object
   double phase_timeout = 60.0;         ///< s: a phase taking longer fails the demonstration
-  double still_speed = 0.004;          ///< m/s: the operator deems the tool at rest below this
-  double nudge_speed = 0.004;          ///< m/s: smallest speed the operator commands to correct
+  /// s of simulated time per manipulation of the script: the demonstration in all may take the
+  /// script's length times this (the robot's simulation.time_budget is cut to it as well)
+  double manipulation_time_budget = 150.0;
+  /// times the operator may centre the jaws on a part again before a grip (a grip whose jaws
+  /// keep drifting off centre fails the demonstration)
+  int max_alignments = 5;
+  double still_speed = 0.004;  ///< m/s: the operator deems the tool at rest below this
+  double nudge_speed = 0.004;  ///< m/s: smallest speed the operator commands to correct
   /// m: before a grip the operator centres the jaws on the object along their closing axis to
   /// within this (the simulated gripper does not push an off-centre part to the middle: README)
   double jaw_alignment = 0.0003;
@@ -155,6 +161,10 @@ void DemonstratorConfig::Serialize(Archive* a) {
   a->Visit("release_gap", &release_gap, Range{0.0, 0.02}, Doc{"m"});
   a->Visit("object_mass", &object_mass, Range{1e-4, 10.0}, Doc{"kg"});
   a->Visit("phase_timeout", &phase_timeout, Range{1.0, 3600.0}, Doc{"s"});
+  a->Visit("manipulation_time_budget", &manipulation_time_budget, Range{1.0, 1e6},
+           Doc{"s of simulated time per manipulation of the script, in all"});
+  a->Visit("max_alignments", &max_alignments, Range{0, 1000},
+           Doc{"re-centrings of the jaws before one grip"});
   a->Visit("still_speed", &still_speed, Range{1e-5, 0.1}, Doc{"m/s"});
   a->Visit("nudge_speed", &nudge_speed, Range{1e-5, 0.1}, Doc{"m/s"});
   a->Visit("jaw_alignment", &jaw_alignment, Range{1e-5, 0.05}, Doc{"m"});

@@ -184,6 +184,8 @@ class Backend {
   virtual void Ungrip(double* duration) = 0;
   // The pose of a released object (reference point), when the backend knows it.
   virtual std::optional<world::Pose> ObjectPose(const world::World& w, const std::string& name) = 0;
+  // A failure of the last Grip or Ungrip (the simulated robot stopped), once.
+  virtual std::optional<MoveReport> TakeFailure() { return std::nullopt; }
 };
 
 class SymbolicBackend final : public Backend {
@@ -281,28 +283,35 @@ class SimulationBackend final : public Backend {
     }
     MoveReport out;
     out.duration = robot_->time() - t0;
+    const std::string move =
+        fmt::format("{} to {} mm", language::BoName(kind), world::FormatPositionMm(to));
     if (r.status == robot::MotionStatus::kUnreachable) {
-      return {false, OutcomeClass::kIkUnreachable,
-              fmt::format("{} to {} mm: {}", language::BoName(kind), world::FormatPositionMm(to),
-                          r.reason),
+      return {false, OutcomeClass::kIkUnreachable, fmt::format("{}: {}", move, r.reason),
               out.duration};
     }
+    // not settled, NaN, stalled, a budget used up: simulation_failed with the status and the move
     if (!r.ok()) {
       return {false, OutcomeClass::kSimulationFailed,
-              fmt::format("{}: {}", robot::MotionStatusName(r.status), r.reason), out.duration};
+              fmt::format("{}: {}: {}", robot::MotionStatusName(r.status), move, r.reason),
+              out.duration};
     }
     return out;
   }
   std::optional<std::string> Grip(const world::World&, double* duration) override {
     const double t0 = robot_->time();
-    robot_->CloseGripper();
+    Note("grip", robot_->CloseGripper());
     *duration = robot_->time() - t0;
     return robot_->GrippedObject();
   }
   void Ungrip(double* duration) override {
     const double t0 = robot_->time();
-    robot_->OpenGripper();
+    Note("ungrip", robot_->OpenGripper());
     *duration = robot_->time() - t0;
+  }
+  std::optional<MoveReport> TakeFailure() override {
+    std::optional<MoveReport> f = std::move(failure_);
+    failure_.reset();
+    return f;
   }
   std::optional<world::Pose> ObjectPose(const world::World& w, const std::string& name) override {
     const Eigen::Isometry3d X = robot_->ObjectPose(name);
@@ -313,8 +322,15 @@ class SimulationBackend final : public Backend {
   }
 
  private:
+  void Note(const char* what, const robot::MotionResult& r) {
+    if (r.ok() || failure_) return;
+    failure_ = MoveReport{
+        false, OutcomeClass::kSimulationFailed,
+        fmt::format("{}: {}: {}", robot::MotionStatusName(r.status), what, r.reason), r.duration};
+  }
   const ExecutionOptions& o_;
   std::unique_ptr<robot::SimulatedRobot> robot_;
+  std::optional<MoveReport> failure_;  // of the last grip or ungrip
 };
 
 // Runs BOs on a world model that mirrors the backend.
@@ -377,6 +393,7 @@ class Executor {
     if (bo.kind == BoKind::kGrip) {
       const std::optional<std::string> got = backend_->Grip(w_, &duration);
       time_ += duration;
+      if (auto f = backend_->TakeFailure()) return Abort(f->failure, f->reason);
       if (!got) {
         if (!missed_) {
           missed_ = fmt::format("grip at {} mm closed on nothing",
@@ -391,6 +408,7 @@ class Executor {
     }
     backend_->Ungrip(&duration);
     time_ += duration;
+    if (auto f = backend_->TakeFailure()) return Abort(f->failure, f->reason);
     if (!w_.manipulator().held) return true;
     const std::string name = w_.Detach();
     if (auto pose = backend_->ObjectPose(w_, name)) w_.MoveObject(name, *pose);

@@ -25,6 +25,10 @@ const char* MotionStatusName(MotionStatus status) {
       return "not_settled";
     case MotionStatus::kSimulationFailed:
       return "simulation_failed";
+    case MotionStatus::kStalled:
+      return "stalled";
+    case MotionStatus::kBudgetExceeded:
+      return "budget_exceeded";
   }
   return "?";
 }
@@ -62,6 +66,16 @@ void SimulationConfig::Validate() const {
   non_negative("cartesian_gain", cartesian_gain);
   non_negative("settle_time", settle_time);
   non_negative("settle_tolerance", settle_tolerance);
+  if (!(move_time_factor >= 1.0) || !std::isfinite(move_time_factor)) {
+    throw ConfigError(
+        fmt::format("move_time_factor: expected a number >= 1; got {}", move_time_factor));
+  }
+  non_negative("move_time_margin", move_time_margin);
+  if (max_slowdowns < 0) {
+    throw ConfigError(fmt::format("max_slowdowns: expected a number >= 0; got {}", max_slowdowns));
+  }
+  positive("time_budget", time_budget);
+  positive("max_steps_per_second", max_steps_per_second);
   if (integrator == "SemiExplicitEuler" && fixed_step <= 0.0) {
     throw ConfigError("fixed_step: SemiExplicitEuler needs fixed_step > 0");
   }
@@ -462,11 +476,30 @@ class SimulatedRobot::Impl {
   // after every internal step (setReturnEveryInternalStep), so q and u are checked after each.
   bool Integrate(double t_end) {
     if (failed_) return false;
+    // the step budget of this interval: a bounded number of steps, so a step size that collapses
+    // (a stiff stop under error control) ends as kStalled instead of running on for ever
+    const double t_begin = integ_->getTime();
+    const double allowed =
+        std::max<double>(SimulationConfig::kMinStepsPerInterval,
+                         std::ceil((t_end - t_begin) * config_.max_steps_per_second));
+    long long returns = 0, taken_here = 0;
     try {
       while (integ_->getTime() < t_end - 1e-12) {
+        if (static_cast<double>(returns) >= allowed) {
+          return Fail(
+              fmt::format("the integrator took {} steps in a {:.4g} s set-point interval and got "
+                          "only to t = {:.6f} s of t = {:.6f} s (last step {:.3g} s; budget {:g} "
+                          "steps per simulated second, max_steps_per_second)",
+                          taken_here, t_end - t_begin, integ_->getTime(), t_end,
+                          integ_->getPreviousStepSizeTaken(), config_.max_steps_per_second),
+              MotionStatus::kStalled);
+        }
         const int taken = integ_->getNumStepsTaken();
         const auto status = integ_->stepTo(t_end, t_end);
-        steps_ += std::max(0, integ_->getNumStepsTaken() - taken);
+        const int delta = std::max(0, integ_->getNumStepsTaken() - taken);
+        steps_ += delta;
+        taken_here += delta;
+        ++returns;  // one step per return (setReturnEveryInternalStep)
         if (status == SimTK::Integrator::EndOfSimulation || integ_->isSimulationOver()) {
           return Fail(fmt::format(
               "integrator stopped at t = {:.6f} s: {}", integ_->getTime(),
@@ -490,9 +523,10 @@ class SimulatedRobot::Impl {
     return true;
   }
 
-  bool Fail(const std::string& why) {
+  bool Fail(const std::string& why, MotionStatus status = MotionStatus::kSimulationFailed) {
     failed_ = true;
     failure_ = why;
+    failure_status_ = status;
     return false;
   }
 
@@ -500,7 +534,20 @@ class SimulatedRobot::Impl {
 
   // one set-point interval: hold (q_sp_ -> q_next linearly) for dt, update the jaws
   bool Tick(const Eigen::VectorXd& q_next, double dt) {
+    if (failed_) return false;
     const double t0 = integ_->getTime();
+    // the budgets: the robot's simulated time in all, and the running move's
+    if (t0 + dt > config_.time_budget + 1e-9) {
+      return Fail(fmt::format("the simulated-time budget of {:g} s (time_budget) is used up at "
+                              "t = {:.3f} s",
+                              config_.time_budget, t0),
+                  MotionStatus::kBudgetExceeded);
+    }
+    if (t0 + dt > move_deadline_ + 1e-9) {
+      return Fail(fmt::format("{} ran past its budget of {:.3g} s at t = {:.3f} s", move_name_,
+                              move_budget_, t0),
+                  MotionStatus::kBudgetExceeded);
+    }
     qd_sp_ = (q_next - q_sp_) / dt;
     WriteSetpoint(&integ_->updAdvancedState(), t0, q_sp_, qd_sp_);
     integ_->reinitialize(SimTK::Stage::Dynamics, false);
@@ -687,7 +734,7 @@ class SimulatedRobot::Impl {
       if (!Tick(q_sp_, tick())) break;
     }
     if (failed_) {
-      r.status = MotionStatus::kSimulationFailed;
+      r.status = failure_status_;
       r.reason = failure_;
     }
     r.duration = integ_->getTime() - t_start;
@@ -697,8 +744,23 @@ class SimulatedRobot::Impl {
 
   MotionResult FailedResult() const {
     MotionResult r;
-    r.status = MotionStatus::kSimulationFailed;
+    r.status = failure_status_;
     r.reason = failure_;
+    return r;
+  }
+
+  // the simulated-time budget of a move whose profile takes `duration` at the motion limits
+  double MoveBudget(double duration) const {
+    return config_.move_time_factor * duration + config_.move_time_margin + config_.settle_time;
+  }
+  // a move starts: Tick stops it (kBudgetExceeded) if it runs past `budget`
+  void BeginMove(const char* name, double budget) {
+    move_name_ = name;
+    move_budget_ = budget;
+    move_deadline_ = integ_->getTime() + budget;
+  }
+  MotionResult EndMove(MotionResult r) {
+    move_deadline_ = std::numeric_limits<double>::infinity();
     return r;
   }
 
@@ -733,15 +795,25 @@ class SimulatedRobot::Impl {
       v_s = std::min(v_s, limits.joint_speed_fraction * v_lim / std::abs(d[i]));
       a_s = std::min(a_s, limits.joint_acceleration / std::abs(d[i]));
     }
-    if (std::isfinite(v_s)) {
-      const TrapezoidProfile p = TrapezoidProfile::Make(v_s, a_s);
+    const TrapezoidProfile p =
+        std::isfinite(v_s) ? TrapezoidProfile::Make(v_s, a_s) : TrapezoidProfile{};
+    if (t_start + p.duration > config_.time_budget) {
+      r.status = MotionStatus::kBudgetExceeded;
+      r.reason = fmt::format(
+          "the joint move would take {:.3g} s from t = {:.3f} s, beyond the simulated-time "
+          "budget of {:g} s (time_budget)",
+          p.duration, t_start, config_.time_budget);
+      return r;
+    }
+    BeginMove("MOVE", MoveBudget(p.duration));
+    if (p.duration > 0.0) {
       const int ticks = std::max(1, static_cast<int>(std::ceil(p.duration / tick() - 1e-9)));
       const double dt = p.duration / ticks;
       for (int k = 1; k <= ticks; ++k) {
-        if (!Tick(q0 + d * p.Position(k * dt), dt)) return FailedResult();
+        if (!Tick(q0 + d * p.Position(k * dt), dt)) return EndMove(FailedResult());
       }
     }
-    return Settle(chain.CalcToolPose(q_target), t_start, true);
+    return EndMove(Settle(chain.CalcToolPose(q_target), t_start, true));
   }
 
   MotionResult MoveLinear(const Eigen::Isometry3d& X_target, const MotionLimits& limits) {
@@ -772,25 +844,54 @@ class SimulatedRobot::Impl {
         r.reason = sol.reason;
         return r;
       }
-      return Settle(X_target, t_start, full_pose);
+      BeginMove("MOVES", MoveBudget(0.0));
+      return EndMove(Settle(X_target, t_start, full_pose));
     }
-    // plan the whole joint path first (nothing moves if any point is unreachable); slow down
-    // until the joint velocity limits hold
-    std::vector<Eigen::VectorXd> path;
+    // plan the whole joint path first (nothing moves if any point is unreachable or the joint
+    // path jumps); slow down, at most max_slowdowns times, until the joint velocity limits hold,
+    // and never beyond the move's budget
+    const auto pose_at = [&](double s) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = X0.translation() + s * dp;
+      X.linear() = r0.slerp(s, r1).toRotationMatrix();
+      return X;
+    };
+    const auto v_limit = [&](int i) {
+      return chain.joint(i).velocity_limit > 0.0 ? chain.joint(i).velocity_limit : 1.0;
+    };
+    const double nominal = TrapezoidProfile::Make(v_s, a_s).duration;
+    const double budget = MoveBudget(nominal);
+    Eigen::MatrixXd path;  // n x ticks: the set-points
     double dt = 0.0;
-    for (int attempt = 0; attempt < 4; ++attempt) {
+    for (int attempt = 0;; ++attempt) {
       const TrapezoidProfile p = TrapezoidProfile::Make(v_s, a_s);
+      if (p.duration + config_.settle_time > budget * (1.0 + 1e-9)) {
+        r.status = MotionStatus::kBudgetExceeded;
+        r.reason = fmt::format(
+            "the straight line exceeds the joint velocity limits: slowed down to them it would "
+            "take {:.3g} s, beyond the move's budget of {:.3g} s ({:g} x {:.3g} s at the motion "
+            "limits + {:g} s + settling {:g} s)",
+            p.duration, budget, config_.move_time_factor, nominal, config_.move_time_margin,
+            config_.settle_time);
+        return r;
+      }
+      if (t_start + p.duration > config_.time_budget) {
+        r.status = MotionStatus::kBudgetExceeded;
+        r.reason = fmt::format(
+            "the straight line would take {:.3g} s from t = {:.3f} s, beyond the simulated-time "
+            "budget of {:g} s (time_budget)",
+            p.duration, t_start, config_.time_budget);
+        return r;
+      }
       const int ticks = std::max(1, static_cast<int>(std::ceil(p.duration / tick() - 1e-9)));
       dt = p.duration / ticks;
-      path.clear();
+      path.resize(n_, ticks);
       Eigen::VectorXd seed = q_sp_;
-      double ratio = 0.0;
+      double ratio = 0.0, worst_s0 = 0.0, worst_s1 = 0.0;
+      int worst = -1;
       for (int k = 1; k <= ticks; ++k) {
         const double s = p.Position(k * dt);
-        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-        X.translation() = X0.translation() + s * dp;
-        X.linear() = r0.slerp(s, r1).toRotationMatrix();
-        const IkResult sol = SolveIk(model_, X, seed, ik);
+        const IkResult sol = SolveIk(model_, pose_at(s), seed, ik);
         if (!sol.ok()) {
           r.status = MotionStatus::kUnreachable;
           r.reason = fmt::format("the straight line is not feasible at {:.0f}% of its length: {}",
@@ -798,34 +899,99 @@ class SimulatedRobot::Impl {
           return r;
         }
         for (int i = 0; i < n_; ++i) {
-          const double v_lim =
-              chain.joint(i).velocity_limit > 0.0 ? chain.joint(i).velocity_limit : 1.0;
-          ratio = std::max(ratio, std::abs(sol.q[i] - seed[i]) / dt / v_lim);
+          const double ri = std::abs(sol.q[i] - seed[i]) / dt / v_limit(i);
+          if (ri > ratio) {
+            ratio = ri;
+            worst = k - 1;
+            worst_s0 = p.Position((k - 1) * dt);
+            worst_s1 = s;
+          }
         }
-        path.push_back(sol.q);
+        path.col(k - 1) = sol.q;
         seed = sol.q;
       }
       if (ratio <= 1.0) break;
-      if (attempt == 3) {
+      // a jump of the joint path (another IK branch) is no speed problem: slowing down cannot
+      // remove it, the arm would have to change its configuration on the way
+      Eigen::VectorXd q_before = q_sp_;
+      if (worst > 0) q_before = path.col(worst - 1);
+      if (const std::string jump =
+              PathJump(pose_at, worst_s0, worst_s1, q_before, path.col(worst), ik);
+          !jump.empty()) {
+        r.status = MotionStatus::kUnreachable;
+        r.reason = jump;
+        return r;
+      }
+      if (attempt >= config_.max_slowdowns) {
         r.status = MotionStatus::kUnreachable;
         r.reason = fmt::format(
-            "the straight line needs {:.3g} times the joint velocity limits (near a singularity)",
-            ratio);
+            "the straight line needs {:.3g} times the joint velocity limits (near a singularity) "
+            "after {} slow-downs",
+            ratio, attempt);
         return r;
       }
       v_s /= 1.2 * ratio;
       a_s /= 1.44 * ratio * ratio;
     }
-    for (const Eigen::VectorXd& q : path) {
-      if (!Tick(q, dt)) return FailedResult();
+    BeginMove("MOVES", budget);
+    for (int k = 0; k < path.cols(); ++k) {
+      if (!Tick(path.col(k), dt)) return EndMove(FailedResult());
     }
-    return Settle(X_target, t_start, full_pose);
+    return EndMove(Settle(X_target, t_start, full_pose));
+  }
+
+  // Whether the joint path of a straight line jumps between the line parameters s0 and s1 (the
+  // IK solutions q0 and q1 there): the interval is bisected 24 times, following the half whose
+  // joints move more, each point solved from the one before. On a continuous path the joint
+  // change shrinks with the interval; a change that stays above a quarter of the first is a jump
+  // to another arm configuration (a joint at its limit, or a singularity crossed). Returns why,
+  // or "" when the path is continuous.
+  template <class PoseAt>
+  std::string PathJump(const PoseAt& pose_at, double s0, double s1, Eigen::VectorXd q0,
+                       Eigen::VectorXd q1, const IkOptions& ik) const {
+    const double first = (q1 - q0).cwiseAbs().maxCoeff();
+    if (!(first > 0.0)) return {};
+    for (int it = 0; it < 24; ++it) {
+      const double mid = 0.5 * (s0 + s1);
+      const IkResult a = SolveIk(model_, pose_at(mid), q0, ik);
+      const IkResult b = a.ok() ? SolveIk(model_, pose_at(s1), a.q, ik) : IkResult{};
+      if (!a.ok() || !b.ok()) {
+        return fmt::format("the straight line is not feasible at {:.0f}% of its length: {}",
+                           100.0 * mid, a.ok() ? b.reason : a.reason);
+      }
+      if ((a.q - q0).cwiseAbs().maxCoeff() >= (b.q - a.q).cwiseAbs().maxCoeff()) {
+        s1 = mid;
+        q1 = a.q;
+      } else {
+        s0 = mid;
+        q0 = a.q;
+        q1 = b.q;
+      }
+    }
+    const Eigen::VectorXd d = (q1 - q0).cwiseAbs();
+    Eigen::Index joint = 0;
+    if (d.maxCoeff(&joint) < 0.25 * first) return {};
+    const KinematicChain& chain = model_.chain;
+    std::string at_limit;
+    for (int i = 0; i < n_; ++i) {
+      const ChainJoint& j = chain.joint(i);
+      const bool upper = q0[i] > j.upper - 1e-3, lower = q0[i] < j.lower + 1e-3;
+      if (upper || lower) {
+        at_limit += fmt::format("{}joint '{}' at its {} limit {:.4g}", at_limit.empty() ? "" : ", ",
+                                j.name, upper ? "upper" : "lower", upper ? j.upper : j.lower);
+      }
+    }
+    return fmt::format(
+        "the straight line leaves the arm's configuration at {:.0f}% of its length: joint '{}' "
+        "would jump {:.3g} rad there ({}); the rest of the line needs another arm configuration",
+        100.0 * s0, chain.joint(static_cast<int>(joint)).name, d[joint],
+        at_limit.empty() ? "a singularity" : at_limit);
   }
 
   TeleopReport StepTeleop(const Eigen::Matrix<double, 6, 1>& V, double period) {
     TeleopReport rep;
     if (failed_) {
-      rep.status = MotionStatus::kSimulationFailed;
+      rep.status = failure_status_;
       rep.reason = failure_;
       return rep;
     }
@@ -880,7 +1046,7 @@ class SimulatedRobot::Impl {
       if (rep.limited) X_cmd_ = chain.CalcToolPose(q_sp_);  // re-anchor: do not wind up
     }
     if (failed_) {
-      rep.status = MotionStatus::kSimulationFailed;
+      rep.status = failure_status_;
       rep.reason = failure_;
       return rep;
     }
@@ -912,6 +1078,11 @@ class SimulatedRobot::Impl {
   std::optional<size_t> gripped_;
   bool failed_ = false;
   std::string failure_;
+  MotionStatus failure_status_ = MotionStatus::kOk;
+  // the running move's budget (BeginMove / EndMove); infinite between moves
+  double move_deadline_ = std::numeric_limits<double>::infinity();
+  double move_budget_ = 0.0;
+  const char* move_name_ = "the move";
   long long steps_ = 0;
 };
 
@@ -1147,6 +1318,7 @@ MotionResult SimulatedRobot::MoveLinear(const Eigen::Isometry3d& X_WT_target,
 }
 
 bool SimulatedRobot::failed() const { return impl_->failed_; }
+MotionStatus SimulatedRobot::failure_status() const { return impl_->failure_status_; }
 const std::string& SimulatedRobot::failure() const { return impl_->failure_; }
 long long SimulatedRobot::num_steps() const { return impl_->steps_; }
 

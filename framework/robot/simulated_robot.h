@@ -22,9 +22,16 @@
 // jaws.
 //
 // Errors: invalid configs throw rpd::ConfigError; expected failures (unreachable targets, a
-// simulation that produced NaN, checked after every internal integrator step) are returned in
-// MotionResult with a reason. After a NaN the robot is marked failed() and every further motion
-// returns kSimulationFailed.
+// simulation that produced NaN, checked after every internal integrator step, an integration that
+// stalls, a budget that runs out) are returned in MotionResult with a reason. After a NaN, a stall
+// or the end of the time budget the robot is marked failed() and every further motion returns
+// that status (failure_status()).
+//
+// Bounded by construction (SimulationConfig budgets): every set-point interval gets a bounded
+// number of integrator steps, every move a simulated-time budget derived from its length and the
+// motion limits, the robot a simulated-time budget in all; a straight line is slowed down at most
+// max_slowdowns times, and one whose joint path jumps (the arm would have to change its
+// configuration, e.g. at a joint limit) is refused before anything moves.
 
 #include <functional>
 #include <memory>
@@ -74,6 +81,25 @@ struct SimulationConfig {
   double settle_time = 0.5;        ///< s, longest wait at the end of a move for the servo to settle
   double settle_tolerance = 1e-4;  ///< m, tool position error that ends the settling early
 
+  // budgets: every simulated motion ends, with a status when one is exceeded (README "Budgets")
+  /// a programmed move (MoveJoints, MoveLinear) may take at most move_time_factor times its
+  /// duration at the given motion limits, plus move_time_margin, plus settle_time (simulated
+  /// seconds); a straight line that would have to be slowed down beyond that is refused
+  /// (kBudgetExceeded, nothing moved)
+  double move_time_factor = 4.0;
+  double move_time_margin = 1.0;  ///< s
+  /// how often a straight line whose joint path exceeds the joint velocity limits is slowed
+  /// down and planned again before it is refused (kUnreachable)
+  int max_slowdowns = 3;
+  /// s of simulated time (from t = 0) the robot may run in all; at the end of it the running
+  /// motion and every later one return kBudgetExceeded
+  double time_budget = 3600.0;
+  /// integrator steps allowed per simulated second (each set-point interval gets at least
+  /// kMinStepsPerInterval): an integration that needs more (tiny steps, e.g. an error-controlled
+  /// integrator crawling on a stiff stop) is stopped as kStalled
+  double max_steps_per_second = 1e5;
+  static constexpr int kMinStepsPerInterval = 100;
+
   /// Throws rpd::ConfigError naming the field when a value is invalid.
   void Validate() const;
 
@@ -101,6 +127,14 @@ struct SimulationConfig {
     a->Visit("cartesian_gain", &cartesian_gain, Range{0.0, 1000.0}, Doc{"1/s"});
     a->Visit("settle_time", &settle_time, Range{0.0, 100.0}, Doc{"s"});
     a->Visit("settle_tolerance", &settle_tolerance, Range{0.0, 1.0}, Doc{"m"});
+    a->Visit("move_time_factor", &move_time_factor, Range{1.0, 1e6},
+             Doc{"a move's budget: this times its duration at the limits, plus the margin"});
+    a->Visit("move_time_margin", &move_time_margin, Range{0.0, 1e6}, Doc{"s"});
+    a->Visit("max_slowdowns", &max_slowdowns, Range{0, 100},
+             Doc{"slow-downs of a straight line to the joint velocity limits"});
+    a->Visit("time_budget", &time_budget, Range{1e-3, 1e9}, Doc{"s of simulated time in all"});
+    a->Visit("max_steps_per_second", &max_steps_per_second, Range{1.0, 1e12},
+             Doc{"integrator steps per simulated second before the run counts as stalled"});
     if (a->reading() && integrator == "SemiExplicitEuler" && fixed_step <= 0.0) {
       a->Fail("fixed_step", "SemiExplicitEuler needs fixed_step > 0");
     }
@@ -136,6 +170,12 @@ enum class MotionStatus {
   kUnreachable,  ///< a target (or a point of the path) has no IK solution; nothing moved past it
   kNotSettled,   ///< the move ran but the tool did not settle within settle_time
   kSimulationFailed,  ///< NaN or integrator failure (the robot is now failed())
+  /// the integrator made no progress: more steps in a set-point interval than
+  /// max_steps_per_second allows (the robot is now failed())
+  kStalled,
+  /// a budget is used up: the move would take longer than its budget (nothing moved), or the
+  /// robot's time_budget ran out (the robot is now failed())
+  kBudgetExceeded,
 };
 
 const char* MotionStatusName(MotionStatus status);
@@ -279,6 +319,8 @@ class SimulatedRobot {
 
   bool failed() const;
   const std::string& failure() const;
+  /// What stopped a failed() robot (kSimulationFailed, kStalled or kBudgetExceeded); kOk otherwise.
+  MotionStatus failure_status() const;
 
   /// Number of Simbody integrator steps taken so far (internal steps; for benchmarks). q and u are
   /// checked for NaN after every one of them.

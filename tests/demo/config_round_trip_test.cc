@@ -84,6 +84,11 @@ TEST(DemoConfigRoundTripTest, DemonstratorConfigWithItsNestedConfigs) {
   s.cartesian_gain = 7.5;
   s.settle_time = 0.25;
   s.settle_tolerance = 5e-5;
+  s.move_time_factor = 2.5;
+  s.move_time_margin = 0.75;
+  s.max_slowdowns = 5;
+  s.time_budget = 900.0;
+  s.max_steps_per_second = 2.5e4;
   c.ik_seed = {0.1, -0.2, 1.0 / 7.0, 0.0, 1.5, -3.0};
   c.grasp_height_fraction = 0.4;
   c.travel_clearance = 0.025;
@@ -92,6 +97,8 @@ TEST(DemoConfigRoundTripTest, DemonstratorConfigWithItsNestedConfigs) {
   c.release_gap = 0.0015;
   c.object_mass = 0.075;
   c.phase_timeout = 45.0;
+  c.manipulation_time_budget = 120.0;
+  c.max_alignments = 3;
   c.still_speed = 0.003;
   c.nudge_speed = 0.005;
   c.jaw_alignment = 0.0004;
@@ -106,6 +113,8 @@ TEST(DemoConfigRoundTripTest, DemonstratorConfigWithItsNestedConfigs) {
   EXPECT_EQ(back.simulation.settle_tolerance, s.settle_tolerance);
   EXPECT_EQ(back.ik_seed, c.ik_seed);
   EXPECT_EQ(back.workspace_margin, c.workspace_margin);
+  EXPECT_EQ(back.simulation.time_budget, s.time_budget);
+  EXPECT_EQ(back.max_alignments, c.max_alignments);
 }
 
 TEST(DemoConfigRoundTripTest, OperatorProfileWithEveryDistributionKind) {

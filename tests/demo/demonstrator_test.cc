@@ -217,6 +217,29 @@ TEST(DemonstratorTest, RejectsASampleRateAboveTheSetpointRate) {
   }
 }
 
+// Bounded by construction: the demonstration in all may take manipulation_time_budget per
+// manipulation of the script; past it the run ends as a failure naming the phase, at once.
+TEST(DemonstratorTest, DemonstrationPastItsTimeBudgetFailsNamingThePhase) {
+  DemonstratorConfig c;
+  c.manipulation_time_budget = 2.0;  // 8 s for the four manipulations: not enough
+  const Demonstration d =
+      GenerateDemonstration(PaperCase(), Puma(), BuiltinProfile("novice"), TestSeed(), c);
+  std::printf("%s\n", d.reason.c_str());
+  EXPECT_FALSE(d.ok);
+  EXPECT_NE(d.reason.find("the demonstration ran past its simulated-time budget of 8 s (4 "
+                          "manipulations x 2 s, manipulation_time_budget) in the "),
+            std::string::npos)
+      << d.reason;
+  EXPECT_LE(d.simulated_time, 8.0 + 0.02);
+  // the robot's own budget is cut to the demonstration's (plus a second), so it cannot run on
+  c.simulation.time_budget = 3.0;
+  const Demonstration r =
+      GenerateDemonstration(PaperCase(), Puma(), BuiltinProfile("novice"), TestSeed(), c);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("the robot simulation failed (budget_exceeded)"), std::string::npos)
+      << r.reason;
+}
+
 TEST(DemonstratorTest, DemonstrationSeedsDependOnlyOnBatchSeedAndIndex) {
   EXPECT_EQ(DemonstrationSeed(5, 3), DemonstrationSeed(5, 3));
   EXPECT_NE(DemonstrationSeed(5, 3), DemonstrationSeed(5, 4));
