@@ -11,7 +11,24 @@ namespace {
 
 using namespace rpd;
 
-void BM_PaperCaseDemonstration(benchmark::State& state, const char* profile_name) {
+// The demonstrator's settings before issue 17 (Simbody's SemiExplicitEuler2 at accuracy 1e-2,
+// CVODE for the operator ODE), for the side-by-side comparison of bench/demo/compare_speed.sh.
+demo::DemonstratorConfig Before() {
+  demo::DemonstratorConfig c;
+  c.simulation.integrator = "SemiExplicitEuler2";
+  c.simulation.accuracy = 1e-2;
+  c.operator_solver = "cvode";
+  return c;
+}
+// Only the operator ODE of before (CVODE), with today's robot: what CVODE costs.
+demo::DemonstratorConfig CvodeOnly() {
+  demo::DemonstratorConfig c;
+  c.operator_solver = "cvode";
+  return c;
+}
+
+void BM_PaperCaseDemonstration(benchmark::State& state, const char* profile_name,
+                               demo::DemonstratorConfig config) {
   const world::Scenario scenario =
       world::LoadScenario(RPD_SOURCE_DIR "/datasets/scenarios/paper_case.yaml");
   const robot::RobotModel robot =
@@ -21,7 +38,7 @@ void BM_PaperCaseDemonstration(benchmark::State& state, const char* profile_name
   double simulated = 0.0, steps = 0.0, ode_steps = 0.0, failures = 0.0;
   for (auto _ : state) {
     const demo::Demonstration d = demo::GenerateDemonstration(
-        scenario, robot, profile, demo::DemonstrationSeed(2026, static_cast<int>(index++)));
+        scenario, robot, profile, demo::DemonstrationSeed(2026, static_cast<int>(index++)), config);
     benchmark::DoNotOptimize(d.trace.samples.data());
     simulated += d.simulated_time;
     steps += static_cast<double>(d.robot_steps);
@@ -36,12 +53,20 @@ void BM_PaperCaseDemonstration(benchmark::State& state, const char* profile_name
   state.counters["cvode_steps"] = ode_steps / n;
   state.counters["failed"] = failures;
 }
-BENCHMARK_CAPTURE(BM_PaperCaseDemonstration, novice, "novice")
+BENCHMARK_CAPTURE(BM_PaperCaseDemonstration, novice, "novice", demo::DemonstratorConfig{})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5)
     ->Repetitions(3)
     ->ReportAggregatesOnly(false);
-BENCHMARK_CAPTURE(BM_PaperCaseDemonstration, expert, "expert")
+BENCHMARK_CAPTURE(BM_PaperCaseDemonstration, expert, "expert", demo::DemonstratorConfig{})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->Repetitions(3);
+BENCHMARK_CAPTURE(BM_PaperCaseDemonstration, novice_before, "novice", Before())
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->Repetitions(3);
+BENCHMARK_CAPTURE(BM_PaperCaseDemonstration, novice_cvode, "novice", CvodeOnly())
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5)
     ->Repetitions(3);

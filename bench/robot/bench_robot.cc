@@ -116,6 +116,8 @@ struct Variant {
 
 const std::vector<Variant>& Variants() {
   static const std::vector<Variant> v = {
+      {"ExponentialEuler_tick", "ExponentialEuler", 1e-3, false, 0.0},
+      {"ExponentialEuler_fixed1ms", "ExponentialEuler", 1e-3, false, 1e-3},
       {"RKMerson_acc1e-3", "RungeKuttaMerson", 1e-3, false, 0.0},
       {"RKMerson_fixed_tick", "RungeKuttaMerson", 1e-3, true, 0.0},
       {"RK3_fixed_tick", "RungeKutta3", 1e-3, true, 0.0},
@@ -180,6 +182,7 @@ const std::vector<Eigen::Vector3d>& Reference(double rate_hz) {
   auto it = cache.find(rate_hz);
   if (it == cache.end()) {
     SimulationConfig c;
+    c.integrator = "RungeKuttaMerson";
     c.accuracy = 1e-9;
     c.setpoint_rate_hz = rate_hz;
     it = cache.emplace(rate_hz, RunTeleop(c, nullptr)).first;

@@ -119,7 +119,9 @@ class Run {
     out.operator_parameters = params_;
     out.trace.metadata = Metadata();
     if (!Setup(&out.reason)) return Finish(std::move(out), false);
-    dynamics_ = std::make_unique<OperatorDynamics>(params_, h_, config_.ode);
+    dynamics_ = config_.operator_solver == "cvode"
+                    ? std::make_unique<OperatorDynamics>(params_, h_, config_.ode)
+                    : std::make_unique<OperatorDynamics>(params_, h_);
 
     const double record_ratio = config_.setpoint_rate_hz / config_.sample_rate_hz;
     long long next_sample = 0;
@@ -717,12 +719,7 @@ OdeSolverConfig DefaultOperatorOde() {
   return c;
 }
 
-robot::SimulationConfig DefaultDemonstrationSimulation() {
-  robot::SimulationConfig c;
-  c.integrator = "SemiExplicitEuler2";
-  c.accuracy = 1e-2;
-  return c;
-}
+robot::SimulationConfig DefaultDemonstrationSimulation() { return robot::SimulationConfig{}; }
 
 Demonstration GenerateDemonstration(const world::Scenario& scenario, const robot::RobotModel& robot,
                                     const OperatorProfile& profile, std::uint64_t seed,
@@ -731,6 +728,10 @@ Demonstration GenerateDemonstration(const world::Scenario& scenario, const robot
     throw ConfigError(
         fmt::format("sample_rate_hz: expected a rate in (0, setpoint_rate_hz = {}]; got {}",
                     config.setpoint_rate_hz, config.sample_rate_hz));
+  }
+  if (config.operator_solver != "exact" && config.operator_solver != "cvode") {
+    throw ConfigError(fmt::format("operator_solver: expected one of [exact, cvode]; got '{}'",
+                                  config.operator_solver));
   }
   if (!(config.setpoint_rate_hz > 0.0)) {
     throw ConfigError(

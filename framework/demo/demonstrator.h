@@ -57,15 +57,18 @@ namespace rpd::demo {
 /// one device count.
 OdeSolverConfig DefaultOperatorOde();
 
-/// The Simbody settings of demonstrations (robot::SimulationConfig with a fixed-step integrator
-/// tuned for teleoperation speed; see README.md for the accuracy it keeps).
+/// The Simbody settings of demonstrations: robot::SimulationConfig's defaults (ExponentialEuler at
+/// the set-point period; see framework/robot/README.md for the accuracy it keeps).
 robot::SimulationConfig DefaultDemonstrationSimulation();
 
 struct DemonstratorConfig {
   double setpoint_rate_hz = 100.0;  ///< Hz: operator/robot co-simulation rate (1 / h)
   double sample_rate_hz = 10.0;     ///< Hz: trace recording rate (<= setpoint_rate_hz)
   TeachBowlConfig teach_bowl;
-  OdeSolverConfig ode = DefaultOperatorOde();
+  /// how the operator ODE advances over a period: "exact" (its exact solution: the ODE is linear
+  /// and its inputs are held over the period) or "cvode" (CVODE with `ode`); see operator_model.h
+  std::string operator_solver = "exact";
+  OdeSolverConfig ode = DefaultOperatorOde();  ///< operator_solver: cvode
   /// Simbody settings; its setpoint_rate_hz is replaced by this config's.
   robot::SimulationConfig simulation = DefaultDemonstrationSimulation();
   /// Joint configuration that picks the start configuration among the IK solutions (radians;
@@ -151,6 +154,8 @@ void DemonstratorConfig::Serialize(Archive* a) {
            Doc{"operator/robot co-simulation rate"});
   a->Visit("sample_rate_hz", &sample_rate_hz, Range{0.1, 10000.0}, Doc{"trace recording rate"});
   a->Visit("teach_bowl", &teach_bowl);
+  a->Visit("operator_solver", &operator_solver, core::OneOf{{"exact", "cvode"}},
+           Doc{"operator ODE: exact solution per period, or CVODE (ode)"});
   a->Visit("ode", &ode);
   a->Visit("simulation", &simulation);
   a->Visit("ik_seed", &ik_seed, Doc{"radians; empty: clamped zero configuration"});

@@ -210,20 +210,24 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
     const SimTK::Vector& sp =
         SimTK::Value<SimTK::Vector>::downcast(forces_.getDiscreteVariable(state, index_)).get();
     const double dt = state.getTime() - sp[0];
-    Eigen::VectorXd q(n);
+    // scratch buffers (the force is evaluated at every integrator stage: no allocations there)
+    Eigen::VectorXd& q = q_;
+    Eigen::VectorXd& a = a_;
+    q.resize(n);
+    a.resize(n);
     for (int i = 0; i < n; ++i) q[i] = arm_[i].getOneQ(state, SimTK::MobilizerQIndex(0));
     const Eigen::VectorXd g = chain_->CalcGravityCompensation(q, g_W_, payload_);
-    Eigen::VectorXd a(n);
     for (int i = 0; i < n; ++i) {
       const double u = arm_[i].getOneU(state, SimTK::MobilizerUIndex(0));
       const double q_ref = sp[1 + i] + sp[1 + n + i] * dt;
       a[i] = kp_[i] * (q_ref - q[i]) + kd_[i] * (sp[1 + n + i] - u);
     }
     if (computed_torque_) {
-      SimTK::Vector a_all(state.getNU(), 0.0), Ma;
-      for (int i = 0; i < n; ++i) a_all[arm_[i].getFirstUIndex(state)] = a[i];
-      matter_.multiplyByM(state, a_all, Ma);
-      for (int i = 0; i < n; ++i) a[i] = Ma[arm_[i].getFirstUIndex(state)];
+      a_all_.resize(state.getNU());
+      a_all_ = 0.0;
+      for (int i = 0; i < n; ++i) a_all_[arm_[i].getFirstUIndex(state)] = a[i];
+      matter_.multiplyByM(state, a_all_, Ma_);
+      for (int i = 0; i < n; ++i) a[i] = Ma_[arm_[i].getFirstUIndex(state)];
     }
     for (int i = 0; i < n; ++i) {
       double tau = a[i] + g[i];
@@ -246,6 +250,8 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
   Inertial payload_;
   Eigen::VectorXd effort_limit_;  // per joint, N·m or N; 0: not clamped
   mutable SimTK::DiscreteVariableIndex index_;
+  mutable Eigen::VectorXd q_, a_;
+  mutable SimTK::Vector a_all_, Ma_;
 };
 
 // the joint stops: for each joint with finite limits a one-sided linear spring-damper beyond
@@ -309,6 +315,41 @@ Eigen::Vector3d PoseRotationError(const Eigen::Isometry3d& X_a, const Eigen::Iso
   return RotationError(X_a.linear(), X_b.linear());
 }
 
+// exp(A) of a 3x3 matrix by scaling and squaring with a Taylor series (degree 14 at a norm below
+// 1/2: truncation error below 1e-17 relative)
+Eigen::Matrix3d Exp3(const Eigen::Matrix3d& A) {
+  const double norm = A.cwiseAbs().rowwise().sum().maxCoeff();
+  int squarings = 0;
+  if (norm > 0.5) squarings = static_cast<int>(std::ceil(std::log2(norm / 0.5)));
+  const Eigen::Matrix3d B = A / std::ldexp(1.0, squarings);
+  Eigen::Matrix3d term = Eigen::Matrix3d::Identity(), sum = Eigen::Matrix3d::Identity();
+  for (int k = 1; k <= 14; ++k) {
+    term = term * B / k;
+    sum += term;
+  }
+  for (int k = 0; k < squarings; ++k) sum = sum * sum;
+  return sum;
+}
+
+// The propagator of one joint over a step h under x'' = -P x - D x' + f with f constant: the
+// first two rows of exp([[0, 1, 0], [-P, -D, 1], [0, 0, 0]] h), applied to (x, x', f).
+struct Propagator {
+  double P = -1.0, D = -1.0, h = -1.0;  // what it was computed for
+  Eigen::Matrix<double, 2, 3> E = Eigen::Matrix<double, 2, 3>::Zero();
+  void Update(double P_, double D_, double h_) {
+    if (P_ == P && D_ == D && h_ == h) return;
+    P = P_;
+    D = D_;
+    h = h_;
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    A(0, 1) = 1.0;
+    A(1, 0) = -P;
+    A(1, 1) = -D;
+    A(1, 2) = 1.0;
+    E = Exp3(A * h).topRows<2>();
+  }
+};
+
 }  // namespace
 
 struct SupportRecord {
@@ -334,6 +375,8 @@ class SimulatedRobot::Impl {
     const KinematicChain& chain = model_.chain;
     // tear down an earlier system in dependency order: handles and the integrator first
     integ_.reset();
+    own_state_ = SimTK::State();
+    guard_valid_ = false;
     payload_body_.reset();
     arm_.clear();
     servo_ = nullptr;
@@ -367,15 +410,37 @@ class SimulatedRobot::Impl {
     // joint stops and damping, scaled to the inertia each joint sees at q
     const Eigen::VectorXd inertia = chain.CalcMassMatrixDiagonal(q);
     std::vector<StopForce::Stop> stops;
+    const double w_servo = 2.0 * SimTK::Pi * config_.servo_bandwidth_hz;
+    linear_.assign(n_, JointLinearModel{});
     for (int i = 0; i < n_; ++i) {
       const ChainJoint& j = chain.joint(i);
+      // ExponentialEuler's linear part per joint, in accelerations: the servo's feedback (exact
+      // for computed_torque, and for pd_gravity at M_ii(q)), the joint damping, an engaged stop
+      JointLinearModel& m = linear_[i];
+      m.inertia = inertia[i];
+      if (config_.servo) {
+        m.P = w_servo * w_servo;
+        m.D = 2.0 * config_.servo_damping_ratio * w_servo;
+        // pd_gravity's gains are torques: coupled through the inertia like any joint force
+        if (config_.servo_type != "computed_torque") {
+          m.K = inertia[i] * m.P;
+          m.C = inertia[i] * m.D;
+        }
+      }
       if (config_.joint_stops && std::isfinite(j.lower) && std::isfinite(j.upper)) {
         const double w = 2.0 * SimTK::Pi * config_.stop_frequency_hz;
         stops.push_back({arm_[i], j.lower, j.upper, inertia[i] * w * w,
                          2.0 * config_.stop_damping_ratio * inertia[i] * w});
+        m.has_stops = true;
+        m.lower = j.lower;
+        m.upper = j.upper;
+        m.P_stop = w * w;
+        m.D_stop = 2.0 * config_.stop_damping_ratio * w;
       }
       if (config_.joint_damping && j.damping > 0.0) {
         SimTK::Force::MobilityLinearDamper(*forces_, arm_[i], SimTK::MobilizerUIndex(0), j.damping);
+        m.D += j.damping / inertia[i];
+        m.C += j.damping;
       }
     }
     if (!stops.empty()) SimTK::Force::Custom(*forces_, new StopForce(std::move(stops)));
@@ -412,9 +477,21 @@ class SimulatedRobot::Impl {
       arm_[i].setOneU(state, SimTK::MobilizerUIndex(0), u[i]);
     }
     WriteSetpoint(&state, t, q_sp_, qd_sp_);
-    integ_ = MakeIntegrator();
-    integ_->initialize(state);
+    q_index_.resize(n_);
+    u_index_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      q_index_[i] = arm_[i].getFirstQIndex(state);
+      u_index_[i] = arm_[i].getFirstUIndex(state);
+    }
+    if (exponential()) {
+      own_state_ = state;
+    } else {
+      integ_ = MakeIntegrator();
+      integ_->initialize(state);
+    }
   }
+
+  bool exponential() const { return config_.integrator == "ExponentialEuler"; }
 
   std::unique_ptr<SimTK::Integrator> MakeIntegrator() const {
     std::unique_ptr<SimTK::Integrator> integ;
@@ -452,16 +529,31 @@ class SimulatedRobot::Impl {
 
   // ----- state access -------------------------------------------------------------------------
 
-  const SimTK::State& state() const { return integ_->getState(); }
+  const SimTK::State& state() const { return integ_ ? integ_->getState() : own_state_; }
+  double Now() const { return state().getTime(); }
+  // the state to change between steps (the set-point); Restart() then tells the integrator
+  SimTK::State& AdvancedState() { return integ_ ? integ_->updAdvancedState() : own_state_; }
+  void Restart() {
+    if (integ_) integ_->reinitialize(SimTK::Stage::Dynamics, false);
+  }
+  void Initialize(const SimTK::State& s) {
+    if (integ_) {
+      integ_->initialize(s);
+    } else {
+      own_state_ = s;
+    }
+  }
 
   Eigen::VectorXd Q() const {
     Eigen::VectorXd q(n_);
-    for (int i = 0; i < n_; ++i) q[i] = arm_[i].getOneQ(state(), SimTK::MobilizerQIndex(0));
+    const SimTK::Vector& all = state().getQ();
+    for (int i = 0; i < n_; ++i) q[i] = all[q_index_[i]];
     return q;
   }
   Eigen::VectorXd U() const {
     Eigen::VectorXd u(n_);
-    for (int i = 0; i < n_; ++i) u[i] = arm_[i].getOneU(state(), SimTK::MobilizerUIndex(0));
+    const SimTK::Vector& all = state().getU();
+    for (int i = 0; i < n_; ++i) u[i] = all[u_index_[i]];
     return u;
   }
 
@@ -476,6 +568,7 @@ class SimulatedRobot::Impl {
   // after every internal step (setReturnEveryInternalStep), so q and u are checked after each.
   bool Integrate(double t_end) {
     if (failed_) return false;
+    if (!integ_) return IntegrateExponential(t_end);
     // the step budget of this interval: a bounded number of steps, so a step size that collapses
     // (a stiff stop under error control) ends as kStalled instead of running on for ever
     const double t_begin = integ_->getTime();
@@ -523,6 +616,172 @@ class SimulatedRobot::Impl {
     return true;
   }
 
+  // ExponentialEuler (README): fixed steps (the set-point interval, or fixed_step at most), each
+  // one evaluation of the accelerations by Simbody; per joint the linear part (servo feedback,
+  // damping, an engaged stop; linear_) is solved exactly over the step, the ramp of the
+  // set-point included, and the rest of the acceleration (Coriolis, effort clamping, the stops'
+  // one-sidedness, inertia coupling) is held at its value at the step's start
+  bool IntegrateExponential(double t_end) {
+    const double t_begin = own_state_.getTime();
+    const double span = t_end - t_begin;
+    if (!(span > 1e-12)) return true;
+    const int steps =
+        config_.fixed_step > 0.0
+            ? std::max(1, static_cast<int>(std::ceil(span / config_.fixed_step - 1e-9)))
+            : 1;
+    const double h_nominal = span / steps;
+    const double allowed = std::max<double>(SimulationConfig::kMinStepsPerInterval,
+                                            std::ceil(span * config_.max_steps_per_second));
+    long long taken = 0;
+    try {
+      while (own_state_.getTime() < t_end - 1e-12) {
+        if (static_cast<double>(taken) >= allowed) {
+          return Fail(fmt::format("the integrator took {} steps in a {:.4g} s set-point interval "
+                                  "and got only to t = {:.6f} s of t = {:.6f} s (budget {:g} "
+                                  "steps per simulated second, max_steps_per_second)",
+                                  taken, span, Now(), t_end, config_.max_steps_per_second),
+                      MotionStatus::kStalled);
+        }
+        if (!ExponentialStep(h_nominal, t_end - own_state_.getTime())) return false;
+        ++taken;
+      }
+    } catch (const std::exception& e) {
+      return Fail(fmt::format("Simbody failed at t = {:.6f} s: {}", Now(), e.what()));
+    }
+    return true;
+  }
+
+  // One step of at most h_max toward the end of the interval, `left` seconds away. The step is
+  // cut where the part of the joint forces that it holds constant (the inertia coupling of the
+  // damping, the stops and a pd_gravity servo: M^-1 C and M^-1 K less their diagonal model) would
+  // make it unstable: h <= 1 / |M^-1 C - C / M0|, h <= 1 / sqrt(|M^-1 K - K / M0|) (row norms).
+  bool ExponentialStep(double h_max, double left) {
+    SimTK::State& s = own_state_;
+    system_->realize(s, SimTK::Stage::Acceleration);
+    const SimTK::Vector& udot = s.getUDot();
+    const SimTK::Vector& q = s.getQ();
+    const SimTK::Vector& u = s.getU();
+    const SimTK::Vector& sp =
+        SimTK::Value<SimTK::Vector>::downcast(forces_->getDiscreteVariable(s, servo_->index()))
+            .get();
+    const double t = s.getTime();
+    // which joints are on a stop, and the stable step of what is held constant
+    engaged_.resize(n_);
+    stiffness_.resize(n_);
+    damping_.resize(n_);
+    bool coupled = false;
+    for (int i = 0; i < n_; ++i) {
+      const JointLinearModel& m = linear_[i];
+      engaged_[i] = m.Engaged(q[q_index_[i]], u[u_index_[i]]);
+      stiffness_[i] = m.K + (engaged_[i] ? m.inertia * m.P_stop : 0.0);
+      damping_[i] = m.C + (engaged_[i] ? m.inertia * m.D_stop : 0.0);
+      coupled = coupled || stiffness_[i] > 0.0 || damping_[i] > 0.0;
+    }
+    double h = std::min(h_max, left);
+    // the coupling changes with the configuration: recomputed when a joint moved by more than
+    // kGuardRefresh or a stop engaged or let go
+    bool refresh = !guard_valid_ || engaged_ != guard_engaged_;
+    for (int i = 0; i < n_ && !refresh; ++i) {
+      refresh = std::abs(q[q_index_[i]] - guard_q_[i]) > kGuardRefresh;
+    }
+    if (coupled && refresh) {
+      guard_valid_ = true;
+      guard_engaged_ = engaged_;
+      guard_q_.resize(n_);
+      for (int i = 0; i < n_; ++i) guard_q_[i] = q[q_index_[i]];
+      matter_->calcMInv(s, minv_);
+      double rho_c = 0.0, rho_k = 0.0;
+      for (int i = 0; i < n_; ++i) {
+        double row_c = 0.0, row_k = 0.0;
+        for (int j = 0; j < n_; ++j) {
+          const double mij = minv_(u_index_[i], u_index_[j]);
+          const double model = i == j ? 1.0 / linear_[j].inertia : 0.0;
+          row_c += std::abs((mij - model) * damping_[j]);
+          row_k += std::abs((mij - model) * stiffness_[j]);
+        }
+        rho_c = std::max(rho_c, row_c);
+        rho_k = std::max(rho_k, row_k);
+      }
+      h_stable_ = std::numeric_limits<double>::infinity();
+      if (rho_c > 0.0) h_stable_ = std::min(h_stable_, 1.0 / rho_c);
+      if (rho_k > 0.0) h_stable_ = std::min(h_stable_, 1.0 / std::sqrt(rho_k));
+    }
+    if (!coupled) h_stable_ = std::numeric_limits<double>::infinity();
+    // velocity-dependent forces (Coriolis, centrifugal) are held constant too: no joint turns
+    // more than kMaxStepRotation in one step
+    double h_limit = h_stable_;
+    for (int i = 0; i < n_; ++i) {
+      const double speed = std::abs(u[u_index_[i]]);
+      if (speed > 0.0) h_limit = std::min(h_limit, kMaxStepRotation / speed);
+    }
+    // equal pieces of what is left, none longer than the stable step
+    if (h > h_limit) h = left / std::ceil(left / h_limit);
+    if (left - h < 1e-3 * h_max) h = left;  // no sliver of a step at the end
+    const double since = t - sp[0];
+    next_q_.resize(n_);
+    next_u_.resize(n_);
+    const auto propagate = [&](double step) {
+      for (int i = 0; i < n_; ++i) {
+        JointLinearModel& m = linear_[i];
+        const double qi = q[q_index_[i]], ui = u[u_index_[i]];
+        Propagator& prop = engaged_[i] ? m.engaged : m.free;
+        const double P = m.P + (engaged_[i] ? m.P_stop : 0.0);
+        const double D = m.D + (engaged_[i] ? m.D_stop : 0.0);
+        prop.Update(P, D, step);
+        // the error from the set-point ramp, and the acceleration the linear part leaves out
+        const double v_ref = sp[1 + n_ + i];
+        const double q_ref = sp[1 + i] + v_ref * since;
+        const double x = qi - q_ref, v = ui - v_ref;
+        const double f = udot[u_index_[i]] + P * x + D * v;
+        const Eigen::Vector2d z1 = prop.E * Eigen::Vector3d(x, v, f);
+        next_q_[i] = q_ref + v_ref * step + z1[0];
+        next_u_[i] = v_ref + z1[1];
+      }
+    };
+    propagate(h);
+    // a joint that reaches or leaves its stop during the step: the step ends there (linear
+    // interpolation of the crossing), so that the stop's force (and its damper's jump) starts
+    // and ends where the joint crosses the limit, not a step later
+    double fraction = 1.0;
+    for (int i = 0; i < n_; ++i) {
+      const JointLinearModel& m = linear_[i];
+      if (!m.has_stops) continue;
+      const double q0 = q[q_index_[i]], u0 = u[u_index_[i]];
+      const double q1 = next_q_[i], u1 = next_u_[i];
+      if (m.Engaged(q1, u1) == static_cast<bool>(engaged_[i])) continue;
+      // where one of the two conditions of Engaged changes sign
+      for (const double limit : {m.upper, m.lower}) {
+        const double x0 = q0 - limit, x1 = q1 - limit;
+        const double g0 = m.P_stop * x0 + m.D_stop * u0, g1 = m.P_stop * x1 + m.D_stop * u1;
+        if ((x0 > 0.0) != (x1 > 0.0)) fraction = std::min(fraction, x0 / (x0 - x1));
+        if ((g0 > 0.0) != (g1 > 0.0)) fraction = std::min(fraction, g0 / (g0 - g1));
+      }
+    }
+    fraction = std::clamp(fraction, 0.0, 1.0);
+    if (fraction < 1.0) {
+      const double shorter = std::max(1e-3 * h_max, fraction * h * (1.0 + 1e-6));
+      if (shorter < h) {
+        h = shorter;
+        propagate(h);
+      }
+    }
+    for (int i = 0; i < n_; ++i) {
+      if (!std::isfinite(next_q_[i])) {
+        return Fail(fmt::format("NaN in the positions at t = {:.6f} s", t + h));
+      }
+      if (!std::isfinite(next_u_[i])) {
+        return Fail(fmt::format("NaN in the velocities at t = {:.6f} s", t + h));
+      }
+    }
+    SimTK::Vector& q_out = s.updQ();
+    for (int i = 0; i < n_; ++i) q_out[q_index_[i]] = next_q_[i];
+    SimTK::Vector& u_out = s.updU();
+    for (int i = 0; i < n_; ++i) u_out[u_index_[i]] = next_u_[i];
+    s.setTime(t + h);
+    ++steps_;
+    return true;
+  }
+
   bool Fail(const std::string& why, MotionStatus status = MotionStatus::kSimulationFailed) {
     failed_ = true;
     failure_ = why;
@@ -535,7 +794,7 @@ class SimulatedRobot::Impl {
   // one set-point interval: hold (q_sp_ -> q_next linearly) for dt, update the jaws
   bool Tick(const Eigen::VectorXd& q_next, double dt) {
     if (failed_) return false;
-    const double t0 = integ_->getTime();
+    const double t0 = Now();
     // the budgets: the robot's simulated time in all, and the running move's
     if (t0 + dt > config_.time_budget + 1e-9) {
       return Fail(fmt::format("the simulated-time budget of {:g} s (time_budget) is used up at "
@@ -549,12 +808,12 @@ class SimulatedRobot::Impl {
                   MotionStatus::kBudgetExceeded);
     }
     qd_sp_ = (q_next - q_sp_) / dt;
-    WriteSetpoint(&integ_->updAdvancedState(), t0, q_sp_, qd_sp_);
-    integ_->reinitialize(SimTK::Stage::Dynamics, false);
+    WriteSetpoint(&AdvancedState(), t0, q_sp_, qd_sp_);
+    Restart();
     const bool ok = Integrate(t0 + dt);
     q_sp_ = q_next;
     UpdateGripper(dt);
-    if (ok && observer_) observer_(integ_->getTime(), q_sp_);
+    if (ok && observer_) observer_(Now(), q_sp_);
     return ok;
   }
 
@@ -636,7 +895,7 @@ class SimulatedRobot::Impl {
   // rebuilds the system at the current state (called at a set-point boundary)
   void Rebuild() {
     const Eigen::VectorXd q = Q(), u = U();
-    Build(q, u, integ_->getTime());
+    Build(q, u, Now());
   }
 
   // weld object k to the tool where it is now: the system is rebuilt with the object as a body
@@ -719,13 +978,13 @@ class SimulatedRobot::Impl {
 
   MotionResult Settle(const Eigen::Isometry3d& X_target, double t_start, bool check_rotation) {
     MotionResult r;
-    const double t_end = integ_->getTime() + config_.settle_time;
+    const double t_end = Now() + config_.settle_time;
     while (true) {
       const Eigen::Isometry3d X = model_.chain.CalcToolPose(Q());
       r.position_error = (X.translation() - X_target.translation()).norm();
       r.rotation_error = check_rotation ? PoseRotationError(X, X_target).norm() : 0.0;
       if (r.position_error <= config_.settle_tolerance) break;
-      if (integ_->getTime() >= t_end - 1e-12) {
+      if (Now() >= t_end - 1e-12) {
         r.status = MotionStatus::kNotSettled;
         r.reason = fmt::format("tool {:.3g} m from the target after settling {:.3g} s",
                                r.position_error, config_.settle_time);
@@ -737,7 +996,7 @@ class SimulatedRobot::Impl {
       r.status = failure_status_;
       r.reason = failure_;
     }
-    r.duration = integ_->getTime() - t_start;
+    r.duration = Now() - t_start;
     X_cmd_ = model_.chain.CalcToolPose(q_sp_);
     return r;
   }
@@ -757,7 +1016,7 @@ class SimulatedRobot::Impl {
   void BeginMove(const char* name, double budget) {
     move_name_ = name;
     move_budget_ = budget;
-    move_deadline_ = integ_->getTime() + budget;
+    move_deadline_ = Now() + budget;
   }
   MotionResult EndMove(MotionResult r) {
     move_deadline_ = std::numeric_limits<double>::infinity();
@@ -784,7 +1043,7 @@ class SimulatedRobot::Impl {
       }
       return r;
     }
-    const double t_start = integ_->getTime();
+    const double t_start = Now();
     const Eigen::VectorXd q0 = q_sp_;
     const Eigen::VectorXd d = q_target - q0;
     double v_s = std::numeric_limits<double>::infinity(), a_s = v_s;
@@ -834,7 +1093,7 @@ class SimulatedRobot::Impl {
       v_s = std::min(v_s, limits.angular_speed / angle);
       a_s = std::min(a_s, limits.angular_acceleration / angle);
     }
-    const double t_start = integ_->getTime();
+    const double t_start = Now();
     IkOptions ik;
     ik.task = full_pose ? IkTask::kPose : IkTask::kPosition;
     if (!std::isfinite(v_s)) {
@@ -1013,22 +1272,16 @@ class SimulatedRobot::Impl {
       }
       // damped least squares with pose-error feedback, from the set-point
       Eigen::Isometry3d X_sp;
-      Eigen::MatrixXd J;
-      chain.CalcToolPoseAndJacobian(q_sp_, &X_sp, &J);
+      chain.CalcToolPoseAndJacobian(q_sp_, &X_sp, &J_);
       Eigen::Matrix<double, 6, 1> e;
       e.head<3>() = RotationError(X_cmd_.linear(), X_sp.linear());
       e.tail<3>() = X_cmd_.translation() - X_sp.translation();
-      Eigen::VectorXd task(rows);
-      Eigen::MatrixXd Jt(rows, n_);
-      if (full_pose) {
-        task = V + config_.cartesian_gain * e;
-        Jt = J;
-      } else {
-        task = V.tail<3>() + config_.cartesian_gain * e.tail<3>();
-        Jt = J.bottomRows<3>();
-      }
-      const Eigen::MatrixXd A =
-          Jt * Jt.transpose() + lambda2 * Eigen::MatrixXd::Identity(rows, rows);
+      // (at most 6 x 6: on the stack)
+      const Eigen::Matrix<double, 6, 1> full_task = V + config_.cartesian_gain * e;
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> task = full_task.tail(rows);
+      const auto Jt = J_.bottomRows(rows);  // [w; v] rows, or v only
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> A = Jt * Jt.transpose();
+      A.diagonal().array() += lambda2;
       Eigen::VectorXd qd = Jt.transpose() * A.ldlt().solve(task);
       // velocity limits: scale the whole vector
       double scale = 1.0;
@@ -1058,6 +1311,7 @@ class SimulatedRobot::Impl {
 
   RobotModel model_;
   SimulationConfig config_;
+  Eigen::MatrixXd J_;  // teleoperation's Jacobian (scratch)
   int n_;
   std::unique_ptr<SimTK::MultibodySystem> system_;
   std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter_;
@@ -1069,7 +1323,38 @@ class SimulatedRobot::Impl {
   std::optional<ReleaseInfo> last_release_;
   std::function<void(double, const Eigen::VectorXd&)> observer_;
   std::unique_ptr<SimTK::MobilizedBody::Weld> payload_body_;  // the gripped object, if any
-  std::unique_ptr<SimTK::Integrator> integ_;
+  std::unique_ptr<SimTK::Integrator> integ_;                  // a Simbody integrator, or
+  SimTK::State own_state_;                                    // ExponentialEuler's state
+  // ExponentialEuler's linear part of each joint (accelerations per m or rad, and per m/s or
+  // rad/s) and its propagators
+  struct JointLinearModel {
+    double P = 0.0, D = 0.0;  // servo feedback and damping, in accelerations
+    double inertia = 0.0;     // M_ii at the build, kg m^2 or kg
+    double K = 0.0, C = 0.0;  // the part of P, D that are joint forces (N m/rad, N m s/rad)
+    bool has_stops = false;
+    double lower = 0.0, upper = 0.0, P_stop = 0.0, D_stop = 0.0;  // added beyond a limit
+    Propagator free, engaged;
+    // is the stop pushing (beyond a limit, and its spring-damper force pointing back: the stop
+    // never pulls, StopForce)?
+    bool Engaged(double q, double u) const {
+      if (!has_stops) return false;
+      if (q > upper) return P_stop * (q - upper) + D_stop * u > 0.0;
+      if (q < lower) return P_stop * (q - lower) + D_stop * u < 0.0;
+      return false;
+    }
+  };
+  std::vector<JointLinearModel> linear_;
+  std::vector<int> q_index_, u_index_;  // each joint's entry in the state's q and u
+  Eigen::VectorXd next_q_, next_u_, stiffness_, damping_;
+  std::vector<char> engaged_;
+  SimTK::Matrix minv_;
+  // the stable step of ExponentialStep, and where it was computed
+  static constexpr double kGuardRefresh = 0.05;     // rad or m
+  static constexpr double kMaxStepRotation = 0.05;  // rad or m per step
+  bool guard_valid_ = false;
+  std::vector<char> guard_engaged_;
+  Eigen::VectorXd guard_q_;
+  double h_stable_ = std::numeric_limits<double>::infinity();
   Eigen::VectorXd kp_, kd_;
   Eigen::VectorXd q_sp_, qd_sp_;
   Eigen::Isometry3d X_cmd_ = Eigen::Isometry3d::Identity();
@@ -1118,7 +1403,7 @@ std::unique_ptr<SimulatedRobot> SimulatedRobot::Create(const RobotModel& model,
 
 const RobotModel& SimulatedRobot::model() const { return impl_->model_; }
 const SimulationConfig& SimulatedRobot::config() const { return impl_->config_; }
-double SimulatedRobot::time() const { return impl_->integ_->getTime(); }
+double SimulatedRobot::time() const { return impl_->Now(); }
 Eigen::VectorXd SimulatedRobot::q() const { return impl_->Q(); }
 Eigen::VectorXd SimulatedRobot::v() const { return impl_->U(); }
 Eigen::VectorXd SimulatedRobot::setpoint() const { return impl_->q_sp_; }
@@ -1140,7 +1425,7 @@ void SimulatedRobot::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& v
     throw DataError(
         fmt::format("SetState: sizes {} and {} for a {}-joint chain", q.size(), v.size(), m.n_));
   }
-  SimTK::State s = m.integ_->getState();
+  SimTK::State s = m.state();
   for (int i = 0; i < m.n_; ++i) {
     m.arm_[i].setOneQ(s, SimTK::MobilizerQIndex(0), q[i]);
     m.arm_[i].setOneU(s, SimTK::MobilizerUIndex(0), v[i]);
@@ -1148,7 +1433,7 @@ void SimulatedRobot::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& v
   m.q_sp_ = m.model_.chain.Clamp(q);
   m.qd_sp_.setZero();
   m.WriteSetpoint(&s, s.getTime(), m.q_sp_, m.qd_sp_);
-  m.integ_->initialize(s);
+  m.Initialize(s);
   m.X_cmd_ = m.model_.chain.CalcToolPose(q);
 }
 

@@ -97,6 +97,7 @@ TEST(DemoConfigRoundTripTest, DemonstratorConfigWithItsNestedConfigs) {
   c.release_gap = 0.0015;
   c.object_mass = 0.075;
   c.phase_timeout = 45.0;
+  c.operator_solver = "cvode";
   c.manipulation_time_budget = 120.0;
   c.max_alignments = 3;
   c.still_speed = 0.003;

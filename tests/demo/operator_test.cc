@@ -135,6 +135,60 @@ TEST(OperatorDynamicsTest, DefaultOdeMatchesTheClosedFormStepResponse) {
   EXPECT_EQ(a.statistics().jacobian_evaluations, 0);
 }
 
+// The exact solution per period (the demonstrator's default) against the closed-form step
+// response, to rounding.
+TEST(OperatorDynamicsTest, ExactSolutionIsTheClosedFormStepResponse) {
+  OperatorParameters p;
+  p.tremor_amplitude = 0.0;
+  p.neuromuscular_frequency = 3.0;
+  p.neuromuscular_damping = 0.6;
+  p.crosstalk = 0.0;
+  const double h = 0.01, u = 0.4;
+  OperatorDynamics exact(p, h);
+  ASSERT_TRUE(exact.exact());
+  const double w = 2.0 * M_PI * p.neuromuscular_frequency, z = p.neuromuscular_damping;
+  const double wd = w * std::sqrt(1.0 - z * z);
+  double worst = 0.0;
+  for (int k = 1; k <= 200; ++k) {
+    ASSERT_TRUE(exact.Advance(Eigen::Vector3d(u, 0.0, 0.0), {}).ok);
+    const double t = k * h;
+    const double closed =
+        u * (1.0 - std::exp(-z * w * t) *
+                       (std::cos(wd * t) + z / std::sqrt(1.0 - z * z) * std::sin(wd * t)));
+    worst = std::max(worst, std::abs(exact.Deflection()[0] - closed));
+  }
+  std::printf("exact vs closed form: %.3g of full travel\n", worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+// Exact and CVODE (the demonstrator's former default, operator_solver: cvode) solve the same ODE
+// with the same held inputs: over 10 s of random decisions and tremor they agree within CVODE's
+// tolerance (a tenth of a device count, 2e-4 of full travel), on every bowl axis.
+TEST(OperatorDynamicsTest, ExactSolutionAgreesWithCvode) {
+  core::RandomGenerator draw(TestSeed());
+  const OperatorParameters p = SampleOperatorParameters(BuiltinProfile("novice"), draw);
+  const double h = 0.01;
+  OperatorDynamics exact(p, h), cvode(p, h, DefaultOperatorOde());
+  core::RandomGenerator rng(TestSeed() + 1);
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();
+  double worst = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    if (k % 25 == 0) {
+      for (int a = 0; a < 3; ++a) u[a] = core::Uniform(rng, -0.6, 0.6);
+    }
+    std::array<double, 6> w{};
+    for (double& x : w) x = core::Normal(rng, 0.0, 1.0);
+    ASSERT_TRUE(exact.Advance(u, w).ok);
+    ASSERT_TRUE(cvode.Advance(u, w).ok);
+    for (int j = 0; j < 6; ++j) {
+      worst = std::max(worst, std::abs(exact.Deflection()[j] - cvode.Deflection()[j]));
+    }
+  }
+  std::printf("exact vs CVODE over 10 s: %.3g of full travel\n", worst);
+  EXPECT_LT(worst, 2e-4);
+  EXPECT_NEAR(exact.time(), cvode.time(), 1e-9);
+}
+
 TEST(OperatorDynamicsTest, RejectsAnUnknownNonlinearSolver) {
   OdeSolverConfig c = DefaultOperatorOde();
   c.nonlinear_solver = "anderson";

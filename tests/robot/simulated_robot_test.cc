@@ -85,8 +85,11 @@ TEST(RobotSimulatedRobotTest, InertiasMatchSimbodyKineticEnergy) {
   }
 }
 
+// (a check of the model, so with an error-controlled integrator; ExponentialEuler is first order:
+// RobotSimulatedRobotTest.ExponentialEuler* below)
 TEST(RobotSimulatedRobotTest, FreeArmConservesEnergy) {
   SimulationConfig config;
+  config.integrator = "RungeKuttaMerson";
   config.servo = false;
   config.joint_stops = false;
   config.joint_damping = false;
@@ -879,7 +882,8 @@ TEST(RobotSimulatedRobotTest, ConfigRoundTripsAndIsValidated) {
     SimulatedRobot::Create(Puma(), bad);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("integrator: expected one of [RungeKuttaMerson"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("integrator: expected one of [ExponentialEuler, RungeKuttaMerson"));
   }
 }
 

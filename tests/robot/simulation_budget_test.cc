@@ -170,6 +170,7 @@ TEST(RobotSimulationBudgetTest, TimeBudgetEndsEveryMotion) {
 // here the free arm falls onto its stops under a needlessly tight error control.
 TEST(RobotSimulationBudgetTest, IntegratorThatCrawlsIsStalled) {
   SimulationConfig c;
+  c.integrator = "RungeKuttaMerson";
   c.servo = false;
   c.accuracy = 1e-10;
   c.setpoint_rate_hz = 1.0;
