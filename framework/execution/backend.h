@@ -48,6 +48,8 @@ class Backend {
   virtual void Ungrip(double* duration) = 0;
   // The pose of a released object (reference point), when the backend knows it.
   virtual std::optional<world::Pose> ObjectPose(const world::World& w, const std::string& name) = 0;
+  // A failure of the last Grip or Ungrip (the simulated robot stopped), once.
+  virtual std::optional<MoveReport> TakeFailure() { return std::nullopt; }
 };
 
 /// The world model only: durations from the symbolic time model (ExecutionOptions::

@@ -68,6 +68,7 @@ bool Executor::Grip(const BasicOperation& bo) {
   double duration = 0.0;
   const std::optional<std::string> got = backend_->Grip(w_, &duration);
   time_ += duration;
+  if (auto f = backend_->TakeFailure()) return Abort(f->failure, f->reason);
   const std::string at = world::FormatPositionMm(w_.manipulator().X_WT.position);
   if (!got) {
     if (!missed_) missed_ = fmt::format("grip at {} mm closed on nothing", at);
@@ -85,6 +86,7 @@ bool Executor::Ungrip() {
   double duration = 0.0;
   backend_->Ungrip(&duration);
   time_ += duration;
+  if (auto f = backend_->TakeFailure()) return Abort(f->failure, f->reason);
   if (!w_.manipulator().held) return true;
   const std::string name = w_.Detach();
   if (auto pose = backend_->ObjectPose(w_, name)) w_.MoveObject(name, *pose);

@@ -61,28 +61,35 @@ class SimulationBackend final : public Backend {
     }
     MoveReport out;
     out.duration = robot_->time() - t0;
+    const std::string move =
+        fmt::format("{} to {} mm", trace::BoName(kind), world::FormatPositionMm(to));
     if (r.status == robot::MotionStatus::kUnreachable) {
-      return {false, OutcomeClass::kIkUnreachable,
-              fmt::format("{} to {} mm: {}", trace::BoName(kind), world::FormatPositionMm(to),
-                          r.reason),
+      return {false, OutcomeClass::kIkUnreachable, fmt::format("{}: {}", move, r.reason),
               out.duration};
     }
+    // not settled, NaN, stalled, a budget used up: simulation_failed with the status and the move
     if (!r.ok()) {
       return {false, OutcomeClass::kSimulationFailed,
-              fmt::format("{}: {}", robot::MotionStatusName(r.status), r.reason), out.duration};
+              fmt::format("{}: {}: {}", robot::MotionStatusName(r.status), move, r.reason),
+              out.duration};
     }
     return out;
   }
   std::optional<std::string> Grip(const world::World&, double* duration) override {
     const double t0 = robot_->time();
-    robot_->CloseGripper();
+    Note("grip", robot_->CloseGripper());
     *duration = robot_->time() - t0;
     return robot_->GrippedObject();
   }
   void Ungrip(double* duration) override {
     const double t0 = robot_->time();
-    robot_->OpenGripper();
+    Note("ungrip", robot_->OpenGripper());
     *duration = robot_->time() - t0;
+  }
+  std::optional<MoveReport> TakeFailure() override {
+    std::optional<MoveReport> f = std::move(failure_);
+    failure_.reset();
+    return f;
   }
   std::optional<world::Pose> ObjectPose(const world::World& w, const std::string& name) override {
     const Eigen::Isometry3d X = robot_->ObjectPose(name);
@@ -93,8 +100,15 @@ class SimulationBackend final : public Backend {
   }
 
  private:
+  void Note(const char* what, const robot::MotionResult& r) {
+    if (r.ok() || failure_) return;
+    failure_ = MoveReport{
+        false, OutcomeClass::kSimulationFailed,
+        fmt::format("{}: {}: {}", robot::MotionStatusName(r.status), what, r.reason), r.duration};
+  }
   const ExecutionOptions& o_;
   std::unique_ptr<robot::SimulatedRobot> robot_;
+  std::optional<MoveReport> failure_;  // of the last grip or ungrip
 };
 
 }  // namespace
