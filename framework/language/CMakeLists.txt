@@ -2,6 +2,8 @@ rpd_add_library(language
   SOURCES
     term.cc
     condition.cc
+    condition_reference.cc
+    literal_index.cc
     symbolic_state.cc
     operator.cc
     text_format.cc

@@ -19,9 +19,16 @@
 //    conditions as sets (order-insensitive).
 //  - no disjunct = false; one empty disjunct = true (the seed's UPreC := ∅). A condition holding an
 //    empty disjunct holds nothing else (it absorbs every other disjunct).
+//
+// Cost: normalization and the matching operations (Subtract, MetLiterals, Meets,
+// DropContradicted) look literals up in indexes (literal_index.h) instead of comparing all pairs:
+// linear in the number of literals (expected, hashing), and the absorption test indexes each
+// kept disjunct by its rarest literal. Their results are exactly those of comparing all pairs
+// (condition_reference.h, cross-checked in tests/language/condition_index_test.cc).
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -67,6 +74,10 @@ using Conjunction = std::vector<Literal>;
 /// Variable bindings: variable name (without '?') -> ground term.
 using Binding = std::map<std::string, Term>;
 
+namespace internal {
+struct ConditionAccess;
+}  // namespace internal
+
 /// A condition in DNF: a disjunction of conjunctions, always normalized (see the file comment).
 class Condition {
  public:
@@ -80,6 +91,12 @@ class Condition {
   static Condition FromDisjuncts(std::vector<Conjunction> disjuncts);
 
   const std::vector<Conjunction>& disjuncts() const { return disjuncts_; }
+  /// Moves the disjuncts out (in normal form); the condition is left false.
+  std::vector<Conjunction> TakeDisjuncts() && {
+    std::vector<Conjunction> out = std::move(disjuncts_);
+    disjuncts_.clear();
+    return out;
+  }
   size_t size() const { return disjuncts_.size(); }
   bool is_true() const { return disjuncts_.size() == 1 && disjuncts_[0].empty(); }
   bool is_false() const { return disjuncts_.empty(); }
@@ -89,6 +106,7 @@ class Condition {
   Condition Canonical() const;
 
  private:
+  friend struct internal::ConditionAccess;
   void Normalize();
   std::vector<Conjunction> disjuncts_;
 };
@@ -103,8 +121,12 @@ inline constexpr size_t kMaxDisjuncts = 4096;
 /// a ∧ b, distributed over the disjuncts. Throws rpd::DataError when more than kMaxDisjuncts
 /// disjunct pairs would be formed.
 Condition Conjoin(const Condition& a, const Condition& b);
-/// a ∨ b.
+/// The same, reusing the literals of its arguments instead of copying them.
+Condition Conjoin(Condition&& a, Condition&& b);
+/// a ∨ b. Throws rpd::DataError when a and b have more than kMaxDisjuncts disjuncts together.
 Condition Disjoin(const Condition& a, const Condition& b);
+/// The same, reusing the literals of its arguments instead of copying them.
+Condition Disjoin(Condition&& a, Condition&& b);
 /// ¬a in DNF (De Morgan, then distribution). Throws rpd::DataError when the result would exceed
 /// kMaxDisjuncts disjuncts before normalization.
 Condition Negate(const Condition& a);
@@ -119,7 +141,15 @@ struct MatchOptions {
   /// Empty: two space atoms meet only when they match exactly (same type, positions within
   /// kPositionTolerance).
   SpaceOverlapFn space_overlap;
+  /// A promise of `space_overlap`: two space atoms whose positions differ by more than this
+  /// (metres) along some axis never overlap. Indexes then compare a space atom only with those
+  /// near it (IndexedConjunction); the results are the same. Infinity: no promise.
+  double space_reach = std::numeric_limits<double>::infinity();
 };
+
+/// `space(T, p)` with T a symbol or variable and p a position: the atoms whose regions
+/// LiteralSatisfies compares with options.space_overlap.
+bool IsSpaceAtom(const Atom& atom);
 
 /// True when `effect` (a literal made true by a postcondition) makes `required` true: the same
 /// polarity and matching atoms, or both positive `space(T, p)` atoms (T a symbol or variable, p a
@@ -132,6 +162,9 @@ bool LiteralSatisfies(const Literal& effect, const Literal& required,
 /// literal of `post` satisfies (LiteralSatisfies), then renormalizes (a disjunct that becomes
 /// empty makes the result true).
 Condition Subtract(const Condition& condition, const Conjunction& post,
+                   const MatchOptions& options = {});
+/// The same, reusing the literals of `condition` instead of copying them.
+Condition Subtract(Condition&& condition, const Conjunction& post,
                    const MatchOptions& options = {});
 
 /// The literals of `condition` (over all disjuncts, first occurrence order, without duplicates)

@@ -218,7 +218,9 @@ constexpr double kMaxMillimetres = 1e9;
 struct Token {
   enum class Type { kName, kVariable, kNumber, kPunct, kEnd };
   Type type = Type::kEnd;
-  std::string text;  // name (without '?' for variables), number text, or the punctuation char
+  // name (without '?' for variables), number text, or the punctuation char: a view of the text
+  // being parsed (or of a literal), which outlives the parser
+  std::string_view text;
   double number = 0.0;
   int line = 1;
   int column = 1;
@@ -233,9 +235,9 @@ std::string Describe(const Token& t) {
     case Token::Type::kEnd:
       return "end of input";
     case Token::Type::kVariable:
-      return "'?" + t.text + "'";
+      return "'?" + std::string(t.text) + "'";
     default:
-      return "'" + t.text + "'";
+      return "'" + std::string(t.text) + "'";
   }
 }
 
@@ -247,6 +249,7 @@ std::string Describe(const Token& t) {
 
 std::vector<Token> Lex(std::string_view text, std::string_view file) {
   std::vector<Token> tokens;
+  tokens.reserve(text.size() / 2 + 16);  // about one token per two bytes in typical text
   size_t i = 0;
   int line = 1;
   int column = 1;
@@ -295,7 +298,7 @@ std::vector<Token> Lex(std::string_view text, std::string_view file) {
       size_t j = i;
       while (j < text.size() && IsNameChar(text[j])) ++j;
       t.type = Token::Type::kName;
-      t.text = std::string(text.substr(i, j - i));
+      t.text = text.substr(i, j - i);
       tokens.push_back(t);
       advance(j - i);
       continue;
@@ -308,7 +311,7 @@ std::vector<Token> Lex(std::string_view text, std::string_view file) {
       }
       while (j < text.size() && IsNameChar(text[j])) ++j;
       t.type = Token::Type::kVariable;
-      t.text = std::string(text.substr(i + 1, j - i - 1));
+      t.text = text.substr(i + 1, j - i - 1);
       tokens.push_back(t);
       advance(j - i);
       continue;
@@ -329,16 +332,16 @@ std::vector<Token> Lex(std::string_view text, std::string_view file) {
         }
       }
       t.type = Token::Type::kNumber;
-      t.text = std::string(text.substr(i, j - i));
+      t.text = text.substr(i, j - i);
       const char* begin = t.text.data() + (t.text[0] == '+' ? 1 : 0);
       const auto result = std::from_chars(begin, t.text.data() + t.text.size(), t.number);
       if (result.ec == std::errc::result_out_of_range) {
         // underflow (subnormal or below) is a value, overflow is not
-        t.number = std::strtod(t.text.c_str(), nullptr);
+        t.number = std::strtod(std::string(t.text).c_str(), nullptr);
       }
       if ((result.ec != std::errc() && result.ec != std::errc::result_out_of_range) ||
           !std::isfinite(t.number)) {
-        Fail(file, line, column, "a finite number", "'" + t.text + "'");
+        Fail(file, line, column, "a finite number", "'" + std::string(t.text) + "'");
       }
       t.number += 0.0;
       tokens.push_back(t);
@@ -347,7 +350,7 @@ std::vector<Token> Lex(std::string_view text, std::string_view file) {
     }
     if (std::string_view("(),;:[]{}^|").find(c) != std::string_view::npos) {
       t.type = Token::Type::kPunct;
-      t.text = std::string(1, c);
+      t.text = text.substr(i, 1);
       tokens.push_back(t);
       advance(1);
       continue;
@@ -366,10 +369,10 @@ std::vector<Token> Lex(std::string_view text, std::string_view file) {
 // ---------------------------------------------------------------------------------------------
 // parsing
 
-const std::set<std::string>& Keywords() {
-  static const std::set<std::string> k = {"plan", "if",     "then",  "else", "while",
-                                          "do",   "repeat", "until", "not",  "v",
-                                          "true", "false",  "equal", "nil"};
+const std::set<std::string, std::less<>>& Keywords() {
+  static const std::set<std::string, std::less<>> k = {"plan", "if",     "then",  "else", "while",
+                                                       "do",   "repeat", "until", "not",  "v",
+                                                       "true", "false",  "equal", "nil"};
   return k;
 }
 
@@ -479,10 +482,10 @@ class Parser {
     switch (t.type) {
       case Token::Type::kName:
         Next();
-        return Term::Symbol(t.text);
+        return Term::Symbol(std::string(t.text));
       case Token::Type::kVariable:
         Next();
-        return Term::Variable(t.text);
+        return Term::Variable(std::string(t.text));
       case Token::Type::kNumber:
         Next();
         return Term::Number(t.number);
@@ -502,7 +505,7 @@ class Parser {
     }
     Next();
     Atom atom;
-    atom.predicate = name.text;
+    atom.predicate = std::string(name.text);
     if (!PeekPunct('(')) FailAt(Peek(), fmt::format("'(' after predicate '{}'", name.text));
     Next();
     if (!PeekPunct(')')) {
@@ -529,11 +532,17 @@ class Parser {
 
   Condition ParseDisjunction() {
     std::vector<Conjunction> disjuncts;
-    auto add = [&](const Condition& c) {
+    auto add = [&](Condition c) {
       if (disjuncts.size() + c.size() > kMaxDisjuncts) {
         throw rpd::DataError("condition too large");
       }
-      disjuncts.insert(disjuncts.end(), c.disjuncts().begin(), c.disjuncts().end());
+      std::vector<Conjunction> more = std::move(c).TakeDisjuncts();
+      if (disjuncts.empty()) {
+        disjuncts = std::move(more);
+      } else {
+        disjuncts.insert(disjuncts.end(), std::make_move_iterator(more.begin()),
+                         std::make_move_iterator(more.end()));
+      }
     };
     add(ParseConjunction());
     while (PeekName("v")) {
@@ -545,12 +554,26 @@ class Parser {
 
   Condition ParseConjunction() {
     std::vector<Conjunction> product = {Conjunction{}};
-    auto multiply = [&](const Condition& c) {
+    auto multiply = [&](Condition c) {
       if (product.size() * c.size() > kMaxDisjuncts) throw rpd::DataError("condition too large");
+      std::vector<Conjunction> factor = std::move(c).TakeDisjuncts();
+      if (factor.size() == 1) {
+        // one disjunct (a literal, the common case): extend every product in place, so a long
+        // conjunction is read in linear time
+        Conjunction& b = factor[0];
+        for (size_t i = 0; i + 1 < product.size(); ++i) {
+          product[i].insert(product[i].end(), b.begin(), b.end());
+        }
+        if (!product.empty()) {
+          product.back().insert(product.back().end(), std::make_move_iterator(b.begin()),
+                                std::make_move_iterator(b.end()));
+        }
+        return;
+      }
       std::vector<Conjunction> next;
-      next.reserve(product.size() * c.size());
+      next.reserve(product.size() * factor.size());
       for (const auto& a : product) {
-        for (const auto& b : c.disjuncts()) {
+        for (const auto& b : factor) {
           Conjunction d = a;
           d.insert(d.end(), b.begin(), b.end());
           next.push_back(std::move(d));
@@ -604,8 +627,8 @@ class Parser {
     const Token& t = Peek();
     if (t.type == Token::Type::kPunct) return t.text[0] == '[';
     if (t.type != Token::Type::kName) return false;
-    static const std::set<std::string> not_starts = {"then", "else",  "do",    "until", "not", "v",
-                                                     "true", "false", "equal", "nil",   "plan"};
+    static const std::set<std::string, std::less<>> not_starts = {
+        "then", "else", "do", "until", "not", "v", "true", "false", "equal", "nil", "plan"};
     return !not_starts.count(t.text);
   }
 
@@ -729,7 +752,7 @@ class Parser {
       }
       ExpectPunct(')');
     }
-    return Operator::Call(t.text, std::move(args));
+    return Operator::Call(std::string(t.text), std::move(args));
   }
 
   BasicOperation ParseBasicArgs(BoKind kind) {
@@ -757,7 +780,8 @@ class Parser {
       } else if (t.type == Token::Type::kName || t.type == Token::Type::kVariable) {
         if (bo.object) FailAt(t, "at most one object");
         Next();
-        bo.object = t.type == Token::Type::kName ? Term::Symbol(t.text) : Term::Variable(t.text);
+        bo.object = t.type == Token::Type::kName ? Term::Symbol(std::string(t.text))
+                                                 : Term::Variable(std::string(t.text));
         if (PeekPunct('|')) {
           Next();
           bo.selection = ParseCondition();
@@ -778,7 +802,7 @@ class Parser {
     const Token& t = Peek();
     if (t.type == Token::Type::kVariable) {
       Next();
-      return Term::Variable(t.text);
+      return Term::Variable(std::string(t.text));
     }
     if (!PeekPunct('(')) FailAt(t, "a (x,y,z) frame or a ?variable");
     return ParseTuple(false, true, false);
@@ -793,7 +817,7 @@ class Parser {
       FailAt(name, "a plan name");
     }
     Next();
-    Operator plan = Operator::Plan(name.text, {});
+    Operator plan = Operator::Plan(std::string(name.text), {});
     plan.line = start.line;
     plan.column = start.column;
     if (PeekPunct('(')) {
@@ -803,7 +827,7 @@ class Parser {
           const Token& v = Peek();
           if (v.type != Token::Type::kVariable) FailAt(v, "a parameter ?variable");
           Next();
-          plan.params.push_back(v.text);
+          plan.params.push_back(std::string(v.text));
           if (!PeekPunct(',')) break;
           Next();
         }
