@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <limits>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/language/literal_index.h"
 #include "framework/language/text_format.h"
 
 namespace rpd::induction {
@@ -196,11 +200,34 @@ Conjunction ObjectRelations(const world::World& world, const std::string& object
 }
 
 SpaceOverlap WorldSpaceOverlap(const world::World& world, const world::RelationOptions& options) {
-  return [&world, options](std::string_view ta, const Eigen::Vector3d& pa, std::string_view tb,
-                           const Eigen::Vector3d& pb) {
-    if (!world.TypeShape(ta) || !world.TypeShape(tb)) return false;
-    return world::SpaceRegionsOverlap(world, ta, pa, tb, pb, options);
+  // the types' shapes are read once: World::TypeShape scans the objects for a type that is not
+  // declared, and the backward trace asks for every pair of space atoms it compares
+  auto types = std::make_shared<world::World>();
+  for (const std::string& type : world.MovableTypes()) {
+    if (const auto shape = world.TypeShape(type)) types->DeclareType(type, *shape);
+  }
+  return [types, options](std::string_view ta, const Eigen::Vector3d& pa, std::string_view tb,
+                          const Eigen::Vector3d& pb) {
+    const auto& known = types->declared_types();
+    if (!known.count(std::string(ta)) || !known.count(std::string(tb))) return false;
+    return world::SpaceRegionsOverlap(*types, ta, pa, tb, pb, options);
   };
+}
+
+double WorldSpaceReach(const world::World& world, const world::RelationOptions& options) {
+  // overlapping regions have overlapping bounding boxes (world/shape.h: the test is exact for
+  // upright shapes and falls back to the boxes otherwise), and a region of type T at p is T's
+  // shape at Pose(p)
+  double extent = 0.0;
+  for (const std::string& type : world.MovableTypes()) {
+    const auto shape = world.TypeShape(type);
+    if (!shape) continue;
+    const world::Aabb box = world::ComputeAabb(*shape, world::Pose());
+    extent = std::max({extent, box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff()});
+  }
+  // regions overlap when they interpenetrate by more than the contact margin: a negative margin
+  // lets them overlap that far apart
+  return 2.0 * extent + std::max(0.0, -options.contact_margin) + 1e-3;
 }
 
 namespace {
@@ -230,6 +257,99 @@ Conjunction PostOrder(const Conjunction& relations) {
   return out;
 }
 
+// Fuse(Fuse(Fuse(E1, E2), E3), ...) for the demonstration, kept in place with its literals
+// indexed: a step costs the size of the group's effects (and a scan of the freed spaces still
+// listed, for the overlap test), not that of everything fused so far. Gives exactly what folding
+// Fuse gives (tests/induction/properties_test.cc compares them).
+class FusedEffects {
+ public:
+  // `reach`: WorldSpaceReach's promise for `overlap`
+  FusedEffects(const SpaceOverlap& overlap, double reach)
+      : overlap_(overlap), reach_(reach), add_(reach) {}
+
+  // *this = Fuse(*this, second, overlap)
+  void Append(const Effects& second) {
+    // the decisions that read `first` as it was before this step
+    std::vector<char> new_pre(second.pre.size()), new_del(second.del.size());
+    for (size_t i = 0; i < second.pre.size(); ++i) {
+      new_pre[i] = !add_.Contains(second.pre[i]) && !pre_.Contains(second.pre[i]);
+    }
+    for (size_t i = 0; i < second.del.size(); ++i) {
+      new_del[i] = !add_.Contains(second.del[i]) && !Contains(second.add, second.del[i]);
+    }
+    // adds of the first that the second undoes (a delete, an overlapping occupied place) or adds
+    // again (it comes again in the second's order)
+    for (const auto& d : second.del) {
+      add_.Kill(d);
+      if (!IsSpace(d)) continue;
+      add_.ForEachLiveSpaceNear(d.atom.args[1].position(), reach_,
+                                [&](const Literal& a) { return SpacesOverlap(a, d, overlap_); });
+    }
+    for (const auto& a : second.add) add_.Kill(a);
+    for (const auto& x : second.add) del_.Kill(x);
+    for (const auto& x : second.del) del_.Kill(x);
+    for (size_t i = 0; i < second.pre.size(); ++i) {
+      if (new_pre[i]) pre_.Push(second.pre[i]);
+    }
+    for (const auto& a : second.add) {
+      if (!add_.Contains(a)) add_.Push(a);
+    }
+    for (size_t i = 0; i < second.del.size(); ++i) {
+      if (new_del[i] && !del_.Contains(second.del[i])) del_.Push(second.del[i]);
+    }
+  }
+
+  Effects Get() const { return Effects{pre_.Live(), add_.Live(), del_.Live()}; }
+
+ private:
+  // one list of Effects, with the removed literals marked
+  class List {
+   public:
+    explicit List(double reach = std::numeric_limits<double>::infinity()) : spaces_(reach) {}
+    bool Contains(const Literal& l) const {
+      return index_.AnyMatch(
+          l.atom, [&](uint32_t id) { return alive_[id] && items_[id].negated == l.negated; });
+    }
+    // removes every listed literal that matches l
+    void Kill(const Literal& l) {
+      index_.ForEachMatch(l.atom, [&](uint32_t id) {
+        if (items_[id].negated == l.negated) alive_[id] = 0;
+      });
+    }
+    // removes every listed space literal within `reach` of p for which remove(literal) is true
+    template <class Remove>
+    void ForEachLiveSpaceNear(const Eigen::Vector3d& p, double reach, Remove&& remove) {
+      spaces_.ForEachNear(p, reach, [&](uint32_t id) {
+        if (alive_[id] && remove(items_[id])) alive_[id] = 0;
+      });
+    }
+    void Push(const Literal& l) {
+      items_.push_back(l);
+      const uint32_t id = static_cast<uint32_t>(items_.size() - 1);
+      alive_.push_back(1);
+      index_.Insert(&items_.back().atom, id);
+      if (IsSpace(l)) spaces_.Insert(l.atom.args[1].position(), id);
+    }
+    Conjunction Live() const {
+      Conjunction out;
+      for (size_t i = 0; i < items_.size(); ++i) {
+        if (alive_[i]) out.push_back(items_[i]);
+      }
+      return out;
+    }
+
+   private:
+    std::deque<Literal> items_;  // stable addresses for the index
+    std::vector<char> alive_;
+    language::SpaceGrid spaces_;
+    language::AtomIndex index_;
+  };
+
+  const SpaceOverlap& overlap_;
+  double reach_;
+  List pre_, add_, del_;
+};
+
 }  // namespace
 
 ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
@@ -240,9 +360,11 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
   const auto& ro = options.relations;
   const SpaceOverlap overlap = WorldSpaceOverlap(initial, ro);
   ft.bos.resize(bos.size());
+  FusedEffects demonstration(overlap, WorldSpaceReach(initial, ro));
   auto fail = [&](size_t i, const std::string& what) {
     ft.ok = false;
     ft.reason = fmt::format("BO {} ({}): {}", i + 1, FormatDemoBo(bos[i]), what);
+    ft.demonstration = demonstration.Get();
     return ft;
   };
   for (size_t gi = 0; gi < groups.size(); ++gi) {
@@ -361,6 +483,7 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
     } catch (const Error& error) {
       ft.ok = false;
       ft.reason = fmt::format("{}: {}", gt.name, error.what());
+      ft.demonstration = demonstration.Get();
       return ft;
     }
     Effects fused;
@@ -369,9 +492,10 @@ ForwardTrace TraceForward(const world::World& initial, const BoSequence& bos,
     std::stable_partition(fused.add.begin(), fused.add.end(),
                           [](const Literal& l) { return l.atom.predicate != "space"; });
     gt.effects = std::move(fused);
-    ft.demonstration = Fuse(ft.demonstration, gt.effects, overlap);
+    demonstration.Append(gt.effects);
     ft.groups.push_back(std::move(gt));
   }
+  ft.demonstration = demonstration.Get();
   ft.ok = true;
   return ft;
 }

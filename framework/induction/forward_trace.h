@@ -126,9 +126,14 @@ language::Conjunction ObjectRelations(const world::World& world, const std::stri
                                       const world::RelationOptions& options = {});
 
 /// The world's space-overlap test (world::SpaceRegionsOverlap) as a language::SpaceOverlapFn;
-/// unknown types or variables never overlap. `world` must outlive the function.
+/// unknown types or variables never overlap. The shapes of the world's types are read when the
+/// function is made (it does not refer to `world` afterwards).
 SpaceOverlap WorldSpaceOverlap(const world::World& world,
                                const world::RelationOptions& options = {});
+/// A reach for WorldSpaceOverlap (language::MatchOptions::space_reach): two space atoms of the
+/// world's types further apart than this along some axis never overlap (twice the largest extent
+/// of a type's bounding box from its base centre, plus 1 mm and any negative contact margin).
+double WorldSpaceReach(const world::World& world, const world::RelationOptions& options = {});
 
 /// "OG1", "OG2", ... for 0-based `index`.
 std::string GroupName(int index);

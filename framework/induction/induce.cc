@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/language/literal_index.h"
 #include "framework/language/text_format.h"
 
 namespace rpd::induction {
@@ -113,22 +114,38 @@ struct Replacements {
   }
 };
 
+// membership in a list of literals (LiteralsMatch), indexed; `literals` must outlive it
+class LiteralLookup {
+ public:
+  explicit LiteralLookup(const std::vector<Literal>& literals)
+      : literals_(literals), index_(literals.size()) {
+    for (size_t i = 0; i < literals.size(); ++i) {
+      index_.Insert(&literals[i].atom, static_cast<uint32_t>(i));
+    }
+  }
+  bool Contains(const Literal& l) const {
+    return index_.AnyMatch(l.atom, [&](uint32_t id) { return literals_[id].negated == l.negated; });
+  }
+
+ private:
+  const std::vector<Literal>& literals_;
+  language::AtomIndex index_;
+};
+
 Conjunction Without(const Conjunction& c, const std::vector<Literal>& drop) {
+  if (drop.empty()) return c;
+  const LiteralLookup dropped(drop);
   Conjunction out;
   for (const auto& l : c) {
-    const bool dropped = std::any_of(drop.begin(), drop.end(),
-                                     [&](const Literal& d) { return LiteralsMatch(l, d); });
-    if (!dropped) out.push_back(l);
+    if (!dropped.Contains(l)) out.push_back(l);
   }
   return out;
 }
 
 Condition WithoutLiterals(const Condition& c, const std::vector<Literal>& drop) {
   if (drop.empty()) return c;
-  return language::DropLiterals(c, [&](const Literal& l) {
-    return std::any_of(drop.begin(), drop.end(),
-                       [&](const Literal& d) { return LiteralsMatch(l, d); });
-  });
+  const LiteralLookup dropped(drop);
+  return language::DropLiterals(c, [&](const Literal& l) { return dropped.Contains(l); });
 }
 
 // anti-unification of group conditions (the loop body)
@@ -210,26 +227,42 @@ BackwardResult BackwardTrace(const std::vector<Effects>& effects, const Conjunct
   const size_t n = effects.size();
   r.roles.assign(n, GroupRole::kSuperfluous);
   r.conditions.assign(n, Condition::True());
-  Condition ui = Condition::FromConjunction(intention);
+  // UI stays one conjunction, and so does UPreC until the first conditioned group: both are kept
+  // indexed (language::IndexedConjunction), so a group costs the size of its own effects rather
+  // than that of everything the later groups require; the same results as the Condition algebra
+  language::IndexedConjunction ui(Condition::FromConjunction(intention), match.space_reach);
+  language::IndexedConjunction upre_single(Condition::True(), match.space_reach);
+  bool single = true;  // UPreC is upre_single; else upre
   Condition upre = Condition::True();
   for (size_t k = n; k-- > 0;) {
     const Conjunction post = effects[k].Post();
-    const Condition pre = Condition::FromConjunction(effects[k].pre);
-    if (!intention.empty() && language::Meets(post, ui, match)) {
+    Condition pre = Condition::FromConjunction(effects[k].pre);
+    // Meets(post, UI), and then UI := UI - post: subtracting removes literals exactly when it meets
+    if (!intention.empty() && ui.Subtract(post, match) > 0) {
       r.roles[k] = GroupRole::kIntended;
-      ui = language::Subtract(ui, post, match);
-      upre = language::Conjoin(pre, language::Subtract(upre, post, match));
-    } else if (language::Meets(post, upre, match)) {
+      if (single) {
+        upre_single.Subtract(post, match);
+        upre_single.ConjoinFront(pre);
+      } else {
+        upre = language::Conjoin(std::move(pre), language::Subtract(std::move(upre), post, match));
+      }
+    } else if (single ? upre_single.Meets(post, match) : language::Meets(post, upre, match)) {
       r.roles[k] = GroupRole::kConditioned;
+      if (single) {
+        upre = upre_single.ToCondition();
+        upre_single = language::IndexedConjunction();
+        single = false;
+      }
       const Conjunction met = language::MetLiterals(post, upre, match);
       r.conditions[k] = language::Negate(Condition::FromConjunction(met));
       // (UPreC - post) first: the later groups' requirements precede the branch group's own, as
       // in the seed's Figure 13 (its second disjunct: cyl2's literals, then cub1's)
-      upre = language::Disjoin(upre, language::Conjoin(language::Subtract(upre, post, match), pre));
+      Condition branch = language::Conjoin(language::Subtract(upre, post, match), std::move(pre));
+      upre = language::Disjoin(std::move(upre), std::move(branch));
     }
   }
-  r.precondition = upre;
-  r.unsatisfied_intention = ui;
+  r.precondition = single ? upre_single.ToCondition() : std::move(upre);
+  r.unsatisfied_intention = ui.ToCondition();
   return r;
 }
 
@@ -289,6 +322,7 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
 
   // 3. intention
   Conjunction intention;
+  const LiteralLookup lasting(plan.forward.demonstration.add);
   for (int k = 0; k < n; ++k) {
     dialog::IntentionQuestion q;
     q.group = k;
@@ -297,11 +331,7 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
     // the demonstration's lasting changes made by this group (seed: "the postconditions of the
     // demonstration that are related to the same Object Group")
     for (const auto& l : groups[k].effects.add) {
-      const auto& demo = plan.forward.demonstration.add;
-      if (std::any_of(demo.begin(), demo.end(),
-                      [&](const Literal& d) { return LiteralsMatch(d, l); })) {
-        q.atoms.push_back(l);
-      }
+      if (lasting.Contains(l)) q.atoms.push_back(l);
     }
     q.constants = Constants(q.atoms);
     for (const auto& c : q.constants) q.suggested_names.push_back(namer.Suggest(c));
@@ -315,6 +345,7 @@ InductionResult Induce(const world::World& initial, const BoSequence& input_bos,
   for (const auto& g : groups) effects.push_back(g.effects);
   language::MatchOptions match;
   match.space_overlap = WorldSpaceOverlap(initial, options.relations);
+  match.space_reach = WorldSpaceReach(initial, options.relations);
   const BackwardResult back = BackwardTrace(effects, intention, match);
   plan.roles = back.roles;
   Condition precondition = back.precondition;

@@ -1,5 +1,7 @@
 rpd_add_test(induction_paper_case_test SOURCES paper_case_test.cc DEPS rpd::induction rpd::oracles)
 rpd_add_test(induction_properties_test SOURCES properties_test.cc DEPS rpd::induction rpd::oracles)
+rpd_add_test(induction_forward_trace_test SOURCES forward_trace_test.cc DEPS rpd::induction)
+rpd_add_test(induction_induce_test SOURCES induce_test.cc DEPS rpd::induction)
 rpd_add_test(induction_bo_sequence_test SOURCES bo_sequence_test.cc DEPS rpd::induction rpd::oracles)
 rpd_add_test(induction_knowledge_base_test SOURCES knowledge_base_test.cc DEPS rpd::induction rpd::oracles)
 # `rpd induce` end to end (needs the whole rpd executable, which links every stage)
