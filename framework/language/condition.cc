@@ -237,13 +237,14 @@ bool NormalizeConjunction(Conjunction* conjunction) {
   } else {
     AtomIndex index(n);
     for (size_t r = 0; r < n; ++r) {
-      const uint32_t first = index.FirstMatch(c[r].atom);
+      // moved to the next free place first (a duplicate there is overwritten or cut off), so
+      // that the index can point at it when it is kept
+      if (w != r) c[w] = std::move(c[r]);
+      const uint32_t first = index.FirstMatchOrInsert(&c[w].atom, static_cast<uint32_t>(w));
       if (first != AtomIndex::kNone) {
-        if (c[first].negated != c[r].negated) return false;  // A and not A
+        if (c[first].negated != c[w].negated) return false;  // A and not A
         continue;
       }
-      if (w != r) c[w] = std::move(c[r]);
-      index.Insert(&c[w].atom, static_cast<uint32_t>(w));
       ++w;
     }
   }

@@ -27,8 +27,12 @@ uint64_t HashText(const std::string& s) { return std::hash<std::string_view>{}(s
 // scale: its slope is 1 / (1 + |x|)
 double LogScale(double x) { return std::copysign(std::log1p(std::abs(x)), x); }
 
+// floor(v / cell), clamped; any monotone function of v would do (queries and insertions use the
+// same one)
 int64_t CellOf(double v, double cell) {
-  return static_cast<int64_t>(std::clamp(std::floor(v / cell), -1e15, 1e15));
+  const double q = std::clamp(v / cell, -1e15, 1e15);
+  const int64_t i = static_cast<int64_t>(q);
+  return q < static_cast<double>(i) ? i - 1 : i;
 }
 
 // half-widths of the match windows, with slack for the rounding of the tests and of the scale
@@ -114,8 +118,9 @@ void AtomIndex::Grow() {
   }
 }
 
-void AtomIndex::Insert(const Atom* atom, uint32_t id) {
-  const Key k = KeyOf(*atom);
+void AtomIndex::Insert(const Atom* atom, uint32_t id) { InsertWithKey(KeyOf(*atom), atom, id); }
+
+void AtomIndex::InsertWithKey(const Key& k, const Atom* atom, uint32_t id) {
   if (!k.finite) {
     unkeyed_.push_back(Entry{0, atom, id});
     return;
@@ -140,6 +145,16 @@ uint64_t AtomIndex::HashOf(const Atom& atom) {
 uint32_t AtomIndex::FirstMatch(const Atom& query) const {
   uint32_t first = kNone;
   ForEachMatch(query, [&](uint32_t id) { first = std::min(first, id); });
+  return first;
+}
+
+uint32_t AtomIndex::FirstMatchOrInsert(const Atom* atom, uint32_t id) {
+  uint32_t first = kNone;
+  const Query q(*this, *atom);
+  q.Run([&](const Entry& e) {
+    if (e.id < first && AtomsMatch(*e.atom, *atom)) first = e.id;
+  });
+  if (first == kNone) InsertWithKey(q.key(), atom, id);
   return first;
 }
 

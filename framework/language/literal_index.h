@@ -56,6 +56,8 @@ class AtomIndex {
 
   /// The smallest id among the inserted atoms that match `query`, or kNone.
   uint32_t FirstMatch(const Atom& query) const;
+  /// FirstMatch(*atom); when that is kNone, also Insert(atom, id) (one key computation for both).
+  uint32_t FirstMatchOrInsert(const Atom* atom, uint32_t id);
   /// True when some inserted atom matches `query` and fn(id) returns true for it.
   template <class Pred>
   bool AnyMatch(const Atom& query, Pred&& pred) const {
@@ -92,6 +94,7 @@ class AtomIndex {
     bool finite = true;                   // every continuous value (keyed or not) finite
   };
   static Key KeyOf(const Atom& atom);
+  void InsertWithKey(const Key& key, const Atom* atom, uint32_t id);
   static uint64_t CellHash(uint64_t discrete, const int64_t* cells, int n);
 
   class Query {
@@ -124,6 +127,8 @@ class AtomIndex {
         if (i == n) break;
       }
     }
+
+    const Key& key() const { return key_; }
 
    private:
     const AtomIndex& index_;
