@@ -1,9 +1,15 @@
 // rpd run CONFIG, rpd table RESULTS, rpd plot RESULTS, rpd merge RESULTS, rpd list ...
 //
 // rpd run exit codes: 0 every trial ran (failed outcomes are results); 3 some trial crashed
-// unexpectedly (recorded with its error); 2 a bad config or usage (nothing written).
+// unexpectedly, or was stopped by --max-trial-seconds / --max-trial-memory (recorded with its
+// error); 2 a bad config or usage (nothing written); 130 / 143 stopped by SIGINT / SIGTERM (every
+// finished trial stored; the command to rerun is printed).
 
+#include <algorithm>
+#include <cctype>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -14,6 +20,7 @@
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/logging.h"
+#include "framework/core/safe_path.h"
 #include "framework/experiment/mpi_transport.h"
 #include "framework/experiment/pipeline.h"
 #include "framework/experiment/plot.h"
@@ -26,7 +33,7 @@ namespace rpd::cli {
 namespace {
 
 std::string DatabaseIn(const std::string& results_dir) {
-  const std::string path = (std::filesystem::path(results_dir) / "results.sqlite").string();
+  const std::string path = core::JoinUnder(results_dir, "results.sqlite", "database");
   if (!std::filesystem::exists(path)) {
     throw IoError(
         fmt::format("{}: no results database (run `rpd run` or `rpd merge` first)", path));
@@ -50,23 +57,49 @@ void WriteReports(const std::string& results_dir, const std::string& title,
   for (const auto& [format, ext] :
        {std::pair<std::string, std::string>{"md", "md"}, {"csv", "csv"}, {"latex", "tex"}}) {
     const std::string text = experiment::FormatTable(table, format);
-    core::WriteFileAtomically(
-        (std::filesystem::path(results_dir) / fmt::format("table.{}", ext)).string(), text);
+    core::WriteFileAtomically(core::JoinUnder(results_dir, fmt::format("table.{}", ext), "table"),
+                              text);
     if (print && format == "md") std::fputs(text.c_str(), stdout);
   }
   if (experiment::PlottingAvailable() && !table.rows.empty() && !table.metrics.empty()) {
-    experiment::PlotTable(table, (std::filesystem::path(results_dir) / "plots").string(), title);
+    experiment::PlotTable(table, core::JoinUnder(results_dir, "plots", "plots"), title);
   }
 }
 
+struct RunArgs {
+  std::string config;
+  int jobs = 0;
+  std::string shard;
+  bool fresh = false;
+  std::string results_root = "results";
+  double max_trial_seconds = 0.0;
+  std::string max_trial_memory;
+};
+
+// a word as the shell reads it back
+std::string ShellQuoted(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./:=@%+-,", c);
+  });
+  if (plain) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// the command that finishes an interrupted run: the same options, never --fresh (which would
+// delete what was stored)
+std::string RerunCommand(const RunArgs& a) {
+  std::string out = "rpd run " + ShellQuoted(a.config);
+  if (a.results_root != "results") out += " --results " + ShellQuoted(a.results_root);
+  if (a.jobs > 0) out += fmt::format(" --jobs {}", a.jobs);
+  if (!a.shard.empty()) out += " --shard " + ShellQuoted(a.shard);
+  if (a.max_trial_seconds > 0) out += fmt::format(" --max-trial-seconds {}", a.max_trial_seconds);
+  if (!a.max_trial_memory.empty()) out += " --max-trial-memory " + ShellQuoted(a.max_trial_memory);
+  return out;
+}
+
 void AddExperimentCommands(CLI::App& app) {
-  struct RunArgs {
-    std::string config;
-    int jobs = 0;
-    std::string shard;
-    bool fresh = false;
-    std::string results_root = "results";
-  };
   auto run_args = std::make_shared<RunArgs>();
   auto* run = app.add_subcommand(
       "run", "run an experiment: every cell and trial of the config, results in results/NAME/");
@@ -78,13 +111,27 @@ void AddExperimentCommands(CLI::App& app) {
                   "I/N: run every N-th trial (0-based I) into results/NAME/shard-I-of-N.sqlite");
   run->add_flag("--fresh", run_args->fresh, "delete stored results first (a changed config)");
   run->add_option("--results", run_args->results_root, "results root folder (default: results)");
+  run->add_option("--max-trial-seconds", run_args->max_trial_seconds,
+                  "stop a trial that runs longer (recorded crashed: timeout; the run goes on); "
+                  "trials then run in child processes")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--max-trial-memory", run_args->max_trial_memory,
+                  "stop a trial whose process grows past this resident size, e.g. 4G (recorded "
+                  "crashed: memory; the run goes on); trials then run in child processes");
   run->callback([run_args] {
     const experiment::Experiment e = experiment::LoadExperiment(run_args->config);
     experiment::RunOptions options;
-    options.results_dir = (std::filesystem::path(run_args->results_root) / e.base.name).string();
+    options.results_dir = core::JoinUnder(run_args->results_root, e.base.name, "name");
     options.jobs = run_args->jobs;
     options.fresh = run_args->fresh;
     options.provenance = FullProvenance();
+    options.max_trial_seconds = run_args->max_trial_seconds;
+    if (!run_args->max_trial_memory.empty()) {
+      options.max_trial_memory =
+          experiment::ParseMemorySize(run_args->max_trial_memory, "--max-trial-memory");
+    }
+    options.handle_signals = true;
+    options.rerun_command = RerunCommand(*run_args);
     if (!run_args->shard.empty()) {
       const auto slash = run_args->shard.find('/');
       try {
@@ -108,8 +155,23 @@ void AddExperimentCommands(CLI::App& app) {
         },
         options);
     if (experiment::MpiContext::Get().rank != 0) return;
-    std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed: %s\n", summary.ran,
-                 summary.skipped, summary.crashed, summary.database.c_str());
+    std::string limits;
+    if (summary.timed_out > 0 || summary.out_of_memory > 0) {
+      limits = fmt::format(" ({} timeout, {} memory)", summary.timed_out, summary.out_of_memory);
+    }
+    if (summary.stopped_by != 0) {
+      // no tables for a partial run: they would look complete
+      std::fprintf(stderr,
+                   "rpd run: stopped by %s: %d trials ran, %d already stored, %d crashed%s, %d "
+                   "not run: %s\nrpd run: rerun to finish: %s\n",
+                   summary.stopped_by == SIGINT ? "SIGINT" : "SIGTERM", summary.ran,
+                   summary.skipped, summary.crashed, limits.c_str(), summary.not_run,
+                   summary.database.c_str(), options.rerun_command.c_str());
+      throw ExitCode{128 + summary.stopped_by};
+    }
+    std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed%s: %s\n",
+                 summary.ran, summary.skipped, summary.crashed, limits.c_str(),
+                 summary.database.c_str());
     if (options.shard_count == 1) WriteReports(options.results_dir, e.base.name, e.base.report, true);
     if (summary.crashed > 0) throw ExitCode{3};
   });
@@ -145,9 +207,9 @@ void AddExperimentCommands(CLI::App& app) {
     if (!plot->get_subcommands().empty()) return;  // `rpd plot trace ...`
     if (plot_dir->empty()) throw ConfigError("rpd plot: expected RESULTS_DIR or `trace TRACE.csv`");
     const experiment::ResultsDb db(DatabaseIn(*plot_dir), true);
-    const auto files = experiment::PlotTable(experiment::BuildTable(db),
-                                             (std::filesystem::path(*plot_dir) / "plots").string(),
-                                             db.Meta("experiment"));
+    const auto files = experiment::PlotTable(
+        experiment::BuildTable(db), core::JoinUnder(*plot_dir, "plots", "plots"),
+        db.Meta("experiment"));
     for (const auto& f : files) std::printf("%s\n", f.c_str());
   });
 

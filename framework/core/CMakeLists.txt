@@ -8,7 +8,7 @@ configure_file(build_info.h.in ${RPD_GENERATED_DIR}/framework/core/build_info.h 
 
 rpd_add_library(core
   SOURCES atomic_file.cc distribution.cc error.cc logging.cc progress.cc provenance.cc random.cc
-          yaml_archive.cc
+          safe_path.cc yaml_archive.cc
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp fmt::fmt spdlog::spdlog)
 add_dependencies(rpd_core rpd_git_revision)
 target_include_directories(rpd_core PRIVATE ${RPD_GENERATED_DIR})

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "framework/analysis/segmenter.h"
+#include "framework/core/safe_path.h"
 #include "framework/core/yaml_archive.h"
 
 namespace rpd::experiment {
@@ -115,7 +116,13 @@ struct ExperimentConfig {
 
   template <class A>
   void Serialize(A* a) {
-    a->Visit("name", &name, core::Required{}, core::Doc{"results go to results/NAME/"});
+    a->Visit("name", &name, core::Required{},
+             core::Doc{"results go to results/NAME/; a plain name (letters, digits, _, - and ., "
+                       "not starting with .)"});
+    // the name becomes a folder under the results root: never a path
+    if (a->reading() && !core::IsPlainName(name)) {
+      a->Fail("name", fmt::format("expected {}; got '{}'", core::PlainNameRule(), name));
+    }
     a->Visit("description", &description);
     a->Visit("scenario", &scenario,
              core::Doc{"scenario name (datasets/scenarios/NAME.yaml) or path"});

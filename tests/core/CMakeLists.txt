@@ -10,3 +10,4 @@ add_test(NAME core_git_revision_dirty
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_revision
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision_test.cmake)
+rpd_add_test(core_safe_path_test SOURCES safe_path_test.cc DEPS rpd::core)
