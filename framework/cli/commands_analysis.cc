@@ -19,6 +19,7 @@
 #include "framework/core/error.h"
 #include "framework/core/progress.h"
 #include "framework/core/random.h"
+#include "framework/core/safe_path.h"
 #include "framework/core/yaml_archive.h"
 #include "framework/trace/trace_io.h"
 
@@ -196,7 +197,7 @@ void AddSynthesizeCommand(CLI::App& app) {
     for (int i = 0; i < count; ++i) {
       const std::uint64_t s = core::DeriveSeed(seed, "synthetic", std::to_string(i));
       trace::WriteTrace(analysis::GenerateSyntheticTrace(o, s),
-                        fmt::format("{}/synthetic_{:03d}.csv", out, i));
+                        core::JoinUnder(out, fmt::format("synthetic_{:03d}.csv", i), "--out"));
       bar.Advance();
     }
     bar.Finish();

@@ -20,6 +20,7 @@
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/random.h"
+#include "framework/core/safe_path.h"
 #include "framework/core/yaml_archive.h"
 #include "framework/demo/generate.h"
 #include "framework/execution/execution.h"
@@ -158,6 +159,11 @@ void AddExecuteCommands(CLI::App& app) {
   worlds_cmd->callback([] {
     const world::Scenario s = world::LoadScenario(demo::ResolveScenarioPath(w_scenario));
     const language::Condition goal = execution::TaskGoal(s);
+    // every file goes inside --out, checked before anything is written
+    const std::string labels_path = core::JoinUnder(w_out, "labels.yaml", "--out");
+    for (int i = 1; i <= w_count; ++i) {
+      core::JoinUnder(w_out, fmt::format("world_{:04d}.yaml", i), "--out");
+    }
     std::filesystem::create_directories(w_out);
     WorldLabels labels;
     labels.scenario = s.name();
@@ -168,10 +174,10 @@ void AddExecuteCommands(CLI::App& app) {
       WorldLabel l;
       l.file = name + ".yaml";
       l.feasible = execution::GoalFeasible(w, goal, Blockers(s), {}, &l.reason);
-      world::SaveWorldFile(w, w_out + "/" + l.file);
+      world::SaveWorldFile(w, core::JoinUnder(w_out, l.file, "--out"));
       labels.worlds.push_back(l);
     }
-    core::SaveYamlFile(labels, w_out + "/labels.yaml");
+    core::SaveYamlFile(labels, labels_path);
     int feasible = 0;
     for (const auto& l : labels.worlds) feasible += l.feasible ? 1 : 0;
     std::printf("%d worlds in %s (%d feasible)\n", w_count, w_out.c_str(), feasible);

@@ -172,7 +172,8 @@ void AddExperimentCommands(CLI::App& app) {
     std::fprintf(stderr, "rpd run: %d trials ran, %d already stored, %d crashed%s: %s\n",
                  summary.ran, summary.skipped, summary.crashed, limits.c_str(),
                  summary.database.c_str());
-    if (options.shard_count == 1) WriteReports(options.results_dir, e.base.name, e.base.report, true);
+    if (options.shard_count == 1)
+      WriteReports(options.results_dir, e.base.name, e.base.report, true);
     if (summary.crashed > 0) throw ExitCode{3};
   });
 
@@ -207,9 +208,9 @@ void AddExperimentCommands(CLI::App& app) {
     if (!plot->get_subcommands().empty()) return;  // `rpd plot trace ...`
     if (plot_dir->empty()) throw ConfigError("rpd plot: expected RESULTS_DIR or `trace TRACE.csv`");
     const experiment::ResultsDb db(DatabaseIn(*plot_dir), true);
-    const auto files = experiment::PlotTable(
-        experiment::BuildTable(db), core::JoinUnder(*plot_dir, "plots", "plots"),
-        db.Meta("experiment"));
+    const auto files =
+        experiment::PlotTable(experiment::BuildTable(db),
+                              core::JoinUnder(*plot_dir, "plots", "plots"), db.Meta("experiment"));
     for (const auto& f : files) std::printf("%s\n", f.c_str());
   });
 

@@ -10,6 +10,7 @@
 
 #include "framework/core/error.h"
 #include "framework/core/progress.h"
+#include "framework/core/safe_path.h"
 #include "framework/robot/robot_model.h"
 #include "framework/trace/trace_io.h"
 
@@ -56,14 +57,23 @@ GenerateReport GenerateTraces(const GenerateOptions& options) {
   const world::Scenario scenario = world::LoadScenario(ResolveScenarioPath(options.scenario));
   const OperatorProfile profile = LoadOperatorProfile(options.profile);
   const robot::RobotModel model = robot::LoadRobotModel(ResolveDataPath(options.robot));
+  // every file goes inside --out, checked before anything is written
+  const std::string demonstrator_path =
+      core::JoinUnder(options.out_dir, "demonstrator.yaml", "--out");
+  const std::string profile_path = core::JoinUnder(options.out_dir, "profile.yaml", "--out");
+  std::vector<std::string> trace_paths;
+  for (int i = 0; i < options.count; ++i) {
+    trace_paths.push_back(core::JoinUnder(
+        options.out_dir, fmt::format("{}_{:04d}.csv", scenario.name(), i), "scenario name"));
+  }
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec) {
     throw IoError(
         fmt::format("{}: cannot create the output folder: {}", options.out_dir, ec.message()));
   }
-  core::SaveYamlFile(options.config, (fs::path(options.out_dir) / "demonstrator.yaml").string());
-  core::SaveYamlFile(profile, (fs::path(options.out_dir) / "profile.yaml").string());
+  core::SaveYamlFile(options.config, demonstrator_path);
+  core::SaveYamlFile(profile, profile_path);
 
   GenerateReport report;
   core::Progress progress(
@@ -79,8 +89,7 @@ GenerateReport GenerateTraces(const GenerateOptions& options) {
       continue;
     }
     d.trace.metadata.extra["batch"] = {{"seed", options.seed}, {"index", i}};
-    const std::string path =
-        (fs::path(options.out_dir) / fmt::format("{}_{:04d}.csv", scenario.name(), i)).string();
+    const std::string& path = trace_paths[static_cast<std::size_t>(i)];
     trace::WriteTrace(d.trace, path);
     report.written.push_back(path);
   }

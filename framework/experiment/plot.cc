@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/core/safe_path.h"
 
 #ifdef RPD_HAVE_PLPLOT
 #include <plplot/plstream.h>
@@ -186,7 +187,8 @@ std::vector<std::string> PlotTable(const Table& table, const std::string& out_di
     if (series.empty()) continue;
     for (const auto& [device, ext] : {std::pair<std::string, std::string>{"pngcairo", "png"},
                                       std::pair<std::string, std::string>{"svgcairo", "svg"}}) {
-      const std::string file = (fs::path(out_dir) / fmt::format("{}.{}", metric, ext)).string();
+      const std::string file =
+          core::JoinUnder(out_dir, fmt::format("{}.{}", metric, ext), "metric");
       Draw(device, file, metric, x_label, title, series, numeric_x, categories);
       if (!fs::exists(file)) throw IoError(fmt::format("{}: PLplot wrote nothing", file));
       written.push_back(file);

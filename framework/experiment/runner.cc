@@ -87,7 +87,8 @@ std::vector<TrialHook> ReadTrialHooks() {
     }
     const auto number = [&](const std::string& t) -> int {
       if (t == "*") return -1;
-      if (t.empty() || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      if (t.empty() ||
+          !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }))
         fail();
       return std::stoi(t);
     };
@@ -114,7 +115,8 @@ std::vector<TrialHook> ReadTrialHooks() {
 void ApplyTrialHooks(const std::vector<TrialHook>& hooks, int cell, int trial) {
   for (const TrialHook& h : hooks) {
     if ((h.cell >= 0 && h.cell != cell) || (h.trial >= 0 && h.trial != trial)) continue;
-    if (h.sleep_seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(h.sleep_seconds));
+    if (h.sleep_seconds > 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(h.sleep_seconds));
     if (h.allocate_mib > 0) {
       // touch every page so that it counts as resident; volatile so that it is not elided
       std::vector<std::unique_ptr<char[]>> blocks;
@@ -178,15 +180,17 @@ class StopSignals {
       CopyMessage(fmt::format("\nrpd run: {} again: the running trials are abandoned (not "
                               "stored; they run again on resume); every stored trial is kept\n{}",
                               name, rerun),
-                  g_abandon_message[slot], sizeof g_abandon_message[slot],
-                  &g_abandon_length[slot]);
+                  g_abandon_message[slot], sizeof g_abandon_message[slot], &g_abandon_length[slot]);
     }
     struct sigaction action {};
     action.sa_handler = OnStopSignal;
     sigemptyset(&action.sa_mask);
     action.sa_flags = SA_RESTART;
-    ::sigaction(SIGINT, &action, &old_int_);
-    ::sigaction(SIGTERM, &action, &old_term_);
+    // a signal the caller ignores stays ignored (a shell's background job ignores SIGINT)
+    ::sigaction(SIGINT, nullptr, &old_int_);
+    ::sigaction(SIGTERM, nullptr, &old_term_);
+    if (old_int_.sa_handler != SIG_IGN) ::sigaction(SIGINT, &action, nullptr);
+    if (old_term_.sa_handler != SIG_IGN) ::sigaction(SIGTERM, &action, nullptr);
   }
   ~StopSignals() {
     if (!enabled_) return;
@@ -311,9 +315,9 @@ struct Worker {
 };
 
 // a worker's life: read trial indices, run them, send results; _exit at end of input
-[[noreturn]] void WorkerMain(int commands, int results, pid_t parent,
-                             const Experiment& experiment, const std::vector<TrialRef>& todo,
-                             const TrialFunction& run_trial, const std::vector<TrialHook>& hooks) {
+[[noreturn]] void WorkerMain(int commands, int results, pid_t parent, const Experiment& experiment,
+                             const std::vector<TrialRef>& todo, const TrialFunction& run_trial,
+                             const std::vector<TrialHook>& hooks) {
   ::signal(SIGINT, SIG_IGN);  // the parent decides what a signal means
   ::signal(SIGTERM, SIG_IGN);
   ::signal(SIGPIPE, SIG_DFL);
@@ -367,8 +371,8 @@ class ProcessPool {
       queues_[todo_[i].cell].push_back(static_cast<long>(i));
     }
     left_ = todo_.size();
-    workers_.resize(static_cast<std::size_t>(
-        std::max(1, std::min<int>(jobs, static_cast<int>(todo_.size())))));
+    workers_.resize(
+        static_cast<std::size_t>(std::max(1, std::min<int>(jobs, static_cast<int>(todo_.size())))));
     while (true) {
       const bool stop = StopRequested();
       for (Worker& w : workers_) {
@@ -380,8 +384,8 @@ class ProcessPool {
           Retire(&w);
         }
       }
-      const bool busy = std::any_of(workers_.begin(), workers_.end(),
-                                    [](const Worker& w) { return w.job >= 0; });
+      const bool busy =
+          std::any_of(workers_.begin(), workers_.end(), [](const Worker& w) { return w.job >= 0; });
       if (!busy) break;
       Wait(store, progress);
     }
@@ -462,8 +466,7 @@ class ProcessPool {
     w->pid = -1;
   }
 
-  void Finish(Worker* w, TrialResult result, const StoreFunction& store,
-              core::Progress* progress) {
+  void Finish(Worker* w, TrialResult result, const StoreFunction& store, core::Progress* progress) {
     const TrialRef ref = todo_[static_cast<std::size_t>(w->job)];
     const Cell& cell = experiment_.cells[static_cast<std::size_t>(ref.cell)];
     w->job = -1;
@@ -486,9 +489,8 @@ class ProcessPool {
     } else if (WIFSIGNALED(status)) {
       result.error = fmt::format("the trial's process died: {}", ::strsignal(WTERMSIG(status)));
     } else {
-      result.error =
-          fmt::format("the trial's process exited with code {} before its result",
-                      WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+      result.error = fmt::format("the trial's process exited with code {} before its result",
+                                 WIFEXITED(status) ? WEXITSTATUS(status) : -1);
     }
     result.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - w->started).count();
@@ -541,14 +543,16 @@ class ProcessPool {
       if (w.job < 0 || !w.killed_for.empty()) continue;
       const double seconds = std::chrono::duration<double>(now - w.started).count();
       if (options_.max_trial_seconds > 0 && seconds > options_.max_trial_seconds) {
-        w.killed_for = fmt::format("{}the trial ran longer than --max-trial-seconds {} and was "
-                                   "stopped",
-                                   kTimeoutError, options_.max_trial_seconds);
+        w.killed_for = fmt::format(
+            "{}the trial ran longer than --max-trial-seconds {} and was "
+            "stopped",
+            kTimeoutError, options_.max_trial_seconds);
       } else if (options_.max_trial_memory > 0 &&
                  ResidentBytes(w.pid) > options_.max_trial_memory) {
-        w.killed_for = fmt::format("{}the trial's process grew past --max-trial-memory {} "
-                                   "resident and was stopped",
-                                   kMemoryError, FormatBytes(options_.max_trial_memory));
+        w.killed_for = fmt::format(
+            "{}the trial's process grew past --max-trial-memory {} "
+            "resident and was stopped",
+            kMemoryError, FormatBytes(options_.max_trial_memory));
       }
       if (!w.killed_for.empty()) ::kill(w.pid, SIGKILL);
     }
@@ -571,7 +575,8 @@ void RunInChildren(const Experiment& experiment, const std::vector<TrialRef>& to
                    core::Progress* progress) {
   if (todo.empty()) return;
   // a write to a worker that just died must not end this process
-  struct sigaction ignore {}, old {};
+  struct sigaction ignore {
+  }, old{};
   ignore.sa_handler = SIG_IGN;
   sigemptyset(&ignore.sa_mask);
   ::sigaction(SIGPIPE, &ignore, &old);
@@ -589,9 +594,9 @@ void RunInChildren(const Experiment& experiment, const std::vector<TrialRef>& to
 
 std::int64_t ParseMemorySize(const std::string& text, std::string_view what) {
   const auto fail = [&] {
-    throw ConfigError(fmt::format(
-        "{}: expected a memory size such as 512M, 2G or 1.5GiB (at least 1M); got '{}'", what,
-        text));
+    throw ConfigError(
+        fmt::format("{}: expected a memory size such as 512M, 2G or 1.5GiB (at least 1M); got '{}'",
+                    what, text));
   };
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
@@ -633,8 +638,8 @@ RunSummary RunExperiment(const Experiment& experiment, const TrialFunction& run_
                                   options.max_trial_seconds));
   }
   if (options.max_trial_memory < 0) {
-    throw ConfigError(fmt::format("--max-trial-memory: expected a size > 0; got {}",
-                                  options.max_trial_memory));
+    throw ConfigError(
+        fmt::format("--max-trial-memory: expected a size > 0; got {}", options.max_trial_memory));
   }
   const MpiContext mpi = MpiContext::Get();
   if (mpi.size > 1 && options.shard_count > 1) {

@@ -54,13 +54,13 @@ struct RunOptions {
   int jobs = 0;             // 0: the machine's cores
   int shard_index = 0;      // 0-based
   int shard_count = 1;
-  bool fresh = false;           // delete stored results first
-  bool progress = true;         // a progress bar when stderr is a terminal
-  core::Provenance provenance;  // recorded in a new database
-  double max_trial_seconds = 0.0;      // > 0: trials in child processes, stopped past this
-  std::int64_t max_trial_memory = 0;   // bytes; > 0: trials in child processes, stopped past this
-  bool handle_signals = false;         // SIGINT/SIGTERM stop the run (see the file comment)
-  std::string rerun_command;           // printed when a second signal abandons the run
+  bool fresh = false;                 // delete stored results first
+  bool progress = true;               // a progress bar when stderr is a terminal
+  core::Provenance provenance;        // recorded in a new database
+  double max_trial_seconds = 0.0;     // > 0: trials in child processes, stopped past this
+  std::int64_t max_trial_memory = 0;  // bytes; > 0: trials in child processes, stopped past this
+  bool handle_signals = false;        // SIGINT/SIGTERM stop the run (see the file comment)
+  std::string rerun_command;          // printed when a second signal abandons the run
 };
 
 struct RunSummary {

@@ -8,6 +8,7 @@
 
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
+#include "framework/core/safe_path.h"
 #include "framework/language/text_format.h"
 
 namespace rpd::induction {
@@ -16,13 +17,6 @@ namespace {
 using language::Condition;
 using language::Operator;
 using language::Term;
-
-bool IsIdentifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])))) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  });
-}
 
 struct Objectify {
   std::vector<std::string> objects;  // movable object names of the world
@@ -81,9 +75,16 @@ void RenameCalls(std::vector<Operator>* body, const std::string& prefix,
 
 }  // namespace
 
+bool IsPlanName(const std::string& s) {
+  const auto ascii_letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  if (s.empty() || s.size() > 200 || !ascii_letter(s[0])) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [&](char c) { return ascii_letter(c) || (c >= '0' && c <= '9') || c == '_'; });
+}
+
 StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
                           const std::string& name, const std::string& scenario) {
-  if (!IsIdentifier(name)) {
+  if (!IsPlanName(name)) {
     throw DataError(fmt::format("knowledge base: expected a plan name (a letter, then letters, "
                                 "digits or _); got '{}'",
                                 name));
@@ -194,8 +195,9 @@ void KnowledgeBase::Store(const StoredPlan& plan) {
     throw IoError(fmt::format("knowledge base {}: cannot create the directory: {}", directory_,
                               ec.message()));
   }
-  core::WriteFileAtomically(directory_ + "/" + plan.entry.file,
-                            language::FormatPlanFile(plan.file));
+  const std::string plan_path = core::JoinUnder(directory_, plan.entry.file, "knowledge base plan");
+  const std::string index_path = core::JoinUnder(directory_, "index.yaml", "knowledge base index");
+  core::WriteFileAtomically(plan_path, language::FormatPlanFile(plan.file));
   auto it = std::find_if(index_.plans.begin(), index_.plans.end(),
                          [&](const KnowledgeEntry& e) { return e.name == plan.entry.name; });
   if (it != index_.plans.end()) {
@@ -203,7 +205,7 @@ void KnowledgeBase::Store(const StoredPlan& plan) {
   } else {
     index_.plans.push_back(plan.entry);
   }
-  core::SaveYamlFile(index_, directory_ + "/index.yaml");
+  core::SaveYamlFile(index_, index_path);
 }
 
 language::PlanFile KnowledgeBase::Load(const std::string& name) const {
@@ -211,7 +213,7 @@ language::PlanFile KnowledgeBase::Load(const std::string& name) const {
   if (!e) {
     throw DataError(fmt::format("knowledge base {}: no plan named '{}'", directory_, name));
   }
-  const std::string path = directory_ + "/" + e->file;
+  const std::string path = core::JoinUnder(directory_, e->file, "knowledge base plan");
   return language::ParsePlanFile(core::ReadFile(path), path);
 }
 

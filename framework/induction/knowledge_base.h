@@ -24,8 +24,8 @@
 //           role: intended                   # intended | conditioned | loop
 //           object: cyl1                     # the variable standing for the gripped object
 //           type: cylinder
-//           grasp_offset: [0, 0, 0.02]       # TCP at the grip minus the object's reference point, m
-//           place: [-0.068, 0.24, 0.53]      # the object's reference point after the ungrip, m
+//           grasp_offset: [0, 0, 0.02]       # TCP at the grip minus the object's reference point,
+//           m place: [-0.068, 0.24, 0.53]      # the object's reference point after the ungrip, m
 //           place_support: shelf9            # what it rested on / in there
 //
 // Which symbols are objects: the movable objects of the demonstration's world (supports,
@@ -37,6 +37,7 @@
 
 #include <Eigen/Core>
 
+#include "framework/core/safe_path.h"
 #include "framework/core/yaml_archive.h"
 #include "framework/induction/induce.h"
 #include "framework/language/operator.h"
@@ -63,6 +64,9 @@ struct KnowledgeGroup {
   }
 };
 
+/// Whether `name` can name a stored plan: a letter, then letters, digits or '_'.
+bool IsPlanName(const std::string& name);
+
 struct KnowledgeEntry {
   std::string name;
   std::string file;
@@ -76,6 +80,16 @@ struct KnowledgeEntry {
   void Serialize(Archive* a) {
     a->Visit("name", &name, core::Required{});
     a->Visit("file", &file, core::Required{});
+    // both name files inside the knowledge base: never a path
+    if (a->reading() && !IsPlanName(name)) {
+      a->Fail("name", fmt::format("expected a plan name (a letter, then letters, digits or _); "
+                                  "got '{}'",
+                                  name));
+    }
+    if (a->reading() && !core::IsPlainName(file)) {
+      a->Fail("file", fmt::format("expected a file name in the knowledge base ({}); got '{}'",
+                                  core::PlainNameRule(), file));
+    }
     a->Visit("scenario", &scenario);
     a->Visit("parameters", &parameters);
     a->Visit("disjuncts", &disjuncts, core::Range{0, 1e9});

@@ -106,5 +106,35 @@ TEST(KnowledgeBaseTest, DamagedIndexAndBadNamesAreErrors) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(KnowledgeBaseTest, IndexEntriesNamingPathsAreRefused) {
+  const std::string dir = TempDir("paths");
+  std::filesystem::create_directories(dir);
+  const auto index = [&](const std::string& entry) {
+    core::WriteFileAtomically(
+        dir + "/index.yaml", "format: rpd-knowledge-base\nversion: 1\nplans:\n  - " + entry + "\n");
+  };
+  index("{name: evil, file: ../../etc/passwd}");
+  EXPECT_THAT([&] { KnowledgeBase kb(dir); },
+              ::testing::ThrowsMessage<ConfigError>(
+                  HasSubstr("index.yaml:4:26: plans[0].file: expected a file name in the knowledge "
+                            "base (a plain name (letters, digits, _, - and ., not starting with "
+                            ".)); got '../../etc/passwd'")));
+  index("{name: /abs, file: abs.plan}");
+  EXPECT_THAT([&] { KnowledgeBase kb(dir); },
+              ::testing::ThrowsMessage<ConfigError>(
+                  HasSubstr("index.yaml:4:11: plans[0].name: expected a plan name")));
+  // a plan file that is a symbolic link out of the knowledge base is not read
+  const std::string outside = TempDir("paths_outside");
+  std::filesystem::create_directories(outside);
+  core::WriteFileAtomically(outside + "/p.plan", "plan p() { }\n");
+  std::filesystem::create_symlink(outside + "/p.plan", dir + "/p.plan");
+  index("{name: p, file: p.plan}");
+  const KnowledgeBase kb(dir);
+  EXPECT_THAT([&] { kb.Load("p"); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("through a symbolic link")));
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(outside);
+}
+
 }  // namespace
 }  // namespace rpd::induction

@@ -40,3 +40,25 @@ add_test(NAME integration_rpd_execute
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_execute_test.cmake)
 set_tests_properties(integration_rpd_execute PROPERTIES TIMEOUT 600
                      ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
+# names and output paths stay inside their folders: traversal, absolute names, symbolic links
+add_test(NAME integration_rpd_run_paths
+         COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_run_paths
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_paths_test.cmake)
+set_tests_properties(integration_rpd_run_paths PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
+# SIGTERM / SIGINT mid-run: exit 143 / 130, the rerun command, resume to the same table
+add_test(NAME integration_rpd_run_signals
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_signals_test.sh $<TARGET_FILE:rpd>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/rpd_run_signals)
+set_tests_properties(integration_rpd_run_signals PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
+# --max-trial-seconds / --max-trial-memory: same table when not hit; timeout and memory recorded
+add_test(NAME integration_rpd_run_limits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_limits_test.sh $<TARGET_FILE:rpd>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/rpd_run_limits)
+set_tests_properties(integration_rpd_run_limits PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")

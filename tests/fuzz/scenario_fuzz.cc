@@ -1,0 +1,18 @@
+// libFuzzer target for scenario files (datasets/scenarios/*.yaml): a rejection is an rpd::Error
+// "FILE:LINE:COL: key.path: ...", never another exception or a crash.
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "framework/world/scenario.h"
+#include "tests/fuzz/fuzz_check.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace rpd;
+  if (size > 1 << 16) return 0;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  fuzz::Accepts([&] { world::LoadScenarioString(text, "fuzz.yaml"); }, "fuzz.yaml", text,
+                fuzz::Position::kLineColumn);
+  return 0;
+}
