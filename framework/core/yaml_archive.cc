@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "framework/core/text_position.h"
+
 namespace rpd::core::internal {
 
 std::string Where(std::string_view file, const YAML::Mark& mark) {
@@ -285,7 +287,19 @@ YAML::Node ParseYaml(std::string_view text, std::string_view file_name) {
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::ParserException& e) {
-    throw ParseError(fmt::format("{}: YAML syntax error: {}", Where(file_name, e.mark), e.msg));
+    // yaml-cpp may place an error past the end of its line or of the text (an escape cut by the
+    // end of the input; bytes it decodes as UTF-16 or UTF-32): name the nearest position that
+    // exists
+    YAML::Mark mark = e.mark;
+    if (!mark.is_null()) {
+      const auto [lines, _] = LineColumnAt(text, text.size());
+      mark.line = std::clamp(mark.line, 0, lines - 1);
+      std::size_t start = 0;
+      for (int l = 0; l < mark.line; ++l) start = text.find('\n', start) + 1;
+      const std::size_t end = std::min(text.find('\n', start), text.size());
+      mark.column = std::clamp(mark.column, 0, static_cast<int>(end - start));
+    }
+    throw ParseError(fmt::format("{}: YAML syntax error: {}", Where(file_name, mark), e.msg));
   }
 }
 

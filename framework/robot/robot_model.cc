@@ -87,7 +87,10 @@ class Loader {
   // the pre-check: everything urdfdom would reject (or silently default), with positions
   void CheckXml(const std::string& xml) {
     TiXmlDocument doc;
-    doc.Parse(xml.c_str());
+    // byte columns, as every rpd message has them: tabs count one, and no UTF-8 decoding (a
+    // malformed multi-byte sequence made TinyXML step over a line end and name a column past it)
+    doc.SetTabSize(1);
+    doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_LEGACY);
     if (doc.Error()) {
       // TinyXML gives no position when the text ends inside a comment, a tag or an attribute
       // value (a truncated file): name the end of the file

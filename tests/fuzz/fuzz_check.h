@@ -53,6 +53,12 @@ inline void CheckMessage(const std::string& message, std::string_view file, std:
   const std::string text(input);
   std::string_view rest = message;
   const bool own = rest.substr(0, file.size()) == file && rest.substr(file.size(), 1) == ":";
+  // a text embedded in a field names its own positions: "FILE FIELD:LINE:COL: ..." (a segmenter
+  // model's YAML config)
+  if (!own && position == Position::kKey && rest.substr(0, file.size()) == file &&
+      rest.substr(file.size(), 1) == " " && message.find(": ", file.size()) != std::string::npos) {
+    return;
+  }
   if (!own) {
     // "OTHER:LINE..." where OTHER is an existing file
     const auto colon = message.find(':');
@@ -75,7 +81,19 @@ inline void CheckMessage(const std::string& message, std::string_view file, std:
     if (column >= 0) probe = after_line;
     rest = probe;
   }
-  if (position == Position::kLineColumn && column < 0) {
+  // a document without content (empty, blank or comments only) has no position to name
+  const auto contentless = [&] {
+    std::size_t at = 0;
+    while (at < input.size()) {
+      const std::size_t end = std::min(input.find('\n', at), input.size());
+      const std::string_view line = input.substr(at, end - at);
+      const std::size_t first = line.find_first_not_of(" \t\r");
+      if (first != std::string_view::npos && line[first] != '#') return false;
+      at = end + 1;
+    }
+    return true;
+  };
+  if (position == Position::kLineColumn && column < 0 && !(line < 0 && contentless())) {
     Finding("rejection has no LINE:COL", message, text);
   }
   if (position == Position::kLine && line < 0) Finding("rejection has no LINE", message, text);
