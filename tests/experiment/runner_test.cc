@@ -356,7 +356,8 @@ TEST(RunnerTest, OutputPathsLeavingTheResultsFolderAreRefused) {
     RunExperiment(e, SyntheticTrial, o);
     FAIL();
   } catch (const ConfigError& error) {
-    EXPECT_THAT(error.what(), ::testing::HasSubstr("cells: 'cells' resolves to " + outside));
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("cells: 'cells' resolves to " +
+                                                   fs::weakly_canonical(outside).string()));
   }
   // nothing was written, neither inside nor outside
   EXPECT_TRUE(fs::is_empty(outside));

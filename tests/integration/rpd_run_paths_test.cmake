@@ -30,9 +30,8 @@ endfunction()
 # the traversal of the issue: results/../../etc would be WORK_DIR/a/etc
 file(WRITE "${WORK_DIR}/a/b/traversal.yaml"
      "name: ../../etc\nscenario: paper_case\nevaluation: {worlds: 1, simulate: false}\n")
-expect_refused("traversal.yaml:1:7: name: expected a plain name (letters, digits, _, - and ., not "
-               "starting with .); got '../../etc'"
-               run traversal.yaml --results r4)
+set(plain "expected a plain name (letters, digits, _, - and ., not starting with .)")
+expect_refused("traversal.yaml:1:7: name: ${plain}; got '../../etc'" run traversal.yaml --results r4)
 file(WRITE "${WORK_DIR}/a/b/absolute.yaml" "name: ${WORK_DIR}/outside/x\nscenario: paper_case\n")
 expect_refused("absolute.yaml:1:7: name: expected a plain name" run absolute.yaml --results r4)
 file(WRITE "${WORK_DIR}/a/b/hidden.yaml" "name: .hidden\n")
