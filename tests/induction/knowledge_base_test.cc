@@ -116,13 +116,13 @@ TEST(KnowledgeBaseTest, IndexEntriesNamingPathsAreRefused) {
   index("{name: evil, file: ../../etc/passwd}");
   EXPECT_THAT([&] { KnowledgeBase kb(dir); },
               ::testing::ThrowsMessage<ConfigError>(
-                  HasSubstr("index.yaml:4:26: plans[0].file: expected a file name in the knowledge "
+                  HasSubstr("index.yaml:4:24: plans[0].file: expected a file name in the knowledge "
                             "base (a plain name (letters, digits, _, - and ., not starting with "
                             ".)); got '../../etc/passwd'")));
   index("{name: /abs, file: abs.plan}");
   EXPECT_THAT([&] { KnowledgeBase kb(dir); },
               ::testing::ThrowsMessage<ConfigError>(
-                  HasSubstr("index.yaml:4:11: plans[0].name: expected a plan name")));
+                  HasSubstr("index.yaml:4:12: plans[0].name: expected a plan name")));
   // a plan file that is a symbolic link out of the knowledge base is not read
   const std::string outside = TempDir("paths_outside");
   std::filesystem::create_directories(outside);
