@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/core/safe_path.h"
 #include "framework/world/test_world.h"
 #include "framework/world/world_file.h"
 
@@ -30,21 +31,28 @@ std::vector<LabelledWorld> DrawTestWorlds(const world::Scenario& scenario,
 
 void SaveLabelledWorlds(const std::vector<LabelledWorld>& worlds, const std::string& scenario,
                         std::uint64_t world_seed, const std::string& dir) {
+  // every file goes inside `dir`, checked before anything is written (core/safe_path.h)
+  const std::string labels_path = core::JoinUnder(dir, "labels.yaml", "the worlds folder");
+  std::vector<std::string> paths;
+  for (const LabelledWorld& w : worlds) {
+    paths.push_back(core::JoinUnder(dir, w.name + ".yaml", "the worlds folder"));
+  }
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IoError(fmt::format("{}: cannot create the folder: {}", dir, ec.message()));
   WorldLabels labels;
   labels.scenario = scenario;
   labels.seed = world_seed;
-  for (const LabelledWorld& w : worlds) {
+  for (std::size_t i = 0; i < worlds.size(); ++i) {
+    const LabelledWorld& w = worlds[i];
     WorldLabel l;
     l.file = w.name + ".yaml";
     l.feasible = w.feasible.value_or(true);
     l.reason = w.reason;
-    world::SaveWorldFile(w.world, (fs::path(dir) / l.file).string());
+    world::SaveWorldFile(w.world, paths[i]);
     labels.worlds.push_back(std::move(l));
   }
-  core::SaveYamlFile(labels, (fs::path(dir) / "labels.yaml").string());
+  core::SaveYamlFile(labels, labels_path);
 }
 
 std::vector<LabelledWorld> LoadLabelledWorlds(const std::string& dir) {

@@ -135,7 +135,7 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
   const std::vector<std::string> sweepable = SweepablePaths();
   for (const std::string& path : experiment.base.report.group_by) {
     if (std::find(sweepable.begin(), sweepable.end(), path) == sweepable.end()) {
-      core::internal::ThrowAt(
+      core::ThrowConfigErrorAt(
           file_name, MarkOf(base_node, "report.group_by"), "report.group_by",
           fmt::format("expected config paths (see `rpd list config`); got '{}'", path));
     }

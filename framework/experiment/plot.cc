@@ -12,6 +12,7 @@
 
 #include "framework/core/error.h"
 #include "framework/experiment/metric_catalogue.h"
+#include "framework/core/safe_path.h"
 
 #ifdef RPD_HAVE_PLPLOT
 #include <plplot/plstream.h>
@@ -287,7 +288,8 @@ std::vector<std::string> PlotTable(const Table& table, const std::string& out_di
     }
     for (const auto& [device, ext] : {std::pair<std::string, std::string>{"pngcairo", "png"},
                                       std::pair<std::string, std::string>{"svgcairo", "svg"}}) {
-      const std::string file = (fs::path(out_dir) / fmt::format("{}.{}", metric, ext)).string();
+      const std::string file =
+          core::JoinUnder(out_dir, fmt::format("{}.{}", metric, ext), "metric");
       std::error_code ec;
       fs::remove(file, ec);
       Draw(device, file, f);
