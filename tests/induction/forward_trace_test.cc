@@ -66,7 +66,7 @@ std::string Text(const Effects& e) {
 TEST(ForwardTraceTest, DemonstrationEqualsTheFoldOfFuseOverTheGroups) {
   for (const world::Scenario& s : Scenarios()) {
     SCOPED_TRACE(s.name());
-    const BoSequence bos = GroundTruthFromScenario(s);
+    const std::vector<trace::DemoBo> bos = GroundTruthFromScenario(s).bos;
     const GroupingResult grouping = FormObjectGroups(bos);
     ASSERT_TRUE(grouping.ok) << grouping.reason;
     const ForwardTrace ft = TraceForward(s.world, bos, grouping.groups);

@@ -96,7 +96,7 @@ TEST(BackwardTraceTest, MatchesTheConditionAlgebraOnEveryScenario) {
   ASSERT_GE(files.size(), 4u);
   for (const auto& file : files) {
     const world::Scenario s = world::LoadScenario(file);
-    const BoSequence bos = GroundTruthFromScenario(s);
+    const std::vector<trace::DemoBo> bos = GroundTruthFromScenario(s).bos;
     const GroupingResult grouping = FormObjectGroups(bos);
     ASSERT_TRUE(grouping.ok) << grouping.reason;
     const ForwardTrace ft = TraceForward(s.world, bos, grouping.groups);
