@@ -9,6 +9,7 @@ rpd_add_library(language
     text_format.cc
     json_format.cc
     translator.cc
+    valii.cc
     plan_check.cc
     world_state.cc
   PUBLIC_DEPS rpd::core rpd::trace rpd::world Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)

@@ -60,3 +60,4 @@ add_test(NAME language_world_without_heavy_dependencies
          COMMAND ${CMAKE_COMMAND} -DCLOSURE=${_rpd_closure_file} -DREADELF=${_rpd_readelf}
                  "-DEXECUTABLES=$<TARGET_FILE:language_text_format_test>;$<TARGET_FILE:language_world_integration_test>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/without_heavy_dependencies_test.cmake)
+rpd_add_test(language_valii_test SOURCES valii_test.cc DEPS rpd::language)
