@@ -14,4 +14,5 @@ rpd_add_library(execution
     test_worlds.cc
     plan_check.cc
     execution.cc
+    valii_run.cc
   PUBLIC_DEPS rpd::core rpd::trace rpd::world rpd::language rpd::robot rpd::induction fmt::fmt)

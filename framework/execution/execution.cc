@@ -3,17 +3,19 @@
 #include <chrono>
 #include <cmath>
 
+#include "framework/core/error.h"
 #include "framework/execution/backend.h"
 #include "framework/execution/executor.h"
 #include "framework/execution/sequencing.h"
+#include "framework/execution/valii_run_internal.h"
 #include "framework/language/translator.h"
 
 namespace rpd::execution {
 
 using language::BasicOperation;
 using language::Binding;
-using trace::BoKind;
 using language::Condition;
+using trace::BoKind;
 
 ExecutionOutcome ExecuteInstantiated(const ExecutablePlan& plan, const Binding& binding,
                                      const world::World& world, const Condition& goal,
@@ -48,6 +50,17 @@ ExecutionOutcome ExecutePlanInWorld(const ExecutablePlan& plan, const world::Wor
 ExecutionOutcome ExecuteProgram(const language::Program& program, const world::World& world,
                                 const Condition& goal, const ExecutionOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (options.simulate) {
+    // the program that is scored is the program that is emitted
+    if (options.robot == nullptr) {
+      throw ConfigError("execution: simulate is set but no robot model is given");
+    }
+    ExecutionOutcome out =
+        internal::RunTranslated(program, SequencedProgram{}, std::nullopt, world, goal, options);
+    out.plan = "program";
+    out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
   auto backend = internal::MakeBackend(options, false);
   internal::Executor ex(world, options, backend.get());
   if (ex.Start()) {

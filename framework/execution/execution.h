@@ -8,7 +8,9 @@
 //   outcome.h            OutcomeClass, SequencedProgram, ExecutionOutcome;
 //   scoring.h            TaskGoal, GoalFeasible, GoalHolds, Aggregate, LabelledWorld;
 //   test_worlds.h        DrawTestWorlds, SaveLabelledWorlds, LoadLabelledWorlds;
-//   plan_check.h         CheckPlan (an induced plan executed on its demonstration's world).
+//   plan_check.h         CheckPlan (an induced plan executed on its demonstration's world);
+//   valii_run.h          RunValII (a VAL II program run from a world: simulated execution runs
+//                        the translated program through it).
 // This header: the entry points. One trial is
 //   1. selection (SelectPlan); 2. instantiation (one binding of the unification);
 //   3. sequencing on the world model, by the plan interpreter (sequencing.h): branch and loop
@@ -34,9 +36,10 @@
 #include "framework/execution/scoring.h"
 #include "framework/execution/selection.h"
 #include "framework/execution/test_worlds.h"
-#include "framework/trace/bo_sequence.h"
+#include "framework/execution/valii_run.h"
 #include "framework/language/condition.h"
 #include "framework/language/operator.h"
+#include "framework/trace/bo_sequence.h"
 #include "framework/world/world.h"
 
 namespace rpd::execution {

@@ -11,8 +11,8 @@
 namespace rpd::execution::internal {
 
 using language::BasicOperation;
-using trace::BoKind;
 using language::Term;
+using trace::BoKind;
 
 Executor::Executor(const world::World& initial, const ExecutionOptions& o, Backend* backend)
     : w_(initial), o_(o), backend_(backend) {
@@ -53,6 +53,12 @@ bool Executor::Step(const BasicOperation& bo) {
     }
     const Eigen::Vector3d from = w_.manipulator().X_WT.position;
     const Eigen::Vector3d to = WithinReach(bo.kind, from, bo.destination.position());
+    // the program as run: a target lowered within reach is the one moved to (and translated)
+    if ((to - bo.destination.position()).norm() > 0.0) {
+      language::Frame f = bo.destination.frame();
+      f.p_WT = to;
+      program_.back().destination = Term::FrameTerm(f);
+    }
     if (!CheckPath(from, to)) return false;
     const MoveReport r = backend_->Move(bo.kind, from, to);
     time_ += r.duration;

@@ -66,6 +66,7 @@ struct ExecutionOutcome {
   double execution_time = 0.0;  // seconds (simulated, or estimated in symbolic mode)
   double wall_time = 0.0;       // seconds
   world::World final_world;
+  std::string valii;  // simulated runs: the VAL II text that ran (valii_run.h); else empty
 };
 
 }  // namespace rpd::execution

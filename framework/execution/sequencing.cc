@@ -1,10 +1,13 @@
 #include "framework/execution/sequencing.h"
 
 #include <chrono>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "framework/core/error.h"
 #include "framework/execution/scoring.h"
+#include "framework/execution/valii_run_internal.h"
 #include "framework/language/text_format.h"
 #include "framework/language/world_state.h"
 #include "framework/world/relations.h"
@@ -13,12 +16,12 @@ namespace rpd::execution::internal {
 
 using language::BasicOperation;
 using language::Binding;
-using trace::BoKind;
 using language::Condition;
 using language::Conjunction;
 using language::Literal;
 using language::Operator;
 using language::Term;
+using trace::BoKind;
 
 namespace {
 
@@ -301,10 +304,29 @@ ExecutionOutcome RunInstantiated(const ExecutablePlan& plan, const Binding& bind
                                  const world::World& world, const Condition& goal,
                                  const ExecutionOptions& o, bool dry_run) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto backend = MakeBackend(o, dry_run);
-  Executor ex(world, o, backend.get());
   core::RandomGenerator rng = core::DeriveStream(o.seed, o.key, "sequencing");
   PolicyInstantiator instantiator(o, &rng);
+  if (o.simulate && !dry_run) {
+    // simulated: sequence on the world model (no IK: the robot's own IK decides), then run the
+    // emitted VAL II program on the Simbody PUMA (valii_run_internal.h)
+    if (o.robot == nullptr) {
+      throw ConfigError("execution: simulate is set but no robot model is given");
+    }
+    ExecutionOptions planning_options = o;
+    planning_options.simulate = false;
+    SymbolicBackend planning(planning_options, /*check_ik=*/false);
+    Executor ex(world, planning_options, &planning);
+    Sequencer seq(plan, planning_options, &ex, &instantiator);
+    if (ex.Start()) seq.Run(binding);
+    std::optional<PlanningAbort> stopped;
+    if (ex.aborted()) stopped = PlanningAbort{*ex.aborted(), ex.reason()};
+    ExecutionOutcome out = RunTranslated(ex.program(), seq.out(), stopped, world, goal, o);
+    out.plan = plan.main().name;
+    out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+  auto backend = MakeBackend(o, dry_run);
+  Executor ex(world, o, backend.get());
   Sequencer seq(plan, o, &ex, &instantiator);
   if (ex.Start()) seq.Run(binding);
   ExecutionOutcome out = Finish(ex, std::move(seq.out()), world, goal, o, t0);

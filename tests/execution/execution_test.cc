@@ -262,10 +262,35 @@ TEST(ExecutionPaperCaseTest, Shelf9BlockedIsCorrectlyRefused) {
   EXPECT_EQ(m.refused, 1);
 }
 
+// Both paths really run: the symbolic one on the world model (IK checked), the simulated one the
+// emitted VAL II program on the Simbody PUMA; same class, same groups, the same goal relations in
+// both final worlds, objects within a few millimetres of each other.
 TEST(ExecutionPaperCaseTest, SymbolicAndSimulatedRunsAgree) {
   for (const world::World& w : {Paper().s.world, Shelf10Free(), CylindersMoved()}) {
-    const ExecutionOutcome r = ExecutePlanInWorld(Paper().plan, w, Paper().goal, Options(false));
-    EXPECT_EQ(r.outcome, OutcomeClass::kSucceeded) << r.reason;
+    const ExecutionOutcome sym = ExecutePlanInWorld(Paper().plan, w, Paper().goal, Options(false));
+    const ExecutionOutcome sim = ExecutePlanInWorld(Paper().plan, w, Paper().goal, Options(true));
+    EXPECT_EQ(sym.outcome, OutcomeClass::kSucceeded) << sym.reason;
+    EXPECT_EQ(sim.outcome, sym.outcome) << sim.reason;
+    EXPECT_TRUE(sym.valii.empty());
+    EXPECT_EQ(sim.valii.rfind(".PROGRAM rpdprogram\n", 0), 0u) << sim.valii;
+    ASSERT_EQ(sim.sequenced.groups.size(), sym.sequenced.groups.size());
+    for (size_t g = 0; g < sym.sequenced.groups.size(); ++g) {
+      EXPECT_EQ(sim.sequenced.groups[g].object, sym.sequenced.groups[g].object);
+    }
+    // the simulated run's BOs are the ones decoded from the text: as many as the symbolic run's
+    ASSERT_EQ(sim.sequenced.program.size(), sym.sequenced.program.size());
+    EXPECT_NEAR(sim.path_length, sym.path_length, 1e-3);
+    for (const char* atom : {"in(cyl1,shelf9)", "in(cyl2,shelf10)"}) {
+      const language::Condition c = language::ParseCondition(atom);
+      EXPECT_TRUE(language::Holds(c, language::StateOf(sym.final_world))) << atom;
+      EXPECT_TRUE(language::Holds(c, language::StateOf(sim.final_world))) << atom;
+    }
+    for (const world::Object& obj : sym.final_world.objects()) {
+      if (!obj.movable()) continue;
+      EXPECT_LT((sim.final_world.GetObject(obj.name).X_WO.position - obj.X_WO.position).norm(),
+                5e-3)
+          << obj.name;
+    }
   }
 }
 
@@ -422,6 +447,53 @@ TEST(ExecutionValIITest, DemonstrationWorldProgramMatchesGolden) {
       std::string(RPD_SOURCE_DIR) + "/tests/data/execution/paper_case_demonstration.v2";
   if (std::getenv("RPD_UPDATE_GOLDEN")) core::WriteFileAtomically(golden, text);
   EXPECT_EQ(text, core::ReadFile(golden));
+}
+
+// The program that is scored is the program that is emitted: the seed example's translated
+// program, read back from its text and run on the simulated PUMA, reaches the goal.
+TEST(ExecutionValIITest, TranslatedPaperCaseProgramReachesTheGoalOnThePuma) {
+  const ExecutionOutcome planned =
+      ExecutePlanInWorld(Paper().plan, Paper().s.world, Paper().goal, Options(false));
+  ASSERT_EQ(planned.outcome, OutcomeClass::kSucceeded) << planned.reason;
+  const std::string text = ValIIProgram(planned.sequenced.program, "papercase");
+  const language::ValIIProgram prog = language::ParseValII(text, "papercase.v2");
+  const ExecutionOutcome r = RunValII(prog, Paper().s.world, Paper().goal, Options(true));
+  ASSERT_EQ(r.outcome, OutcomeClass::kSucceeded) << r.reason;
+  EXPECT_EQ(r.plan, "papercase");
+  EXPECT_GT(r.execution_time, 1.0);
+  const language::SymbolicState end = language::StateOf(r.final_world);
+  for (const char* atom : {"in(cyl1,shelf9)", "in(cyl2,shelf10)", "type(cyl1,cylinder)",
+                           "type(cyl2,cylinder)", "not in(cub1,shelf10)"}) {
+    EXPECT_TRUE(language::Holds(language::ParseCondition(atom), end)) << atom;
+  }
+  // the same text at half speed: the same outcome, the moves take longer
+  std::string slow = text;
+  slow.insert(slow.find('\n') + 1, "    SPEED 50\n");
+  const ExecutionOutcome s =
+      RunValII(language::ParseValII(slow, "slow.v2"), Paper().s.world, Paper().goal, Options(true));
+  ASSERT_EQ(s.outcome, OutcomeClass::kSucceeded) << s.reason;
+  EXPECT_GT(s.execution_time, 1.3 * r.execution_time);
+  // symbolic execution of the same text gives the same class
+  EXPECT_EQ(RunValII(prog, Paper().s.world, Paper().goal, Options(false)).outcome,
+            OutcomeClass::kSucceeded);
+}
+
+TEST(ExecutionValIITest, ProgramsTheRobotCannotRunNameTheirStatement) {
+  // a location whose tool points sideways (A = 90)
+  const language::ValIIProgram prog = language::ParseValII(
+      ".PROGRAM side\n  SET l1 = TRANS(200, 200, 500, 0, 90, 0)\n  MOVE l1\n.END\n", "side.v2");
+  try {
+    RunValII(prog, Paper().s.world, Paper().goal, Options(true));
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("side.v2:3:3: expected a location whose tool points down"));
+  }
+  // a location beyond the reach: a classified outcome, the statement's target named
+  const language::ValIIProgram far = language::ParseValII(
+      ".PROGRAM far\n  SET l1 = TRANS(900, 0, 500, 0, 180, 0)\n  MOVE l1\n.END\n", "far.v2");
+  const ExecutionOutcome r = RunValII(far, Paper().s.world, Paper().goal, Options(true));
+  EXPECT_EQ(r.outcome, OutcomeClass::kIkUnreachable) << r.reason;
+  EXPECT_THAT(r.reason, HasSubstr("(900 0 500)"));
 }
 
 // ------------------------------------------------------------------ failure classes
