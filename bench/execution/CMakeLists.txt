@@ -1,3 +1,8 @@
 add_executable(bench_execution bench_execution.cc)
 target_link_libraries(bench_execution PRIVATE rpd::execution rpd::oracles benchmark::benchmark_main)
 target_compile_definitions(bench_execution PRIVATE RPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# symbolic and simulated execution compared (README.md "Symbolic and simulated execution")
+add_executable(bench_agreement agreement.cc)
+target_link_libraries(bench_agreement PRIVATE rpd::execution rpd::oracles fmt::fmt)
+target_compile_options(bench_agreement PRIVATE ${RPD_WARNING_FLAGS})
+target_compile_definitions(bench_agreement PRIVATE RPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

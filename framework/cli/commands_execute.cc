@@ -3,7 +3,8 @@
 //             [--seed N] [--robot URDF] [--valii OUT.v2]
 //   PLAN: a knowledge-base folder (every plan is a candidate) or one of its NAME.plan files.
 //   Prints one line per world (outcome class, plan, reason, path length, time) and the aggregate;
-//   --valii writes the VAL II program of the (last) world's executed program.
+//   --valii writes the VAL II program of the (last) world: with --simulate the text that ran on
+//   the PUMA (execution::RunValII), else the executed program translated.
 // rpd worlds --scenario FILE --count N --seed K --out DIR
 //   Draws worlds 0..N-1 of world seed K (DIR/world0.yaml, ...: execution::DrawTestWorlds, the
 //   draw an experiment trial with world seed K scores on) and DIR/labels.yaml, which says for
@@ -123,8 +124,12 @@ void AddExecuteCommands(CLI::App& app) {
         m.worlds, m.applicable, m.succeeded, m.refused, m.correctly_refused,
         m.needless_manipulations, m.mean_path_length, m.mean_execution_time);
     if (!valii_path.empty() && !outcomes.empty()) {
-      core::WriteFileAtomically(
-          valii_path, execution::ValIIProgram(outcomes.back().sequenced.program, "rpdprogram"));
+      // simulated: the text that ran on the PUMA; symbolic: the executed program translated
+      const execution::ExecutionOutcome& last = outcomes.back();
+      core::WriteFileAtomically(valii_path,
+                                last.valii.empty()
+                                    ? execution::ValIIProgram(last.sequenced.program, "rpdprogram")
+                                    : last.valii);
     }
   });
 

@@ -15,6 +15,9 @@ namespace rpd::execution::internal {
 
 using trace::BoKind;
 
+// rad a joint may turn over one 2 cm sample of a straight line (symbolic check)
+constexpr double kMaxJointStep = 1.0;
+
 Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = language::ToolDownOrientation().toRotationMatrix();
@@ -48,8 +51,23 @@ MoveReport SymbolicBackend::Move(BoKind kind, const Eigen::Vector3d& from,
   const int n = linear ? std::max(1, int(std::ceil((to - from).norm() / 0.02))) : 1;
   for (int i = 1; i <= n; ++i) {
     const Eigen::Vector3d p = from + (to - from) * (double(i) / n);
+    const Eigen::VectorXd q_before = q_;
     MoveReport ik = Reach(p, fmt::format("{} target", trace::BoName(kind)));
     if (!ik.ok) return ik;
+    // a straight line the arm cannot follow in one configuration: a joint that turns by more
+    // than kMaxJointStep over one 2 cm sample (an elbow or wrist flip; the simulated robot
+    // refuses such a line too, robot::SimulatedRobot::MoveLinear)
+    Eigen::Index joint = 0;
+    const double jump = linear ? (q_ - q_before).cwiseAbs().maxCoeff(&joint) : 0.0;
+    if (jump > kMaxJointStep) {
+      return {
+          false, OutcomeClass::kIkUnreachable,
+          fmt::format("{} to {} mm: the straight line leaves the arm's configuration at {:.0f}% "
+                      "of its length: joint '{}' would jump {:.3g} rad there",
+                      trace::BoName(kind), world::FormatPositionMm(to), 100.0 * (i - 1) / n,
+                      o_.robot->chain.joint(static_cast<int>(joint)).name, jump),
+          0.0};
+    }
   }
   return r;
 }

@@ -33,8 +33,8 @@ struct Case {
   language::Condition goal = TaskGoal(
       world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/paper_case.yaml"));
   std::vector<LabelledWorld> worlds = {
-      {"world_0001", world::LoadWorldFile(kData + "/world_0001.yaml"), true},
-      {"world_0016", world::LoadWorldFile(kData + "/world_0016.yaml"), true}};
+      {"world_0001", world::LoadWorldFile(kData + "/world_0001.yaml"), true, ""},
+      {"world_0016", world::LoadWorldFile(kData + "/world_0016.yaml"), true, ""}};
 };
 
 ExecutionOptions Simulated() {

@@ -49,7 +49,7 @@ TEST(ExecutionSimulationStressTest, DrawnWorldsOfEverySuiteScenarioEnd) {
     for (int i = 1; i <= kWorlds; ++i) {
       const std::string w = fmt::format("world_{:04d}", i);
       core::RandomGenerator rng = core::DeriveStream(seed, w, "test_world");
-      worlds.push_back({w, world::SampleTestWorld(s, rng), std::nullopt});
+      worlds.push_back({w, world::SampleTestWorld(s, rng), std::nullopt, ""});
     }
     ExecutionOptions o;
     o.simulate = true;
