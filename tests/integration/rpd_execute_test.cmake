@@ -45,6 +45,25 @@ if(NOT program MATCHES "CLOSEI" OR NOT program MATCHES "MOVES")
   message(FATAL_ERROR "program.v2 is not a VAL II program:\n${program}")
 endif()
 
+# the program that ran in world5, run again by `rpd valii run`: the same class and path
+string(REGEX MATCH "world5: ([a-z_]+) [^\n]* path=([0-9.]+) m" w5 "${out}")
+set(w5_class "${CMAKE_MATCH_1}")
+set(w5_path "${CMAKE_MATCH_2}")
+run_rpd(valii run program.v2 --world worlds/world5.yaml --scenario paper_case)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "outcome: ${w5_class}" OR NOT out MATCHES "path: ${w5_path} m"
+   OR NOT out MATCHES "relations:\n")
+  message(FATAL_ERROR "rpd valii run exited ${rc} (world5: ${w5_class}, ${w5_path} m):\n${out}\n${err}")
+endif()
+if(w5_class STREQUAL "succeeded" AND NOT out MATCHES "in\\(cyl1,shelf9\\)")
+  message(FATAL_ERROR "rpd valii run: the goal relations are missing:\n${out}")
+endif()
+# a program outside the subset: exit 2, FILE:LINE:COL
+file(WRITE "${WORK_DIR}/bad.v2" ".PROGRAM bad\n  JUMP l1\n.END\n")
+run_rpd(valii run bad.v2 --world worlds/world5.yaml)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "bad.v2:2:3: expected an instruction")
+  message(FATAL_ERROR "malformed VAL II: exit ${rc}, message:\n${err}")
+endif()
+
 # a plan written with -o only is not executable: a clear error naming the remedy
 run_rpd(execute --plan induced.plan --worlds worlds --scenario paper_case)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "induced.plan is not in a knowledge base \\(no index.yaml in \\.\\)")
