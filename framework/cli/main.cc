@@ -49,6 +49,7 @@ constexpr HelpEntry kHelpOrder[] = {
     {"Induction and execution", "plan", nullptr},
     {"Induction and execution", "worlds", nullptr},
     {"Induction and execution", "execute", nullptr},
+    {"Induction and execution", "valii", nullptr},
     {"Experiments", "run", nullptr},
     {"Experiments", "table", nullptr},
     {"Experiments", "plot",

@@ -8,7 +8,7 @@ string(REGEX MATCHALL "\n  [a-z][a-z-]+ " listed "${out}")
 string(REPLACE "\n  " "" listed "${listed}")
 string(REPLACE " " "" listed "${listed}")
 set(pipeline robot world generate plot export import synthesize-traces filter train segment
-             evaluate-segmenter induce plan worlds execute run table plot report merge list version)
+             evaluate-segmenter induce plan worlds execute valii run table plot report merge list version)
 if(NOT listed STREQUAL pipeline)
   message(FATAL_ERROR "rpd --help lists\n  ${listed}\nexpected, in pipeline order,\n  ${pipeline}")
 endif()
