@@ -15,6 +15,7 @@ option(RPD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RPD_BUILD_BENCHMARKS "Build the Google Benchmark kernels in bench/" ON)
 option(RPD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RPD_WERROR "Treat warnings in rpd's own code as errors" ON)
+option(RPD_BUILD_PYTHON "Build the Python package rpd (pybind11) when pybind11 and Python are found" ON)
 set(RPD_ONLY_FOLDERS "" CACHE STRING
     "Semicolon list: build only these framework/, tests/ and bench/ folders (empty: all)")
 
@@ -56,6 +57,13 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/oracles/CMakeLists.txt" AND
 endif()
 if(RPD_BUILD_CLI)
   add_subdirectory(framework/cli)
+endif()
+# the Python package (python/): on by default when Debian's pybind11-dev and python3-dev are found
+if(RPD_BUILD_CLI AND RPD_BUILD_PYTHON)
+  include(RpdPython)
+  if(RPD_HAVE_PYTHON)
+    add_subdirectory(python)
+  endif()
 endif()
 
 if(RPD_BUILD_TESTS)
