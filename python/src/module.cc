@@ -529,9 +529,12 @@ void BindData(py::module_& m) {
         py::gil_scoped_release release;
         for (int i = 0; i < repeats; ++i) {
           const auto start = std::chrono::steady_clock::now();
-          const analysis::SegmentationResult r = segment(model, filtered, nullptr);
+          {
+            // the result is destroyed inside the timed region, as the Python caller's is
+            const analysis::SegmentationResult r = segment(model, filtered, nullptr);
+            RPD_DEMAND(r.labels.size() == filtered.vectors.size() || !r.ok, "segment");
+          }
           const auto end = std::chrono::steady_clock::now();
-          RPD_DEMAND(r.labels.size() == filtered.vectors.size() || !r.ok, "segment");
           seconds.push_back(std::chrono::duration<double>(end - start).count());
         }
         return seconds;
