@@ -29,6 +29,9 @@ add_dependencies(rpd_python_core rpd_python_files)
 # `cmake --build --target rpd_python` builds the whole package
 add_custom_target(rpd_python DEPENDS rpd_python_core rpd_python_files)
 
+# the installed module finds the shared librpd_demo_ode.so in PREFIX/lib, wherever PREFIX is
+file(RELATIVE_PATH _rpd_py_to_lib /prefix/${RPD_PYTHON_INSTALL_DIR}/rpd /prefix/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(rpd_python_core PROPERTIES INSTALL_RPATH "$ORIGIN/${_rpd_py_to_lib}")
 install(TARGETS rpd_python_core LIBRARY DESTINATION ${RPD_PYTHON_INSTALL_DIR}/rpd)
 list(TRANSFORM _rpd_py_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/rpd/)
 install(FILES ${_rpd_py_files} DESTINATION ${RPD_PYTHON_INSTALL_DIR}/rpd)
