@@ -33,6 +33,12 @@ void ThrowConfigErrorAt(std::string_view file, const YAML::Mark& mark, std::stri
 }
 
 YAML::Node ParseYaml(std::string_view text, std::string_view file_name) {
+  // yaml-cpp stops reading at a NUL byte, which would silently drop the rest of the document
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const auto [line, column] = LineColumnAt(text, nul);
+    throw ParseError(fmt::format("{}: expected YAML text; got a NUL byte",
+                                 FormatLocation(file_name, line, column)));
+  }
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::ParserException& e) {
@@ -48,7 +54,8 @@ YAML::Node ParseYaml(std::string_view text, std::string_view file_name) {
       const std::size_t end = std::min(text.find('\n', start), text.size());
       mark.column = std::clamp(mark.column, 0, static_cast<int>(end - start));
     }
-    throw ParseError(fmt::format("{}: YAML syntax error: {}", YamlLocation(file_name, mark), e.msg));
+    throw ParseError(
+        fmt::format("{}: YAML syntax error: {}", YamlLocation(file_name, mark), e.msg));
   }
 }
 

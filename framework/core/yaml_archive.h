@@ -73,7 +73,8 @@ struct FieldDescription {
 // Reading YAML by hand (for files whose structure a Serialize cannot express: a scenario's world,
 // an experiment's sweep, a scripted oracle's answers), with the same messages as the archive's.
 
-/// Parses YAML text. Throws ParseError "file:line:col: YAML syntax error: ..." (1-based).
+/// Parses YAML text. Throws ParseError "file:line:col: YAML syntax error: ..." (1-based), and
+/// "file:line:col: expected YAML text; got a NUL byte" (yaml-cpp would stop reading there).
 YAML::Node ParseYaml(std::string_view text, std::string_view file_name);
 /// "file:line:col" of a node's mark (1-based; yaml-cpp's marks are 0-based).
 std::string YamlLocation(std::string_view file, const YAML::Mark& mark);

@@ -252,6 +252,18 @@ TEST(YamlArchiveTest, SyntaxErrorIsAParseErrorWithPosition) {
   }
 }
 
+// yaml-cpp stops at a NUL byte: the rest of the file would be dropped silently (a fuzz finding,
+// tests/fuzz/regressions/experiment_config/nul_byte_after_a_comment)
+TEST(YamlArchiveTest, NulByteIsAParseErrorWithPosition) {
+  const std::string text = std::string("# c\nname: x\nsee") + '\0' + "d: 9\n";
+  try {
+    LoadYamlString<ExperimentConfig>(text, "experiment.yaml");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_STREQ(e.what(), "experiment.yaml:3:4: expected YAML text; got a NUL byte");
+  }
+}
+
 TEST(YamlArchiveTest, MissingFileIsAnIoError) {
   EXPECT_THROW(LoadYamlFile<ExperimentConfig>("/nonexistent/x.yaml"), IoError);
 }
