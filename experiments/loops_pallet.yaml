@@ -2,10 +2,10 @@
 name: loops_pallet
 scenario: pallet
 seed: 5
-trials: 3
+trials: 10
 demonstrations: {test: 1, profile: expert}
 segmenter: {kind: ground_truth}
 oracle: {kind: perfect}
 dialog: {loops: true}
-evaluation: {worlds: 8, simulate: false}
+evaluation: {worlds: 10, simulate: true}
 baselines: [full, no_dialog]

@@ -2,11 +2,11 @@
 name: oracle_noise
 scenario: paper_case
 seed: 3
-trials: 5
+trials: 10
 demonstrations: {test: 1, profile: novice}
 segmenter: {kind: ground_truth}
 oracle: {kind: noisy}
-evaluation: {worlds: 8, simulate: false}
+evaluation: {worlds: 10, simulate: true}
 baselines: [full]
 sweep:
   oracle.error_rate: [0.0, 0.05, 0.1, 0.2, 0.3]

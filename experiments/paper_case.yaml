@@ -6,9 +6,9 @@ name: paper_case
 description: the seed's example, demonstrated on the simulated PUMA 260, induced with the perfect oracle
 scenario: paper_case
 seed: 1
-trials: 3
+trials: 20
 demonstrations: {test: 1, profile: novice}
 segmenter: {kind: ground_truth}
 oracle: {kind: perfect}
-evaluation: {worlds: 8, select: greedy, simulate: false}
+evaluation: {worlds: 10, select: greedy, simulate: true}
 baselines: [full, no_dialog, direct_repetition]

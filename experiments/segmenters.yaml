@@ -6,7 +6,7 @@ trials: 3
 demonstrations: {training: 10, test: 1, profile: novice}
 segmenter: {kind: tdnn}
 oracle: {kind: perfect}
-evaluation: {worlds: 4, simulate: false}
+evaluation: {worlds: 4, simulate: true}
 baselines: [full]
 sweep:
   scenario: [paper_case, sorting]

@@ -22,7 +22,7 @@ for name in "${names[@]}"; do
   dest="${root}/results/reference/${name}"
   rm -rf "${dest}.new"
   mkdir -p "${dest}.new"
-  cp "${scratch}/${name}"/table.* "${dest}.new/"
+  cp "${scratch}/${name}"/table.* "${scratch}/${name}"/headline.* "${dest}.new/"
   if [ -d "${scratch}/${name}/plots" ]; then cp "${scratch}/${name}"/plots/* "${dest}.new/"; fi
   # keep hand-written notes (README.md, timing.txt) of the old reference
   for keep in README.md timing.txt; do
