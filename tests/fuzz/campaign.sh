@@ -17,6 +17,7 @@ if [ ${#targets[@]} -eq 0 ]; then
   targets=(plan_parser plan_json trace experiment_config scenario world_file oracle_answers
            kb_index segmenter_model urdf)
 fi
+mkdir -p "${out}"
 status=0
 lines=()
 for target in "${targets[@]}"; do
