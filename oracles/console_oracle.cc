@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/dialog/review.h"
 #include "framework/dialog/session.h"
 #include "framework/language/text_format.h"
 #include "framework/trace/bo_kind.h"
@@ -133,21 +134,58 @@ dialog::SegmentationAnswer ConsoleOracle::Answer(const dialog::SegmentationQuest
   }
   dialog::SegmentationAnswer a;
   a.accept = false;
-  a.corrected = q.items;
+  const size_t n = q.items.size();
+  const std::string usage = fmt::format(
+      "expected NUMBER KIND (relabel), d NUMBER (delete), i NUMBER KIND FIRST LAST (insert "
+      "before BO NUMBER, 1 to {}), m NUMBER SAMPLE (move the start of BO NUMBER) or m end SAMPLE; "
+      "KIND one of {}",
+      n + 1, fmt::join(trace::BoNames(), ", "));
   while (true) {
-    out_ << "correction (NUMBER KIND; empty line: done)> ";
+    out_ << "edit (NUMBER KIND | d NUMBER | i NUMBER KIND FIRST LAST | m NUMBER|end SAMPLE; "
+            "empty line: done)> ";
     const std::string line = ReadLine(waiting);
-    if (line.empty()) return a;
+    if (line.empty()) {
+      if (a.edits.empty()) a.accept = true;  // no edit: the proposal as it is
+      return a;
+    }
     const auto w = Words(line);
-    std::optional<int> k = w.size() == 2 ? Number(w[0], q.items.size()) : std::nullopt;
-    const std::optional<trace::BoKind> kind =
-        w.size() == 2 ? trace::ParseBoKind(w[1]) : std::nullopt;
-    if (!k || !kind) {
-      out_ << "invalid input: expected a number from 1 to " << q.items.size() << " and one of "
-           << fmt::format("{}", fmt::join(trace::BoNames(), ", ")) << "; try again\n";
+    std::optional<dialog::SegmentationEdit> e;
+    const auto sample = [](const std::string& x) -> std::optional<int> {
+      if (x.empty() || x.size() > 9 || !std::all_of(x.begin(), x.end(), ::isdigit)) {
+        return std::nullopt;
+      }
+      return std::stoi(x);
+    };
+    if (w.size() == 2 && Number(w[0], n) && trace::ParseBoKind(w[1])) {
+      e = dialog::SegmentationEdit{dialog::EditKind::kRelabel, *Number(w[0], n),
+                                   *trace::ParseBoKind(w[1]), -1, -1};
+    } else if (w.size() == 2 && w[0] == "d" && Number(w[1], n)) {
+      e = dialog::SegmentationEdit{dialog::EditKind::kDelete, *Number(w[1], n),
+                                   trace::BoKind::kTransfer, -1, -1};
+    } else if (w.size() == 5 && w[0] == "i" && Number(w[1], n + 1) && trace::ParseBoKind(w[2]) &&
+               sample(w[3]) && sample(w[4])) {
+      e = dialog::SegmentationEdit{dialog::EditKind::kInsert, *Number(w[1], n + 1),
+                                   *trace::ParseBoKind(w[2]), *sample(w[3]), *sample(w[4])};
+    } else if (w.size() == 3 && w[0] == "m" && (w[1] == "end" || Number(w[1], n)) &&
+               sample(w[2])) {
+      e = dialog::SegmentationEdit{dialog::EditKind::kMove,
+                                   w[1] == "end" ? static_cast<int>(n) : *Number(w[1], n),
+                                   trace::BoKind::kTransfer, *sample(w[2]), -1};
+    }
+    if (!e) {
+      out_ << "invalid input: " << usage << "; try again\n";
       continue;
     }
-    a.corrected[*k].kind = *kind;
+    // each edit must apply together with the ones before it
+    std::vector<dialog::SegmentationEdit> with = a.edits;
+    with.push_back(*e);
+    try {
+      dialog::ApplyEdits(q.items, with);
+    } catch (const DataError& error) {
+      out_ << "invalid input: " << error.what() << "; try again\n";
+      continue;
+    }
+    a.edits = std::move(with);
   }
 }
 

@@ -7,8 +7,11 @@
 //     each optionally `N=name` to choose the variable's name (default: the suggestion);
 //   loop: `y` or `n`; then the kind (`while` / `repeat`, empty: while) and the condition in the
 //     text format (empty: the proposal);
-//   segmentation review: `y` (accept) or `n`, then corrections `NUMBER KIND` one per line and an
-//     empty line to finish.
+//   segmentation review: `y` (accept) or `n`, then edits one per line (framework/dialog/review.h)
+//     and an empty line to finish: `NUMBER KIND` relabels BO NUMBER, `d NUMBER` deletes it,
+//     `i NUMBER KIND FIRST LAST` inserts a BO over samples FIRST..LAST before BO NUMBER (n + 1: at
+//     the end), `m NUMBER SAMPLE` moves the start of BO NUMBER to SAMPLE, `m end SAMPLE` the end of
+//     the last BO. An edit that does not apply with the ones before it is refused with the reason.
 // Invalid input (a number out of range, a word that is not a number, an unparsable condition)
 // prints why and asks again. End of input throws rpd::IoError "console oracle: end of input while
 // waiting for ...": a closed pipe never hangs.

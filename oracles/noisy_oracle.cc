@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <set>
 
+#include "framework/core/error.h"
+#include "framework/dialog/review.h"
+
 namespace rpd::oracles {
 namespace {
 
@@ -39,12 +42,34 @@ NoisyOracle::NoisyOracle(const world::Scenario& scenario,
                          std::vector<dialog::ReviewItem> ground_truth,
                          const NoisyOracleOptions& options)
     : perfect_(scenario, std::move(ground_truth),
-               PerfectOracleOptions{options.position_tolerance}),
+               PerfectOracleOptions{options.position_tolerance, options.boundary_tolerance}),
       options_(options),
-      rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy")) {}
+      rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy")),
+      review_rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy.review")) {}
 
 dialog::SegmentationAnswer NoisyOracle::Answer(const dialog::SegmentationQuestion& q) {
-  return perfect_.Answer(q);
+  const dialog::SegmentationAnswer perfect = perfect_.Answer(q);
+  // each wrong item overlooked at the error rate, unless the other edits need it
+  std::vector<bool> made(perfect.edits.size(), true);
+  for (size_t i = 0; i < perfect.edits.size(); ++i) {
+    if (!core::Bernoulli(review_rng_, options_.error_rate)) continue;
+    made[i] = false;
+    std::vector<dialog::SegmentationEdit> rest;
+    for (size_t k = 0; k < made.size(); ++k) {
+      if (made[k]) rest.push_back(perfect.edits[k]);
+    }
+    try {
+      if (dialog::ApplyEdits(q.items, rest).empty()) made[i] = true;
+    } catch (const DataError&) {
+      made[i] = true;
+    }
+  }
+  dialog::SegmentationAnswer a;
+  for (size_t k = 0; k < made.size(); ++k) {
+    if (made[k]) a.edits.push_back(perfect.edits[k]);
+  }
+  a.accept = a.edits.empty();
+  return a;
 }
 
 dialog::IntentionAnswer NoisyOracle::Answer(const dialog::IntentionQuestion& q) {

@@ -4,8 +4,11 @@
 // probability `error_rate`: each offered intention atom (selected <-> not), each criterion literal
 // (kept <-> dropped), each offered constant (variable <-> constant, with the suggested name), and
 // the loop's acceptance (a flipped rejection accepts `while <proposal>`; without a proposal it
-// stays rejected). The segmentation review is answered perfectly. The random stream is
-// core::DeriveStream(seed, key, "oracle.noisy"): the same seed and key give the same answers.
+// stays rejected). In the segmentation review it overlooks each wrong item (each edit the perfect
+// oracle makes) with probability `error_rate`; an overlooked edit that the remaining ones cannot
+// do without (the result would be out of order) is made after all. The random streams are
+// core::DeriveStream(seed, key, "oracle.noisy") and, for the review, (seed, key,
+// "oracle.noisy.review"): the same seed and key give the same answers.
 
 #include <cstdint>
 #include <string>
@@ -21,6 +24,7 @@ struct NoisyOracleOptions {
   std::uint64_t seed = 0;
   std::string key = "induction";
   double position_tolerance = 0.01;
+  double boundary_tolerance = 0.3;
   bool flip_variables = true;
   template <class Archive>
   void Serialize(Archive* a) {
@@ -30,6 +34,8 @@ struct NoisyOracleOptions {
     a->Visit("key", &key, core::Doc{"trial key of the random stream"});
     a->Visit("position_tolerance", &position_tolerance, core::Range{0.0, 1.0},
              core::Doc{"metres, as for perfect"});
+    a->Visit("boundary_tolerance", &boundary_tolerance, core::Range{0.0, 60.0},
+             core::Doc{"seconds, as for perfect"});
     a->Visit("flip_variables", &flip_variables,
              core::Doc{"also flip the constants made variables (false: only atoms and literals)"});
   }
@@ -50,6 +56,7 @@ class NoisyOracle : public dialog::Oracle {
   PerfectOracle perfect_;
   NoisyOracleOptions options_;
   core::RandomGenerator rng_;
+  core::RandomGenerator review_rng_;
 };
 
 }  // namespace rpd::oracles

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "framework/dialog/review.h"
 #include "oracles/matching.h"
 
 namespace rpd::oracles {
@@ -42,9 +43,10 @@ PerfectOracle::PerfectOracle(const world::Scenario& scenario,
 
 dialog::SegmentationAnswer PerfectOracle::Answer(const dialog::SegmentationQuestion& q) {
   dialog::SegmentationAnswer a;
-  if (ground_truth_.empty() || ground_truth_ == q.items) return a;
-  a.accept = false;
-  a.corrected = ground_truth_;
+  a.edits = dialog::ReviewEdits(
+      q.items, ground_truth_,
+      dialog::ToleranceSamples(options_.boundary_tolerance, q.sample_rate_hz));
+  a.accept = a.edits.empty();
   return a;
 }
 

@@ -10,8 +10,11 @@
 //    variables of its `variables`;
 //  - loop: accepts when a scenario loop lists exactly the offered groups' manipulations (group k
 //    is manipulation k+1), with its kind and condition; rejects otherwise;
-//  - segmentation: accepts when the proposal equals the ground truth (same kinds and spans),
-//    otherwise answers the ground truth (an empty ground truth: accepts).
+//  - segmentation: like a person checking the seed's Figure 9, the fewest edits (relabel, insert,
+//    delete, move one boundary: dialog::ReviewEdits) that make the proposal agree with the ground
+//    truth in the order and kinds of its BOs and in every boundary within `boundary_tolerance`
+//    seconds (accepts when none is needed; an empty ground truth: accepts). Boundaries within the
+//    tolerance stay as proposed.
 // Variable names are the question's suggestions.
 
 #include <string>
@@ -27,10 +30,15 @@ struct PerfectOracleOptions {
   /// Positions of the scenario's text agree with offered ones within this distance (metres): a
   /// segmented demonstration does not put objects exactly where the script says.
   double position_tolerance = 0.01;
+  /// Seconds of the trace within which a proposed BO boundary is accepted in the segmentation
+  /// review (dialog::ReviewOptions explains the default).
+  double boundary_tolerance = 0.3;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("position_tolerance", &position_tolerance, core::Range{0.0, 1.0},
              core::Doc{"metres within which the scenario's positions agree with offered ones"});
+    a->Visit("boundary_tolerance", &boundary_tolerance, core::Range{0.0, 60.0},
+             core::Doc{"seconds within which a proposed BO boundary is accepted"});
   }
 };
 

@@ -70,6 +70,8 @@ std::unique_ptr<dialog::Oracle> MakeInductionOracle(
   config.noisy.seed = options.seed;
   config.noisy.key = options.key;
   config.scripted.answers = options.answers;
+  config.perfect.boundary_tolerance = options.boundary_tolerance;
+  config.noisy.boundary_tolerance = options.boundary_tolerance;
   OracleContext context;
   context.scenario = &scenario;
   context.ground_truth = ground_truth;

@@ -79,6 +79,8 @@ struct InductionOracleOptions {
   std::uint64_t seed = 0;        ///< noisy: the seed of its stream
   std::string key;               ///< noisy: the trial key of its stream
   std::string answers;           ///< scripted: the answers file (required for scripted)
+  /// perfect, noisy: seconds within which a proposed BO boundary is accepted in the review
+  double boundary_tolerance = 0.3;
 };
 
 /// The oracle of an induction from a demonstration of `scenario`: the perfect and noisy oracles

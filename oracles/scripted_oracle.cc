@@ -187,13 +187,28 @@ ScriptedOracle::ScriptedOracle(std::string_view text, std::string file_name,
   core::LoadYamlNode(root_, file_, "", &answers_);
 }
 
-dialog::SegmentationAnswer ScriptedOracle::Answer(const dialog::SegmentationQuestion&) {
+dialog::SegmentationAnswer ScriptedOracle::Answer(const dialog::SegmentationQuestion& q) {
   dialog::SegmentationAnswer a;
   if (!answers_.segmentation) return a;
   a.accept = answers_.segmentation->accept;
-  for (const auto& item : answers_.segmentation->corrected) {
-    a.corrected.push_back({*trace::ParseBoKind(item.kind), item.first, item.last});
+  if (a.accept) return a;
+  const int n = static_cast<int>(q.items.size());
+  for (const ScriptedEdit& s : answers_.segmentation->edits) {
+    dialog::SegmentationEdit e;
+    e.kind = s.edit == "relabel"  ? dialog::EditKind::kRelabel
+             : s.edit == "insert" ? dialog::EditKind::kInsert
+             : s.edit == "delete" ? dialog::EditKind::kDelete
+                                  : dialog::EditKind::kMove;
+    e.index = s.end ? n : s.bo.value_or(1) - 1;
+    if (s.kind) e.bo = *trace::ParseBoKind(*s.kind);
+    if (e.kind == dialog::EditKind::kInsert) {
+      e.first = *s.first;
+      e.last = *s.last;
+    }
+    if (e.kind == dialog::EditKind::kMove) e.first = *s.to;
+    a.edits.push_back(e);
   }
+  // the session checks that they apply (its message names the edit)
   return a;
 }
 

@@ -4,6 +4,15 @@
 // seed's Figure 11 for paper_case (tests/data/induction/paper_case_answers.yaml):
 //
 //   segmentation: {accept: true}              # optional; default: accept
+//   # or edits of the proposal (BO numbers 1-based, samples 0-based; framework/dialog/review.h):
+//   # segmentation:
+//   #   accept: false
+//   #   edits:
+//   #     - {edit: relabel, bo: 3, kind: grip}
+//   #     - {edit: delete, bo: 5}
+//   #     - {edit: insert, bo: 7, kind: approach, first: 40, last: 52}   # before BO 7
+//   #     - {edit: move, bo: 9, to: 88}           # the first sample of BO 9
+//   #     - {edit: move, end: true, to: 400}      # the last sample of the last BO
 //   intention:                                # one entry per group asked (every group)
 //     - group: OG1
 //       select: ["position(cyl1,(-68 240 530))", "in(cyl1,shelf9)", "type(cyl1,cylinder)"]
@@ -32,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "framework/core/yaml_archive.h"
@@ -89,26 +99,54 @@ struct ScriptedLoop {
     a->Visit("condition", &condition);
   }
 };
-struct ScriptedReviewItem {
-  std::string kind;
-  int first = -1;
-  int last = -1;
+/// One scripted segmentation edit (the format above).
+struct ScriptedEdit {
+  std::string edit = "relabel";
+  std::optional<int> bo;
+  bool end = false;
+  std::optional<std::string> kind;
+  std::optional<int> first;
+  std::optional<int> last;
+  std::optional<int> to;
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("kind", &kind, core::Required{}, core::OneOf{trace::BoNames()});
-    a->Visit("first", &first);
-    a->Visit("last", &last);
+    a->Visit("edit", &edit, core::Required{}, core::OneOf{{"relabel", "insert", "delete", "move"}},
+             core::Doc{"the kind of edit"});
+    a->Visit("bo", &bo, core::Range{1, 1e9},
+             core::Doc{"the BO (1-based; insert: the BO the new one goes before)"});
+    a->Visit("end", &end, core::Doc{"move: the last sample of the last BO"});
+    a->Visit("kind", &kind, core::OneOf{trace::BoNames()}, core::Doc{"relabel, insert: the kind"});
+    a->Visit("first", &first, core::Range{0, 1e9}, core::Doc{"insert: first sample"});
+    a->Visit("last", &last, core::Range{0, 1e9}, core::Doc{"insert: last sample"});
+    a->Visit("to", &to, core::Range{0, 1e9}, core::Doc{"move: the boundary's new sample"});
+    if (!a->reading()) return;
+    const auto need = [&](bool present, const char* key) {
+      if (!present) a->Fail(key, fmt::format("required key for a {} edit is missing", edit));
+    };
+    if (edit == "move") {
+      if (end == bo.has_value()) {
+        a->Fail("bo", "expected either bo (the BO whose start moves) or end: true for a move");
+      }
+      need(to.has_value(), "to");
+    } else {
+      need(bo.has_value(), "bo");
+    }
+    if (edit == "relabel" || edit == "insert") need(kind.has_value(), "kind");
+    if (edit == "insert") {
+      need(first.has_value(), "first");
+      need(last.has_value(), "last");
+    }
   }
 };
 struct ScriptedSegmentation {
   bool accept = true;
-  std::vector<ScriptedReviewItem> corrected;
+  std::vector<ScriptedEdit> edits;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("accept", &accept);
-    a->Visit("corrected", &corrected);
-    if (a->reading() && !accept && corrected.empty()) {
-      a->Fail("corrected", "expected the corrected BO sequence (accept: false); got none");
+    a->Visit("edits", &edits);
+    if (a->reading() && !accept && edits.empty()) {
+      a->Fail("edits", "expected the edits of the proposal (accept: false); got none");
     }
   }
 };

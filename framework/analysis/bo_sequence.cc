@@ -67,7 +67,7 @@ std::vector<trace::DemoBo> InstantiateSegments(const FilteredTrace& filtered,
     const FilteredVector& last = filtered.vectors[s.last];
     trace::DemoBo bo;
     bo.kind = s.kind;
-    bo.p_start_W = s.first > 0 ? filtered.vectors[s.first - 1].p_WT : first.p_WT;
+    bo.p_start_W = s.first > 0 ? filtered.vectors[s.first - 1].p_WT : filtered.p_origin_W;
     bo.p_end_W = last.p_WT;
     bo.yaw = trace::ToolYaw(last.q_WT);
     bo.grip_width = last.grip_width;

@@ -7,13 +7,13 @@ FeatureMatrix ComputeFeatures(const FilteredTrace& filtered) {
   FeatureMatrix f = FeatureMatrix::Zero(n, kNumFeatures);
   for (int j = 0; j < n; ++j) {
     const FilteredVector& v = filtered.vectors[j];
-    if (j > 0) {
-      const Eigen::Vector3d d = v.p_WT - filtered.vectors[j - 1].p_WT;
-      f(j, 0) = d.x();
-      f(j, 1) = d.y();
-      f(j, 2) = d.z();
-      f(j, 4) = d.norm();
-    }
+    // the first vector moves away from the trace's first sample
+    const Eigen::Vector3d d =
+        v.p_WT - (j > 0 ? filtered.vectors[j - 1].p_WT : filtered.p_origin_W);
+    f(j, 0) = d.x();
+    f(j, 1) = d.y();
+    f(j, 2) = d.z();
+    f(j, 4) = d.norm();
     f(j, 3) = v.grip_event;
   }
   return f;

@@ -86,17 +86,22 @@ FilteredTrace FilterTrace(const trace::Trace& trace, const FilterOptions& option
     out.vectors.push_back(v);
   };
 
-  keep(0, 0);
+  // sample 0 is where the first movement starts
+  out.p_origin_W = p.row(0).transpose();
   int last = 0;
   for (int i = 1; i < n; ++i) {
     const int event = grip_event(i);
-    if (event != 0 || i == n - 1) {
+    if (event != 0) {
       keep(i, event);
       last = i;
       continue;
     }
     const Eigen::Vector3d d = p.row(i) - p.row(last);
     if (d.norm() < options.zero_threshold_m) continue;  // standstill
+    if (i == n - 1) {  // a real last move: nothing to merge it with
+      keep(i, 0);
+      break;
+    }
     const Eigen::Vector3d next = p.row(i + 1) - p.row(i);
     const bool straight = AngleBetween(d, next) < options.redundant_angle_rad;
     const bool short_enough = (p.row(i + 1) - p.row(last)).norm() <= options.max_step_m;

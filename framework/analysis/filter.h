@@ -6,15 +6,19 @@
 // by penalized least squares (a Whittaker smoother solved with SuiteSparse CHOLMOD), off by
 // default.
 //
-// Rules, applied in time order to the raw samples i = 0..n-1 (after optional smoothing):
-//   - sample 0 and sample n-1 are kept;
+// Rules, applied in time order to the raw samples i = 0..n-1 (after optional smoothing). A kept
+// vector is a real move or a gripper event, never a zero movement (the seed's rule):
+//   - sample 0 is the origin (FilteredTrace::p_origin_W), not a vector: the first vector moves
+//     away from it;
 //   - sample i carries a gripper event when |grip_counts[i] - grip_counts[i-1]| >=
 //     grip_event_threshold_counts; such a sample is always kept;
 //   - a standstill: |p[i] - p[last kept]| < zero_threshold_m: dropped;
 //   - a redundant vector: the path last kept -> i -> i+1 is straight (the angle between
 //     p[i] - p[last kept] and p[i+1] - p[i] is below redundant_angle_rad) and
 //     |p[i+1] - p[last kept]| <= max_step_m: dropped (so straight stretches become steps of at most
-//     max_step_m, whatever the speed of the demonstrator).
+//     max_step_m, whatever the speed of the demonstrator);
+//   - sample n-1 is kept when it is not a standstill (there is no next sample to merge with).
+// "last kept" is the origin until the first vector is kept.
 
 #include <limits>
 #include <optional>
@@ -83,6 +87,9 @@ struct FilteredVector {
 /// The filtered trace: kept vectors in time order.
 struct FilteredTrace {
   std::vector<FilteredVector> vectors;
+  /// The TCP at the trace's first sample (after smoothing; metres): where the first vector's
+  /// movement starts. Zero for an empty trace.
+  Eigen::Vector3d p_origin_W = Eigen::Vector3d::Zero();
   /// Number of raw samples of the trace it came from.
   int raw_sample_count = 0;
 

@@ -50,8 +50,8 @@ std::vector<core::FieldDescription> OptionsOf(const std::set<std::string>& names
 
 const std::vector<SegmenterInfo>& SegmenterRegistry() {
   static const std::vector<SegmenterInfo> kRegistry = [] {
-    const std::set<std::string> train = {"filter",        "epochs_scale", "optimizer",
-                                         "learning_rate", "momentum",     "seed"};
+    const std::set<std::string> train = {"filter",   "epochs_scale", "optimizer", "learning_rate",
+                                         "momentum", "seed",         "window"};
     auto with = [](std::set<std::string> a, std::initializer_list<std::string> b) {
       a.insert(b.begin(), b.end());
       return a;
@@ -111,6 +111,10 @@ int BankEpochs(BoKind kind) {
   return (kind == BoKind::kApproach || kind == BoKind::kDepart) ? 12000 : 10000;
 }
 
+TdnnWindow WindowOf(const SegmenterConfig& config) {
+  return config.window == "causal" ? TdnnWindow::kCausal : TdnnWindow::kCentred;
+}
+
 SegmenterModel TrainSegmenter(const SegmenterConfig& config,
                               const std::vector<FilteredTrace>& training,
                               const TrainProgress& progress) {
@@ -157,8 +161,11 @@ SegmenterModel TrainSegmenter(const SegmenterConfig& config,
   long done_before = 0;
   // the scaled frames of all training sequences, once for every net
   int max_delays = 1;
-  for (const TdnnShape& shape : shapes) max_delays = std::max(max_delays, shape.delays);
-  const TdnnFrames frames(features, model.scaling, max_delays);
+  for (TdnnShape& shape : shapes) {
+    shape.window = WindowOf(config);
+    max_delays = std::max(max_delays, shape.delays);
+  }
+  const TdnnFrames frames(features, model.scaling, max_delays, WindowOf(config));
 
   for (size_t n = 0; n < shapes.size(); ++n) {
     const TdnnShape& shape = shapes[n];
@@ -454,9 +461,12 @@ SegmenterModel ParseSegmenterModel(const std::string& text, const std::string& f
                                          "got {}",
                                          where, output.dump()));
     }
+    s.window = WindowOf(model.config);  // the config's, for every net
     const bool bank = IsBank(model.config.kind);
-    if (bank && s != BankShape(trace::BoFromIndex(static_cast<int>(n)))) {
-      const TdnnShape e = BankShape(trace::BoFromIndex(static_cast<int>(n)));
+    TdnnShape bank_shape = BankShape(trace::BoFromIndex(static_cast<int>(n)));
+    bank_shape.window = s.window;
+    if (bank && s != bank_shape) {
+      const TdnnShape& e = bank_shape;
       throw ModelError(
           file, fmt::format("{}net '{}' has delays {}, hidden {}, outputs {}; the "
                             "bank (Table 1) needs delays {}, hidden {}, outputs 1",

@@ -50,6 +50,9 @@ struct SegmenterConfig {
   double learning_rate = 0.5;
   double momentum = 0.9;
   std::uint64_t seed = 1;
+  /// The TDNNs' input window (framework/analysis/tdnn.h): "centred" or "causal" (the seed's
+  /// delayed inputs).
+  std::string window = "centred";
   // tdnn_multiclass architecture
   int hidden = 16;
   int delays = 15;
@@ -78,6 +81,9 @@ struct SegmenterConfig {
     a->Visit("learning_rate", &learning_rate, Range{1e-6, 100.0}, Doc{"backprop learning rate"});
     a->Visit("momentum", &momentum, Range{0.0, 0.999}, Doc{"backprop momentum"});
     a->Visit("seed", &seed, Doc{"seed of the weight initialization"});
+    a->Visit("window", &window, OneOf{{"centred", "causal"}},
+             Doc{"TDNN input window: centred on the frame, or causal (the frame and the past "
+                 "only, as the seed's delayed inputs)"});
     a->Visit("hidden", &hidden, Range{1, 1024}, Doc{"tdnn_multiclass hidden units"});
     a->Visit("delays", &delays, Range{1, 128}, Doc{"tdnn_multiclass time delays on layer 1"});
     a->Visit("epochs", &epochs, Range{1, 1e8}, Doc{"tdnn_multiclass training epochs"});
@@ -91,6 +97,9 @@ struct SegmenterConfig {
              Doc{"rules: |dz| / distance above which a step is an approach or depart"});
   }
 };
+
+/// The TdnnWindow `config.window` names.
+TdnnWindow WindowOf(const SegmenterConfig& config);
 
 /// A segmenter kind as `rpd list segmenters` shows it.
 struct SegmenterInfo {

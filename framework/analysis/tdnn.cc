@@ -145,8 +145,16 @@ FeatureScaling FeatureScaling::Fit(const std::vector<FeatureMatrix>& sequences) 
   return s;
 }
 
+std::string_view TdnnWindowName(TdnnWindow window) {
+  return window == TdnnWindow::kCausal ? "causal" : "centred";
+}
+
+int WindowFirstOffset(TdnnWindow window, int delays) {
+  return window == TdnnWindow::kCausal ? -(delays - 1) : -(delays / 2);
+}
+
 Eigen::MatrixXf BuildWindows(const FeatureMatrix& features, const FeatureScaling& scaling,
-                             int delays) {
+                             int delays, TdnnWindow window) {
   RPD_DEMAND(delays >= 1, "BuildWindows needs delays >= 1");
   const Eigen::Index n = features.rows();
   const Eigen::Matrix<float, 1, kNumFeatures> pad =
@@ -156,7 +164,7 @@ Eigen::MatrixXf BuildWindows(const FeatureMatrix& features, const FeatureScaling
     scaled.row(i) =
         ((features.row(i) - scaling.mean).array() * scaling.inv_std.array()).cast<float>();
   }
-  const int first = -(delays / 2);
+  const int first = WindowFirstOffset(window, delays);
   Eigen::MatrixXf x(n, kNumFeatures * delays);
   for (Eigen::Index t = 0; t < n; ++t) {
     for (int d = 0; d < delays; ++d) {
@@ -230,21 +238,22 @@ void Tdnn::Initialize(core::RandomGenerator& rng) {
 // ---- frames and kernels
 
 TdnnFrames::TdnnFrames(const std::vector<FeatureMatrix>& sequences, const FeatureScaling& scaling,
-                       int max_delays)
-    : max_delays_(max_delays) {
+                       int max_delays, TdnnWindow window)
+    : max_delays_(max_delays), window_(window) {
   std::vector<const FeatureMatrix*> pointers;
   for (const FeatureMatrix& f : sequences) pointers.push_back(&f);
   Build(pointers, scaling);
 }
 
-TdnnFrames::TdnnFrames(const FeatureMatrix& sequence, const FeatureScaling& scaling, int max_delays)
-    : max_delays_(max_delays) {
+TdnnFrames::TdnnFrames(const FeatureMatrix& sequence, const FeatureScaling& scaling, int max_delays,
+                       TdnnWindow window)
+    : max_delays_(max_delays), window_(window) {
   Build({&sequence}, scaling);
 }
 
 TdnnFrames::TdnnFrames(const FeatureMatrix& sequence, Eigen::Index first, Eigen::Index count,
-                       const FeatureScaling& scaling, int max_delays)
-    : max_delays_(max_delays) {
+                       const FeatureScaling& scaling, int max_delays, TdnnWindow window)
+    : max_delays_(max_delays), window_(window) {
   RPD_DEMAND(first >= 0 && count >= 0 && first + count <= sequence.rows(),
              "TdnnFrames: block outside the sequence");
   Build({&sequence}, scaling, first, count);
@@ -254,7 +263,8 @@ void TdnnFrames::Build(const std::vector<const FeatureMatrix*>& sequences,
                        const FeatureScaling& scaling, Eigen::Index first, Eigen::Index count) {
   RPD_DEMAND(max_delays_ >= 1, "TdnnFrames needs max_delays >= 1");
   constexpr long kLanes = internal::kTdnnLanes;
-  const long gap = max_delays_ / 2;  // the reach of a window on either side
+  // the reach of a window on either side (a causal one reaches back only, but further)
+  const long gap = window_ == TdnnWindow::kCausal ? max_delays_ - 1 : max_delays_ / 2;
   long p = gap;
   for (const FeatureMatrix* f : sequences) {
     const long n = static_cast<long>(count < 0 ? f->rows() : count);
@@ -293,7 +303,7 @@ namespace {
 internal::TdnnKernelNet KernelNet(const TdnnShape& shape, const TdnnParams<float>& p) {
   internal::TdnnKernelNet n{};
   n.delays = shape.delays;
-  n.first_offset = -(shape.delays / 2);
+  n.first_offset = WindowFirstOffset(shape.window, shape.delays);
   n.hidden = shape.hidden;
   n.outputs = shape.outputs;
   n.softmax = shape.output == TdnnOutput::kSoftmax;
@@ -389,6 +399,7 @@ class Evaluator {
         kernels_(internal::TdnnKernelsFor(isa)),
         set_(MakeTargets(shape, frames, targets)),
         z2_(static_cast<size_t>(shape.outputs * set_.ld)) {
+    RPD_DEMAND(shape.window == frames.window(), "TDNN: frames built for another window");
     const TdnnParams<float> zero = TdnnParams<float>::Zero(shape);
     scratch_.resize(kernels_.scratch_floats(KernelNet(shape, zero), frames.tiles()));
   }
@@ -436,6 +447,9 @@ class BankRunner {
     for (const Tdnn& net : nets) {
       columns_ += net.shape().outputs;
       max_delays_ = std::max(max_delays_, net.shape().delays);
+      RPD_DEMAND(net.shape().window == nets.front().shape().window,
+                 "TDNN forward: the nets of a bank share one window");
+      window_ = net.shape().window;
       scratch = std::max(scratch, kernels_.scratch_floats(KernelNet(net.shape(), net.params()), 0));
     }
     scratch_.resize(scratch);
@@ -444,10 +458,13 @@ class BankRunner {
 
   int columns() const { return columns_; }
   int max_delays() const { return max_delays_; }
+  TdnnWindow window() const { return window_; }
 
   template <typename Set>
   void Run(const TdnnFrames& frames, Set&& set) {
     RPD_DEMAND(max_delays_ <= frames.max_delays(), "TDNN forward: frames built for fewer delays");
+    RPD_DEMAND(nets_.empty() || window_ == frames.window(),
+               "TDNN forward: frames built for another window");
     for (long i0 = 0; i0 < frames.tiles(); i0 += kBlockTiles) {
       internal::TdnnKernelFrames block = KernelFrames(frames);
       block.row_begin += internal::kTdnnLanes * i0;
@@ -477,6 +494,7 @@ class BankRunner {
   const internal::TdnnKernels& kernels_;
   int columns_ = 0;
   int max_delays_ = 1;
+  TdnnWindow window_ = TdnnWindow::kCentred;
   std::vector<float> scratch_, out_;
 };
 
@@ -498,7 +516,7 @@ Eigen::MatrixXd TdnnSequenceActivations(const std::vector<Tdnn>& nets,
   for (Eigen::Index first = 0; first < features.rows(); first += BankRunner::kBlockRows) {
     const Eigen::Index count =
         std::min<Eigen::Index>(BankRunner::kBlockRows, features.rows() - first);
-    const TdnnFrames block(features, first, count, scaling, runner.max_delays());
+    const TdnnFrames block(features, first, count, scaling, runner.max_delays(), runner.window());
     runner.Run(block, [&](long row, int k, float v) { a(first + row, k) = v; });
   }
   return a;

@@ -3,9 +3,10 @@
 // Time-delay neural networks (Waibel et al. 1989) as the seed uses them (section 3.1, Table 1):
 // three layers (input, hidden, output); the hidden layer sees `delays` consecutive input frames.
 //
-//   window   frames t + o, o = -(delays / 2) .. delays - 1 - delays / 2 (centred: the analysis runs
-//            offline over a whole trace); frames outside the sequence are padding equal to the
-//            scaled zero feature vector (no motion, no gripper event)
+//   window   frames t + o: centred (default), o = -(delays / 2) .. delays - 1 - delays / 2 (the
+//            analysis runs offline over a whole trace); causal, o = -(delays - 1) .. 0 (the seed's
+//            TDNNs: delayed inputs, the past only); frames outside the sequence are padding equal
+//            to the scaled zero feature vector (no motion, no gripper event)
 //   hidden   h_t = tanh(W1 x_t + b1), x_t the window flattened frame-major (5 * delays values)
 //   output   kSigmoid: y_t = sigmoid(W2 h_t + b2), one output per net (the seed's bank);
 //            kSoftmax: y_t = softmax(W2 h_t + b2) over `outputs` classes (the multi-class variant)
@@ -45,11 +46,19 @@ namespace rpd::analysis {
 
 enum class TdnnOutput { kSigmoid, kSoftmax };
 
+/// Which frames a window of `delays` frames sees around frame t (the file comment).
+enum class TdnnWindow { kCentred, kCausal };
+/// "centred", "causal".
+std::string_view TdnnWindowName(TdnnWindow window);
+/// The offset of a window's first frame from its own: -(delays / 2) centred, -(delays - 1) causal.
+int WindowFirstOffset(TdnnWindow window, int delays);
+
 struct TdnnShape {
   int delays = 1;
   int hidden = 1;
   int outputs = 1;
   TdnnOutput output = TdnnOutput::kSigmoid;
+  TdnnWindow window = TdnnWindow::kCentred;
 
   int window_size() const { return kNumFeatures * delays; }
   /// Number of weights and biases: hidden * (5 * delays + 1) + outputs * (hidden + 1).
@@ -107,21 +116,24 @@ TdnnIsa ActiveTdnnIsa();
 TdnnIsa ParseTdnnIsa(std::string_view value, std::string_view source = "RPD_TDNN_ISA");
 
 /// Scaled frames of one or more feature sequences, stored once for every net that reads them (the
-/// kernels' input): five columns, each sequence preceded and followed by max_delays / 2 padding
-/// frames (the scaled zero vector), so that no window of up to `max_delays` frames crosses into a
-/// neighbouring sequence. Rows are the sequences' frames in order (rows() in all).
+/// kernels' input): five columns, each sequence preceded and followed by max_delays / 2 (causal:
+/// max_delays - 1) padding frames (the scaled zero vector), so that no window of up to
+/// `max_delays` frames of `window` crosses into a neighbouring sequence. Rows are the sequences'
+/// frames in order (rows() in all). Nets read frames built for their own window.
 class TdnnFrames {
  public:
   /// Requires max_delays >= 1; empty sequences are allowed (they add no rows).
   TdnnFrames(const std::vector<FeatureMatrix>& sequences, const FeatureScaling& scaling,
-             int max_delays);
+             int max_delays, TdnnWindow window = TdnnWindow::kCentred);
   /// One sequence.
-  TdnnFrames(const FeatureMatrix& sequence, const FeatureScaling& scaling, int max_delays);
+  TdnnFrames(const FeatureMatrix& sequence, const FeatureScaling& scaling, int max_delays,
+             TdnnWindow window = TdnnWindow::kCentred);
   /// Rows first .. first + count - 1 of one sequence (a block of it): their windows read the
   /// sequence's frames around the block, padding only outside the sequence. Requires 0 <= first,
   /// count >= 0, first + count <= sequence.rows().
   TdnnFrames(const FeatureMatrix& sequence, Eigen::Index first, Eigen::Index count,
-             const FeatureScaling& scaling, int max_delays);
+             const FeatureScaling& scaling, int max_delays,
+             TdnnWindow window = TdnnWindow::kCentred);
 
   Eigen::Index rows() const { return rows_; }
   /// Calls fn(row, position) for every row with begin <= position < end, in row order.
@@ -136,6 +148,7 @@ class TdnnFrames {
     }
   }
   int max_delays() const { return max_delays_; }
+  TdnnWindow window() const { return window_; }
   /// Buffer position of each sequence's first frame, and its length.
   const std::vector<long>& starts() const { return starts_; }
   const std::vector<long>& lengths() const { return lengths_; }
@@ -153,6 +166,7 @@ class TdnnFrames {
 
   Eigen::Index rows_ = 0;
   int max_delays_ = 1;
+  TdnnWindow window_ = TdnnWindow::kCentred;
   std::vector<long> starts_, lengths_;
   long stride_ = 0, row_begin_ = 0, tiles_ = 0;
   std::vector<float> buffer_;
@@ -162,7 +176,7 @@ class TdnnFrames {
 /// The window matrix of one sequence: N x (5 * delays), single precision, scaled and padded as
 /// described in the file comment (the reference's input; the kernels read TdnnFrames instead).
 Eigen::MatrixXf BuildWindows(const FeatureMatrix& features, const FeatureScaling& scaling,
-                             int delays);
+                             int delays, TdnnWindow window = TdnnWindow::kCentred);
 
 /// Reference: mean cross-entropy loss of `params` on windows `x` (N x window) with `targets` (N
 /// values: 0/1 for a one-output sigmoid net, a class index for softmax); when `grad` is not null it

@@ -39,11 +39,29 @@ struct SegmentationQuestion {
   std::vector<ReviewItem> items;
   /// One line per item in the seed's Figure 8 form (for display), same size as `items`.
   std::vector<std::string> lines;
+  /// The trace's sampling rate (Hz; 0: unknown), for boundary tolerances in seconds.
+  double sample_rate_hz = 0.0;
 };
-/// Accept, or give the corrected sequence (which replaces the proposal entirely).
+/// One edit of a segmentation review (semantics: framework/dialog/review.h).
+enum class EditKind { kRelabel, kInsert, kDelete, kMove };
+inline constexpr int kEditKinds = 4;
+struct SegmentationEdit {
+  EditKind kind = EditKind::kRelabel;
+  /// relabel, delete: the BO; insert: the new BO goes before this BO (n: at the end); move: the
+  /// boundary (0..n: the first sample of BO index; n: the last sample of the last BO).
+  int index = 0;
+  /// relabel, insert: the BO kind.
+  trace::BoKind bo = trace::BoKind::kTransfer;
+  /// insert: the new BO's span of samples (inclusive); move: `first` is the boundary's new sample.
+  int first = -1;
+  int last = -1;
+  bool operator==(const SegmentationEdit&) const = default;
+};
+/// Accept, or the edits that correct the proposal (relabel, insert, delete, move a boundary;
+/// framework/dialog/review.h; applied with ApplyEdits).
 struct SegmentationAnswer {
   bool accept = true;
-  std::vector<ReviewItem> corrected;  // when !accept
+  std::vector<SegmentationEdit> edits;  // when !accept
 };
 
 /// "Here are the postcondition atoms of group `group` (OG1, ...); which did you intend?"

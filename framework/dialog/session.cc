@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/dialog/review.h"
 #include "framework/language/text_format.h"
 
 namespace rpd::dialog {
@@ -81,14 +82,20 @@ bool IsValidVariableName(const std::string& name) {
                      [&](char c) { return start(c) || (c >= '0' && c <= '9') || c == '-'; });
 }
 
-void ValidateAnswer(const SegmentationQuestion&, const SegmentationAnswer& a,
+void ValidateAnswer(const SegmentationQuestion& q, const SegmentationAnswer& a,
                     const std::string& who) {
   if (a.accept) return;
-  if (a.corrected.empty()) {
+  if (a.edits.empty()) {
     throw DataError(
-        fmt::format("{}: segmentation review: expected a corrected BO sequence; got an "
-                    "empty one",
+        fmt::format("{}: segmentation review: expected at least one edit (or accept); got none",
                     who));
+  }
+  try {
+    if (ApplyEdits(q.items, a.edits).empty()) {
+      throw DataError("segmentation edits: they leave no BO");
+    }
+  } catch (const DataError& e) {
+    throw DataError(fmt::format("{}: segmentation review: {}", who, e.what()));
   }
 }
 
@@ -130,16 +137,9 @@ SegmentationAnswer Session::Ask(const SegmentationQuestion& q) {
   if (a.accept) {
     e.answer = {"accept"};
   } else {
-    for (const auto& item : a.corrected) {
-      e.answer.push_back(
-          fmt::format("{} [{}, {}]", trace::BoName(item.kind), item.first, item.last));
-    }
-    const size_t n = std::max(q.items.size(), a.corrected.size());
-    for (size_t i = 0; i < n; ++i) {
-      if (i >= q.items.size() || i >= a.corrected.size() || !(q.items[i] == a.corrected[i])) {
-        ++e.corrections;
-      }
-    }
+    const int n = static_cast<int>(q.items.size());
+    for (const auto& edit : a.edits) e.answer.push_back(FormatEdit(edit, n));
+    e.corrections = static_cast<int>(a.edits.size());
   }
   transcript_.Add(std::move(e));
   return a;

@@ -14,6 +14,7 @@
 #include "framework/analysis/segmenter.h"
 #include "framework/core/safe_path.h"
 #include "framework/core/yaml_archive.h"
+#include "framework/dialog/review.h"
 #include "framework/execution/execution_options.h"
 #include "framework/experiment/metric_catalogue.h"
 #include "oracles/registry.h"
@@ -122,6 +123,7 @@ struct ExperimentConfig {
   analysis::SegmenterConfig segmenter = DefaultExperimentSegmenter();
   OracleSettings oracle;
   DialogSettings dialog;
+  dialog::ReviewOptions review;
   EvaluationSettings evaluation;
   std::vector<std::string> baselines = {"full"};
   ReportSettings report;
@@ -145,6 +147,8 @@ struct ExperimentConfig {
     a->Visit("segmenter", &segmenter);
     a->Visit("oracle", &oracle);
     a->Visit("dialog", &dialog);
+    a->Visit("review", &review,
+             core::Doc{"the segmentation review: boundary tolerance and time cost per edit"});
     a->Visit("evaluation", &evaluation);
     a->Visit("baselines", &baselines, core::OneOf{{"full", "direct_repetition", "no_dialog"}},
              core::Doc{"systems compared in every trial"});

@@ -15,6 +15,7 @@
 #include "framework/demo/demonstrator.h"
 #include "framework/demo/generate.h"
 #include "framework/demo/operator_profile.h"
+#include "framework/dialog/review.h"
 #include "framework/dialog/session.h"
 #include "framework/execution/execution.h"
 #include "framework/induction/bo_sequence.h"
@@ -126,7 +127,8 @@ Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& confi
   std::istringstream no_input;  // a console oracle in a batch run ends at once, with an error
   auto o =
       oracles::MakeInductionOracle({oracle_kind, config.oracle.error_rate,
-                                    core::DeriveSeed(seed, "", "oracle"), "induction", answers},
+                                    core::DeriveSeed(seed, "", "oracle"), "induction", answers,
+                                    config.review.boundary_tolerance},
                                    scenario, truth, no_input, std::cerr);
   dialog::Session session(*o);
   induction::InductionOptions options;
@@ -141,6 +143,27 @@ Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& confi
   const auto& c = session.transcript().cost;
   out.cost = {c.questions, c.items_answered, c.corrections};
   return out;
+}
+
+// the segmentation review's edits by kind, their time, and what stayed wrong after it (the edits a
+// perfect review of the result would still make)
+void AddReviewMetrics(const Induced& induced, const std::vector<dialog::ReviewItem>& truth,
+                      const dialog::ReviewOptions& review, double rate_hz, SystemResult* result) {
+  const auto& plan = induced.plan;
+  if (plan.reviewed_bos == 0) return;
+  const dialog::EditCounts edits = dialog::CountEdits(plan.review_edits);
+  auto& m = result->metrics;
+  m["review_edits"] = static_cast<double>(plan.review_edits.size());
+  for (int k = 0; k < dialog::kEditKinds; ++k) {
+    m[fmt::format("review_{}s", dialog::EditKindName(static_cast<dialog::EditKind>(k)))] =
+        edits[k];
+  }
+  m["review_time_s"] = dialog::ReviewTimeSeconds(review.cost, plan.reviewed_bos, edits);
+  const std::vector<dialog::SegmentationEdit> residual =
+      dialog::ReviewEdits(induction::ReviewItems(plan.sequence.bos), truth,
+                          dialog::ToleranceSamples(review.boundary_tolerance, rate_hz));
+  m["review_residual_edits"] = static_cast<double>(residual.size());
+  m["review_clean"] = residual.empty() ? 1.0 : 0.0;
 }
 
 // metrics of an induced plan that need no robot
@@ -279,6 +302,8 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     segmentation_metrics["segmentation_edit_score"] = m.edit_score;
     bos = seg.bos;
     trace::SetTraceOrigin(demonstration.trace, "", &bos);
+    // the review's tolerance is in seconds: the rate must be known
+    if (!bos.sample_rate_hz) bos.sample_rate_hz = config.demonstrations.rate_hz;
     segmented = &demonstration.trace;
   }
 
@@ -314,6 +339,8 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     const std::string oracle_kind = s.system == "no_dialog" ? "accept_all" : config.oracle.kind;
     const Induced induced = InduceWith(oracle_kind, config, *scenario, bos, truth, segmented, seed);
     s.dialog_cost = induced.cost;
+    AddReviewMetrics(induced, truth, config.review,
+                     bos.sample_rate_hz.value_or(config.demonstrations.rate_hz), &s);
     AddPlanMetrics(induced, scenario->world, &s);
     if (!induced.ok) continue;
     const std::vector<execution::ExecutablePlan> plans = {

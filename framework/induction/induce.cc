@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/dialog/review.h"
 #include "framework/language/literal_index.h"
 #include "framework/language/text_format.h"
 
@@ -279,24 +280,42 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
     dialog::SegmentationQuestion q;
     q.items = ReviewItems(bos);
     for (const auto& bo : bos) q.lines.push_back(trace::FormatBo(bo));
+    q.sample_rate_hz = sequence.sample_rate_hz.value_or(0.0);
     const dialog::SegmentationAnswer a = session.Ask(q);
+    plan.reviewed_bos = static_cast<int>(q.items.size());
     if (!a.accept) {
-      std::vector<trace::BoKind> kinds;
-      std::vector<std::pair<int, int>> spans;
-      for (const auto& item : a.corrected) {
-        kinds.push_back(item.kind);
-        spans.emplace_back(item.first, item.last);
-      }
+      plan.review_edits = a.edits;
+      const std::vector<dialog::ReviewItem> corrected = dialog::ApplyEdits(q.items, a.edits);
       if (segmented_trace) {
-        bos = SequenceFromSpans(*segmented_trace, kinds, spans);
-      } else {
-        if (kinds.size() != bos.size()) {
-          throw DataError(
-              fmt::format("segmentation review: without the trace a correction may "
-                          "only change kinds; expected {} BOs; got {}",
-                          bos.size(), kinds.size()));
+        std::vector<trace::BoKind> kinds;
+        std::vector<std::pair<int, int>> spans;
+        for (const auto& item : corrected) {
+          kinds.push_back(item.kind);
+          spans.emplace_back(item.first, item.last);
         }
-        for (size_t i = 0; i < kinds.size(); ++i) bos[i].kind = kinds[i];
+        std::vector<trace::DemoBo> fresh = SequenceFromSpans(*segmented_trace, kinds, spans);
+        // a BO whose span the review left is the proposal's (its vector span and frames)
+        size_t p = 0;
+        for (size_t i = 0; i < fresh.size(); ++i) {
+          while (p < bos.size() && bos[p].first_sample < corrected[i].first) ++p;
+          if (p < bos.size() && bos[p].first_sample == corrected[i].first &&
+              bos[p].last_sample == corrected[i].last) {
+            fresh[i] = bos[p];
+            fresh[i].kind = corrected[i].kind;
+          }
+          if (i > 0) fresh[i].p_start_W = fresh[i - 1].p_end_W;
+        }
+        bos = std::move(fresh);
+      } else {
+        const bool relabels_only = std::all_of(a.edits.begin(), a.edits.end(), [](const auto& e) {
+          return e.kind == dialog::EditKind::kRelabel;
+        });
+        if (!relabels_only) {
+          throw DataError(
+              "segmentation review: without the trace a correction may only relabel BOs; got "
+              "an insert, delete or move");
+        }
+        for (size_t i = 0; i < corrected.size(); ++i) bos[i].kind = corrected[i].kind;
       }
       plan.sequence.source = trace::kReviewSource;
     }

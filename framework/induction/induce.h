@@ -99,6 +99,10 @@ struct InducedPlan {
   /// The BO sequence the plan was induced from: the input, or what the segmentation review made
   /// of it (source "review" when it corrected it).
   trace::BoSequence sequence;
+  /// The segmentation review's edits of the input's BOs (empty: accepted or not reviewed) and the
+  /// number of BOs it showed (0: not reviewed).
+  std::vector<dialog::SegmentationEdit> review_edits;
+  int reviewed_bos = 0;
   ForwardTrace forward;  // groups, effects and the demonstration's postcondition
 
   const language::Operator& main() const { return plans.plans.front(); }
@@ -112,9 +116,10 @@ struct InductionResult {
 };
 
 /// Runs the whole induction on `sequence` (the review shows its BOs in Figure 8 form,
-/// trace::FormatBo). `segmented_trace`, when given, is the trace the BOs were segmented from: a
-/// corrected segmentation is re-instantiated from its samples (SequenceFromSpans); without it a
-/// correction may only change kinds (same number of BOs). Throws what the session throws (oracle
+/// trace::FormatBo). `segmented_trace`, when given, is the trace the BOs were segmented from: the
+/// review's edits (dialog::ApplyEdits) are applied to the BOs' spans, BOs whose span stays keep
+/// their instantiation (a relabelled one only changes kind), the others are re-instantiated from
+/// the trace's samples (SequenceFromSpans); without the trace only relabels may be made. Throws what the session throws (oracle
 /// input errors, invalid answers: rpd::DataError / ParseError / IoError) and rpd::ParseError when
 /// a loop answer's condition is not in the text format.
 InductionResult Induce(const world::World& initial, const trace::BoSequence& sequence,

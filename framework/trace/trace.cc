@@ -1,5 +1,6 @@
 #include "framework/trace/trace.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rpd::trace {
@@ -48,7 +49,7 @@ bool Trace::operator==(const Trace& other) const {
          joint_names == other.joint_names && object_names == other.object_names;
 }
 
-const std::vector<std::string>& TraceColumns(TraceForm form) {
+const std::vector<std::string>& TraceColumns(TraceForm form, bool bowl_grip) {
   static const std::vector<std::string> kFull = {
       "t",         "bowl_x",     "bowl_y",      "bowl_z", "bowl_rx", "bowl_ry", "bowl_rz",
       "bowl_grip", "tcp_x",      "tcp_y",       "tcp_z",  "tcp_qw",  "tcp_qx",  "tcp_qy",
@@ -56,7 +57,18 @@ const std::vector<std::string>& TraceColumns(TraceForm form) {
   static const std::vector<std::string> kMinimal = {"t",       "bowl_x",  "bowl_y",     "bowl_z",
                                                     "bowl_rx", "bowl_ry", "bowl_rz",    "tcp_x",
                                                     "tcp_y",   "tcp_z",   "grip_counts"};
-  return form == TraceForm::kFull ? kFull : kMinimal;
+  static const std::vector<std::string> kMinimalBowlGrip = {
+      "t",         "bowl_x", "bowl_y", "bowl_z", "bowl_rx",    "bowl_ry",
+      "bowl_rz",   "bowl_grip", "tcp_x", "tcp_y", "tcp_z", "grip_counts"};
+  if (form == TraceForm::kFull) return kFull;
+  return bowl_grip ? kMinimalBowlGrip : kMinimal;
+}
+
+bool HasBowlGrip(const Trace& trace) {
+  if (trace.form == TraceForm::kFull) return true;
+  if (trace.samples.empty()) return false;
+  return std::all_of(trace.samples.begin(), trace.samples.end(),
+                     [](const TraceSample& s) { return std::isfinite(s.bowl_grip); });
 }
 
 const std::vector<std::string>& ObjectPoseSuffixes() {
@@ -65,7 +77,7 @@ const std::vector<std::string>& ObjectPoseSuffixes() {
 }
 
 std::vector<std::string> TraceColumnsOf(const Trace& trace) {
-  std::vector<std::string> columns = TraceColumns(trace.form);
+  std::vector<std::string> columns = TraceColumns(trace.form, HasBowlGrip(trace));
   for (const std::string& j : trace.joint_names) columns.push_back("q_" + j);
   for (const std::string& o : trace.object_names) {
     for (const std::string& s : ObjectPoseSuffixes()) columns.push_back("obj_" + o + "_" + s);

@@ -20,7 +20,8 @@
 namespace rpd::trace {
 
 /// Which columns a trace carries. kFull has all 19 columns of DESIGN.md section 7; kMinimal has
-/// only what the seed's hardware records: t, bowl_x..bowl_rz, tcp_x..tcp_z, grip_counts.
+/// only what the seed's hardware records: t, bowl_x..bowl_rz, tcp_x..tcp_z, grip_counts, and
+/// optionally bowl_grip after bowl_rz (the teach bowl's gripper button, the seed's Figure 7).
 enum class TraceForm { kFull, kMinimal };
 
 /// One sample. In a kMinimal trace the columns it lacks are absent in memory as follows:
@@ -94,13 +95,18 @@ struct Trace {
   bool operator==(const Trace& other) const;
 };
 
-/// The column names of `form`, in file order (without state columns).
-const std::vector<std::string>& TraceColumns(TraceForm form);
+/// The column names of `form`, in file order (without state columns); `bowl_grip`: the minimal
+/// form with its optional bowl_grip column (the full form always has it).
+const std::vector<std::string>& TraceColumns(TraceForm form, bool bowl_grip = false);
+
+/// True when `trace` carries the bowl_grip column: the full form, or a minimal trace with samples
+/// whose bowl_grip is finite in every one.
+bool HasBowlGrip(const Trace& trace);
 
 /// The suffixes of an object's seven state columns, in order: x, y, z, qw, qx, qy, qz.
 const std::vector<std::string>& ObjectPoseSuffixes();
 
-/// Every column of `trace`: TraceColumns(trace.form), then q_JOINT per joint name, then
+/// Every column of `trace`: TraceColumns(trace.form, HasBowlGrip(trace)), then q_JOINT per joint name, then
 /// obj_OBJECT_x .. obj_OBJECT_qz per object name.
 std::vector<std::string> TraceColumnsOf(const Trace& trace);
 

@@ -153,7 +153,7 @@ void ParseStateColumns(const std::vector<std::string_view>& names, size_t first,
 
 // Checks the header and returns the form it declares; the state columns' names go to `trace`.
 TraceForm ParseHeader(const std::vector<std::string_view>& names, const std::string& file,
-                      Trace* trace) {
+                      Trace* trace, bool* bowl_grip) {
   const std::vector<std::string>& full = TraceColumns(TraceForm::kFull);
   const std::vector<std::string>& minimal = TraceColumns(TraceForm::kMinimal);
   const std::set<std::string> full_set(full.begin(), full.end());
@@ -180,10 +180,12 @@ TraceForm ParseHeader(const std::vector<std::string_view>& names, const std::str
           "of the full form",
           Where(file, 1), i + 1, name));
     }
-    if (!minimal_set.contains(name)) has_full_only = true;
+    // bowl_grip may be in either form (the seed's recorded trace has it)
+    if (!minimal_set.contains(name) && name != "bowl_grip") has_full_only = true;
   }
   const TraceForm form = has_full_only ? TraceForm::kFull : TraceForm::kMinimal;
-  const std::vector<std::string>& expected = TraceColumns(form);
+  *bowl_grip = form == TraceForm::kFull || seen.contains("bowl_grip");
+  const std::vector<std::string>& expected = TraceColumns(form, *bowl_grip);
   for (const std::string& name : expected) {
     if (!seen.contains(name)) {
       throw ParseError(fmt::format("{}: missing column '{}' ({} trace)", Where(file, 1), name,
@@ -245,8 +247,19 @@ std::string FormatTraceCsv(const Trace& trace) {
   if (trace.HasState() && trace.form != TraceForm::kFull) {
     throw DataError("cannot write trace: state columns need the full form");
   }
+  const bool bowl_grip = HasBowlGrip(trace);
+  if (!bowl_grip && trace.form == TraceForm::kMinimal) {
+    for (size_t i = 0; i < trace.samples.size(); ++i) {
+      if (std::isfinite(trace.samples[i].bowl_grip)) {
+        throw DataError(fmt::format(
+            "cannot write trace: sample {} of a minimal trace has a bowl_grip value; a minimal "
+            "trace has the column in every sample or in none",
+            i));
+      }
+    }
+  }
   const std::vector<std::string> columns = TraceColumnsOf(trace);
-  const size_t base_columns = TraceColumns(trace.form).size();
+  const size_t base_columns = TraceColumns(trace.form, bowl_grip).size();
   std::string out = fmt::format("{}\n", fmt::join(columns, ","));
   out.reserve(out.size() + trace.samples.size() * 160);
   const bool full = trace.form == TraceForm::kFull;
@@ -264,7 +277,7 @@ std::string FormatTraceCsv(const Trace& trace) {
       out += ',';
       put(s.bowl[k], kBowl[k]);
     }
-    if (full) {
+    if (bowl_grip) {
       out += ',';
       put(s.bowl_grip, "bowl_grip");
     }
@@ -341,6 +354,7 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
   bool have_header = false;
   size_t field_count = 0;
   std::vector<std::string> columns;
+  bool bowl_grip = false;
   while (pos < text.size()) {
     size_t eol = text.find('\n', pos);
     if (eol == std::string_view::npos) eol = text.size();
@@ -353,8 +367,9 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
         throw ParseError(fmt::format("{}: empty header line; expected the column names",
                                      Where(file_name, line_number)));
       }
-      trace.form = ParseHeader(SplitFields(line), file_name, &trace);
-      columns = TraceColumnsOf(trace);
+      trace.form = ParseHeader(SplitFields(line), file_name, &trace, &bowl_grip);
+      columns = TraceColumnsOf(trace);  // no samples yet: a minimal trace has no state columns
+      if (trace.form == TraceForm::kMinimal) columns = TraceColumns(trace.form, bowl_grip);
       if (pos < text.size()) {
         trace.samples.reserve(
             static_cast<size_t>(
@@ -389,11 +404,13 @@ Trace ParseTraceCsv(std::string_view text, const std::string& file_name) {
       s.label = ParseLabel(fields[kLabel], file_name, line_number);
       s.group = ParseGroup(fields[kGroup], file_name, line_number);
     } else {
-      for (int k = 0; k < 3; ++k) s.p_WT[k] = number(7 + k);
-      s.grip_counts = number(10);
+      const int shift = bowl_grip ? 1 : 0;
+      if (bowl_grip) s.bowl_grip = number(7);
+      for (int k = 0; k < 3; ++k) s.p_WT[k] = number(7 + shift + k);
+      s.grip_counts = number(10 + shift);
     }
     if (trace.HasState()) {
-      int column = static_cast<int>(TraceColumns(trace.form).size());
+      int column = static_cast<int>(TraceColumns(trace.form, bowl_grip).size());
       s.joint_positions.reserve(trace.joint_names.size());
       for (size_t k = 0; k < trace.joint_names.size(); ++k) {
         s.joint_positions.push_back(number(column++));

@@ -60,21 +60,23 @@ TEST(FilterTest, DropsStandstillsKeepsGripperEventsAndIndices) {
   o.max_step_m = 0.005;  // no merging of the 10 mm steps
   const FilteredTrace f = FilterTrace(HandMadeTrace(), o);
   EXPECT_EQ(f.raw_sample_count, 12);
-  // 4, 7 and 8 are standstills; 5 and 6 carry gripper events inside the standstill
-  EXPECT_THAT(KeptSamples(f), ::testing::ElementsAre(0, 1, 2, 3, 5, 6, 9, 10, 11));
+  // 0 is the origin; 4, 7 and 8 are standstills; 5 and 6 carry gripper events inside the
+  // standstill
+  EXPECT_THAT(KeptSamples(f), ::testing::ElementsAre(1, 2, 3, 5, 6, 9, 10, 11));
+  EXPECT_EQ(f.p_origin_W.z(), 0.459);
+  EXPECT_EQ(f.vectors[3].grip_event, 1);
   EXPECT_EQ(f.vectors[4].grip_event, 1);
-  EXPECT_EQ(f.vectors[5].grip_event, 1);
-  EXPECT_EQ(f.vectors[3].grip_event, 0);
-  EXPECT_EQ(f.vectors[4].label, BoKind::kGrip);
-  EXPECT_DOUBLE_EQ(f.vectors[4].t, 0.5);
-  EXPECT_DOUBLE_EQ(f.vectors[4].grip_counts, 3800);
+  EXPECT_EQ(f.vectors[2].grip_event, 0);
+  EXPECT_EQ(f.vectors[3].label, BoKind::kGrip);
+  EXPECT_DOUBLE_EQ(f.vectors[3].t, 0.5);
+  EXPECT_DOUBLE_EQ(f.vectors[3].grip_counts, 3800);
 }
 
 TEST(FilterTest, MergesRedundantCollinearVectors) {
   FilterOptions o;
   o.max_step_m = 0.025;  // two 10 mm steps merge into one 20 mm step
   const FilteredTrace f = FilterTrace(HandMadeTrace(), o);
-  EXPECT_THAT(KeptSamples(f), ::testing::ElementsAre(0, 2, 3, 5, 6, 10, 11));
+  EXPECT_THAT(KeptSamples(f), ::testing::ElementsAre(2, 3, 5, 6, 10, 11));
 }
 
 TEST(FilterTest, OpeningIsANegativeEvent) {
@@ -86,11 +88,30 @@ TEST(FilterTest, OpeningIsANegativeEvent) {
   EXPECT_EQ(opening, 2);
 }
 
-TEST(FilterTest, KeepsFirstAndLastSampleOfAStandingTrace) {
+// a kept vector is never a zero movement: a standing trace has none, and standstills at either
+// end of a trace are dropped like any other (the seed keeps only real moves and gripper events)
+TEST(FilterTest, KeepsNoZeroMovementAtEitherEnd) {
   trace::Trace tr;
   for (int i = 0; i < 5; ++i) tr.samples.push_back(Sample(i, 0, 0, 0, 100, BoKind::kTransfer));
-  EXPECT_THAT(KeptSamples(FilterTrace(tr)), ::testing::ElementsAre(0, 4));
+  EXPECT_TRUE(FilterTrace(tr).vectors.empty());
   EXPECT_TRUE(FilterTrace(trace::Trace{}).vectors.empty());
+
+  FilterOptions o;
+  o.max_step_m = 0.005;  // no merging
+  trace::Trace ends;
+  const auto add = [&](double x) {
+    ends.samples.push_back(Sample(0.1 * static_cast<double>(ends.samples.size()), x, 0, 0.4, 100,
+                                  BoKind::kTransfer));
+  };
+  for (double x : {0.2, 0.2005, 0.2009, 0.21, 0.22, 0.23, 0.2305, 0.231}) add(x);
+  // 1 and 2 stand within 2 mm of the origin (sample 0), 6 and 7 within 2 mm of sample 5
+  const FilteredTrace f = FilterTrace(ends, o);
+  EXPECT_THAT(KeptSamples(f), ::testing::ElementsAre(3, 4, 5));
+  EXPECT_EQ(f.p_origin_W.x(), 0.2);
+  for (int r = 0; r < ComputeFeatures(f).rows(); ++r) EXPECT_GT(ComputeFeatures(f)(r, 4), 0.002);
+  // a last sample that really moved is kept
+  add(0.24);
+  EXPECT_THAT(KeptSamples(FilterTrace(ends, o)), ::testing::ElementsAre(3, 4, 5, 8));
 }
 
 TEST(FilterTest, RejectsInvalidOptions) {
@@ -115,12 +136,13 @@ TEST(FilterTest, FeaturesAreStepsEventsAndDistances) {
   FilterOptions o;
   o.max_step_m = 0.005;
   const FeatureMatrix f = ComputeFeatures(FilterTrace(HandMadeTrace(), o));
-  ASSERT_EQ(f.rows(), 9);
-  EXPECT_EQ(f.row(0), (Eigen::Matrix<double, 1, 5>() << 0, 0, 0, 0, 0).finished());
+  ASSERT_EQ(f.rows(), 8);
+  // row 0: from the origin (sample 0) to sample 1
+  EXPECT_NEAR(f(0, 2), -0.010, 1e-12);
+  EXPECT_NEAR(f(0, 4), 0.010, 1e-12);
   EXPECT_NEAR(f(1, 2), -0.010, 1e-12);
-  EXPECT_NEAR(f(1, 4), 0.010, 1e-12);
-  EXPECT_EQ(f(4, 3), 1);
-  EXPECT_NEAR(f(6, 2), 0.439 - 0.4291, 1e-12);  // from sample 6 to sample 9
+  EXPECT_EQ(f(3, 3), 1);
+  EXPECT_NEAR(f(5, 2), 0.439 - 0.4291, 1e-12);  // from sample 6 to sample 9
 }
 
 TEST(FilterTest, CholmodSmootherMatchesDenseSolve) {

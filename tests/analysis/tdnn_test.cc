@@ -57,13 +57,14 @@ SequenceProblem RandomSequences(core::RandomGenerator& rng, const std::vector<in
 }
 
 // the reference's input: every sequence's windows, concatenated
-Eigen::MatrixXd AllWindows(const SequenceProblem& p, int delays) {
+Eigen::MatrixXd AllWindows(const SequenceProblem& p, int delays,
+                           TdnnWindow window = TdnnWindow::kCentred) {
   Eigen::Index rows = 0;
   for (const FeatureMatrix& f : p.sequences) rows += f.rows();
   Eigen::MatrixXd x(rows, kNumFeatures * delays);
   Eigen::Index r = 0;
   for (const FeatureMatrix& f : p.sequences) {
-    x.middleRows(r, f.rows()) = BuildWindows(f, p.scaling, delays).cast<double>();
+    x.middleRows(r, f.rows()) = BuildWindows(f, p.scaling, delays, window).cast<double>();
     r += f.rows();
   }
   return x;
@@ -208,13 +209,13 @@ void CheckKernelsAgainstReference(const TdnnShape& shape, int frames_delays, std
   const Tdnn net = RandomNet(shape, rng);
   const int classes = shape.output == TdnnOutput::kSigmoid ? 2 : shape.outputs;
   const SequenceProblem p = RandomSequences(rng, {5, 37, 100, 161}, classes);
-  const Eigen::MatrixXd x = AllWindows(p, shape.delays);
+  const Eigen::MatrixXd x = AllWindows(p, shape.delays, shape.window);
   TdnnParams<double> ref_grad = TdnnParams<double>::Zero(shape);
   const double ref_loss = TdnnLossAndGradient<double>(net.params().Cast<double>(), shape.output, x,
                                                       p.targets, &ref_grad);
   const Eigen::MatrixXd ref_out = TdnnForward<double>(net.params().Cast<double>(), shape.output, x);
   const Eigen::VectorXd ref = ref_grad.Flatten();
-  const TdnnFrames frames(p.sequences, p.scaling, frames_delays);
+  const TdnnFrames frames(p.sequences, p.scaling, frames_delays, shape.window);
   for (TdnnIsa isa : AvailableIsas()) {
     SCOPED_TRACE(std::string(TdnnIsaName(isa)));
     TdnnParams<float> grad;
@@ -243,6 +244,40 @@ TEST(TdnnTest, KernelsMatchTheReferenceOnOtherShapes) {
   CheckKernelsAgainstReference({1, 1, 1, TdnnOutput::kSigmoid}, 1, seed + 1);
   CheckKernelsAgainstReference({2, 7, 1, TdnnOutput::kSigmoid}, 9, seed + 2);
   CheckKernelsAgainstReference({20, 13, 3, TdnnOutput::kSoftmax}, 21, seed + 3);
+}
+
+// the seed's delayed inputs: a causal window of 4 frames at t reads t-3 .. t, padding before
+TEST(TdnnTest, CausalWindowsReadTheFrameAndItsPast) {
+  FeatureMatrix f(3, kNumFeatures);
+  f << 1, 2, 3, 4, 5,  //
+      6, 7, 8, 9, 10,  //
+      11, 12, 13, 14, 15;
+  FeatureScaling s;
+  s.mean << 1, 1, 1, 1, 1;
+  s.inv_std << 2, 2, 2, 2, 2;
+  EXPECT_EQ(WindowFirstOffset(TdnnWindow::kCausal, 4), -3);
+  EXPECT_EQ(WindowFirstOffset(TdnnWindow::kCentred, 4), -2);
+  const Eigen::MatrixXf x = BuildWindows(f, s, 4, TdnnWindow::kCausal);
+  ASSERT_EQ(x.rows(), 3);
+  // row 0: frames -3, -2, -1 (pad), 0
+  for (int c = 0; c < 15; ++c) EXPECT_FLOAT_EQ(x(0, c), -2.0f);
+  EXPECT_FLOAT_EQ(x(0, 15), 0.0f);  // frame 0, feature 0
+  // row 2: frames -1 (pad), 0, 1, 2: the last position is the frame itself, never a later one
+  EXPECT_FLOAT_EQ(x(2, 0), -2.0f);
+  EXPECT_FLOAT_EQ(x(2, 5), 0.0f);
+  EXPECT_FLOAT_EQ(x(2, 15 + 4), (15 - 1) * 2.0f);
+  // the frames of a causal window pad max_delays - 1 before each sequence
+  const TdnnFrames frames({f, f}, s, 4, TdnnWindow::kCausal);
+  EXPECT_EQ(frames.window(), TdnnWindow::kCausal);
+  EXPECT_THAT(frames.starts(), ::testing::ElementsAre(3, 9));
+}
+
+TEST(TdnnTest, KernelsMatchTheReferenceOnCausalWindows) {
+  const std::uint64_t seed = testing::TestSeed(28);
+  CheckKernelsAgainstReference({10, 9, 1, TdnnOutput::kSigmoid, TdnnWindow::kCausal}, 15, seed);
+  CheckKernelsAgainstReference({15, 16, 5, TdnnOutput::kSoftmax, TdnnWindow::kCausal}, 15,
+                               seed + 1);
+  CheckKernelsAgainstReference({8, 8, 1, TdnnOutput::kSigmoid, TdnnWindow::kCausal}, 8, seed + 2);
 }
 
 TEST(TdnnTest, BankForwardRunsTheNetsSideBySideAndBlockByBlock) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <unistd.h>
@@ -129,6 +130,51 @@ TEST(TraceIoTest, MinimalRecordedFormReadsWithAbsentColumns) {
   EXPECT_EQ(FormatTraceCsv(trace), std::string(kMinimalHeader) +
                                        "0,1,2,3,4,5,6,0.22,0.092,0.378,4939\n"
                                        "0.1,1,2,3,4,5,6,0.22,0.095,0.379,4939\n");
+}
+
+// the seed's recorded trace has the teach bowl's gripper button (Figure 7): a minimal trace with
+// bowl_grip reads it and writes it back; without it the column stays absent
+TEST(TraceIoTest, MinimalRecordedFormWithBowlGrip) {
+  const std::string header =
+      "t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,bowl_grip,tcp_x,tcp_y,tcp_z,grip_counts\n";
+  const std::string body =
+      "0,1,2,3,4,5,6,0,0.22,0.092,0.378,4939\n"
+      "0.1,1,2,3,4,5,6,1,0.22,0.095,0.379,2692\n";
+  const Trace trace = ParseTraceCsv(header + body, "rec.csv");
+  EXPECT_EQ(trace.form, TraceForm::kMinimal);
+  EXPECT_TRUE(HasBowlGrip(trace));
+  ASSERT_EQ(trace.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(trace.samples[0].bowl_grip, 0);
+  EXPECT_DOUBLE_EQ(trace.samples[1].bowl_grip, 1);
+  EXPECT_DOUBLE_EQ(trace.samples[1].p_WT.y(), 0.095);
+  EXPECT_DOUBLE_EQ(trace.samples[1].grip_counts, 2692);
+  EXPECT_TRUE(std::isnan(trace.samples[1].grip_width));
+  EXPECT_EQ(FormatTraceCsv(trace), header + body);
+  // without it: no column, NaN in memory, and not written
+  const Trace plain = ParseTraceCsv(std::string(kMinimalHeader) + "0,1,2,3,4,5,6,0.22,0.092,0.378,4939\n",
+                                    "rec.csv");
+  EXPECT_FALSE(HasBowlGrip(plain));
+  EXPECT_EQ(FormatTraceCsv(plain).substr(0, std::string(kMinimalHeader).size()), kMinimalHeader);
+  // bowl_grip out of its place, a field short, and some samples without a value are errors
+  EXPECT_EQ(ParseErrorOf("t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,tcp_x,bowl_grip,tcp_y,"
+                         "tcp_z,grip_counts\n"),
+            "f.csv:1: column 8 is 'tcp_x'; expected 'bowl_grip' (columns in the order "
+            "t,bowl_x,bowl_y,bowl_z,bowl_rx,bowl_ry,bowl_rz,bowl_grip,tcp_x,tcp_y,tcp_z,"
+            "grip_counts)");
+  EXPECT_EQ(ParseErrorOf(header + "0,1,2,3,4,5,6,0.22,0.092,0.378,4939\n"),
+            "f.csv:2: expected 12 fields; got 11");
+  Trace mixed = trace;
+  mixed.samples[1].bowl_grip = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(
+      {
+        try {
+          FormatTraceCsv(mixed);
+        } catch (const DataError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("sample 0 of a minimal trace has a bowl_grip value"));
+          throw;
+        }
+      },
+      DataError);
 }
 
 // the grip trace with state columns: two joints and one object
