@@ -82,12 +82,22 @@ TEST(SessionTest, InvalidAnswersAreDataErrors) {
   oracle.loop = {true, "until", "x"};
   EXPECT_THAT([&] { session.Ask(lq); },
               ::testing::ThrowsMessage<DataError>(HasSubstr("expected kind while or repeat")));
-  // (a corrected BO's kind is a trace::BoKind: a wrong name is caught where it is read)
+  // (an edit's kind is a trace::BoKind: a wrong name is caught where it is read)
   oracle.segmentation = {false, {}};
   EXPECT_THAT([&] { session.Ask(SegmentationQuestion{}); },
               ::testing::ThrowsMessage<DataError>(
-                  HasSubstr("segmentation review: expected a corrected BO sequence; got an "
-                            "empty one")));
+                  HasSubstr("segmentation review: expected at least one edit (or accept); got "
+                            "none")));
+  SegmentationQuestion sq;
+  sq.items = {{trace::BoKind::kTransfer, 0, 9}};
+  oracle.segmentation = {false, {{EditKind::kRelabel, 3, trace::BoKind::kGrip, -1, -1}}};
+  EXPECT_THAT([&] { session.Ask(sq); },
+              ::testing::ThrowsMessage<DataError>(
+                  HasSubstr("canned oracle: segmentation review: segmentation edit 1 (relabel 4 "
+                            "grip): expected a BO from 1 to 1")));
+  oracle.segmentation = {false, {{EditKind::kDelete, 0, trace::BoKind::kGrip, -1, -1}}};
+  EXPECT_THAT([&] { session.Ask(sq); },
+              ::testing::ThrowsMessage<DataError>(HasSubstr("they leave no BO")));
   EXPECT_TRUE(session.transcript().entries.empty());
 }
 

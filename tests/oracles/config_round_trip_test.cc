@@ -17,9 +17,12 @@
 namespace rpd::oracles {
 namespace {
 
+using ::testing::HasSubstr;
+
 PerfectOracleOptions NonDefaultPerfect() {
   PerfectOracleOptions p;
   p.position_tolerance = 0.0025;
+  p.boundary_tolerance = 0.45;
   return p;
 }
 
@@ -30,6 +33,7 @@ NoisyOracleOptions NonDefaultNoisy() {
   n.key = "trial: 3";              // needs quoting
   n.position_tolerance = 1.0 / 3.0 * 0.01;
   n.flip_variables = false;
+  n.boundary_tolerance = 0.125;
   return n;
 }
 
@@ -74,18 +78,28 @@ ScriptedLoop NonDefaultLoop() {
   return l;
 }
 
-ScriptedReviewItem Item(const std::string& kind, int first, int last) {
-  ScriptedReviewItem r;
-  r.kind = kind;
-  r.first = first;
-  r.last = last;
-  return r;
+ScriptedEdit Edit(const std::string& edit, int bo, const std::string& kind) {
+  ScriptedEdit e;
+  e.edit = edit;
+  e.bo = bo;
+  e.kind = kind;
+  return e;
+}
+
+// every field away from its default (the fields of other edit kinds are kept, not checked)
+ScriptedEdit NonDefaultEdit() {
+  ScriptedEdit e = Edit("insert", 4, "grip");
+  e.end = true;
+  e.first = 61;
+  e.last = 62;
+  e.to = 70;
+  return e;
 }
 
 ScriptedSegmentation NonDefaultSegmentation() {
   ScriptedSegmentation s;
-  s.accept = false;  // then the corrected sequence is required
-  s.corrected = {Item("transfer", 0, 41), Item("approach", 42, 60), Item("grip", 61, 61)};
+  s.accept = false;  // then the edits are required
+  s.edits = {Edit("relabel", 2, "approach"), NonDefaultEdit()};
   return s;
 }
 
@@ -93,6 +107,7 @@ TEST(OraclesConfigRoundTripTest, PerfectOracleOptions) {
   const PerfectOracleOptions p = NonDefaultPerfect();
   const auto back = core::LoadYamlString<PerfectOracleOptions>(test::ExpectFullRoundTrip(p));
   EXPECT_EQ(back.position_tolerance, 0.0025);
+  EXPECT_EQ(back.boundary_tolerance, 0.45);
 }
 
 TEST(OraclesConfigRoundTripTest, NoisyOracleOptions) {
@@ -153,21 +168,38 @@ TEST(OraclesConfigRoundTripTest, EachAnswersFileStruct) {
   EXPECT_EQ(l.kind, "while");
   EXPECT_EQ(l.condition, "not on(?x,tray)");
 
-  // kind is required, so the defaults it is compared against carry another kind
-  ScriptedReviewItem item_defaults;
-  item_defaults.kind = "transfer";
-  const auto r = core::LoadYamlString<ScriptedReviewItem>(
-      test::ExpectFullRoundTrip(Item("depart", 7, 12), item_defaults));
-  EXPECT_EQ(r.kind, "depart");
-  EXPECT_EQ(r.first, 7);
-  EXPECT_EQ(r.last, 12);
+  const auto r = core::LoadYamlString<ScriptedEdit>(test::ExpectFullRoundTrip(NonDefaultEdit()));
+  EXPECT_EQ(r.edit, "insert");
+  EXPECT_EQ(r.kind, "grip");
+  EXPECT_EQ(r.first, 61);
+  EXPECT_EQ(r.last, 62);
 
   const auto s = core::LoadYamlString<ScriptedSegmentation>(
       test::ExpectFullRoundTrip(NonDefaultSegmentation()));
   EXPECT_FALSE(s.accept);
-  ASSERT_EQ(s.corrected.size(), 3u);
-  EXPECT_EQ(s.corrected[2].kind, "grip");
-  EXPECT_EQ(s.corrected[2].first, 61);
+  ASSERT_EQ(s.edits.size(), 2u);
+  EXPECT_EQ(s.edits[0].kind, "approach");
+  EXPECT_EQ(s.edits[1].bo, 4);
+}
+
+TEST(OraclesConfigRoundTripTest, ScriptedEditsNeedTheirKeys) {
+  const auto error = [](const std::string& text) {
+    try {
+      core::LoadYamlString<ScriptedEdit>(text, "a.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("{edit: relabel, bo: 2}"), HasSubstr("kind: required key for a relabel edit"));
+  EXPECT_THAT(error("{edit: insert, bo: 2, kind: grip, first: 3}"),
+              HasSubstr("last: required key for a insert edit"));
+  EXPECT_THAT(error("{edit: move, to: 3}"), HasSubstr("expected either bo"));
+  EXPECT_THAT(error("{edit: move, bo: 1, end: true, to: 3}"), HasSubstr("expected either bo"));
+  EXPECT_THAT(error("{edit: move, bo: 1}"), HasSubstr("to: required key for a move edit"));
+  EXPECT_THAT(error("{edit: delete}"), HasSubstr("bo: required key for a delete edit"));
+  EXPECT_THAT(error("{edit: split, bo: 1}"), HasSubstr("edit"));
+  EXPECT_THAT(error("{edit: delete, bo: 0}"), HasSubstr("bo"));
 }
 
 TEST(OraclesConfigRoundTripTest, AnswersFileWithEverySection) {
@@ -182,7 +214,7 @@ TEST(OraclesConfigRoundTripTest, AnswersFileWithEverySection) {
   const std::string text = test::ExpectFullRoundTrip(f);
   const auto back = core::LoadYamlString<AnswersFile>(text);
   ASSERT_TRUE(back.segmentation.has_value());
-  EXPECT_EQ(back.segmentation->corrected.size(), 3u);
+  EXPECT_EQ(back.segmentation->edits.size(), 2u);
   ASSERT_EQ(back.intention.size(), 2u);
   EXPECT_EQ(back.intention[1].group, "OG2");
   EXPECT_TRUE(back.intention[1].select.empty());
@@ -212,7 +244,7 @@ std::string OracleConfigErrorOf(const std::string& text) {
 TEST(OraclesConfigRoundTripTest, MalformedOracleConfigsGiveLocatedMessages) {
   EXPECT_EQ(OracleConfigErrorOf("kind: noisy\nnoisy: {error_rate: 0.2, sed: 7}\n"),
             "oracle.yaml:2:26: noisy.sed: unknown key; expected one of [error_rate, seed, key, "
-            "position_tolerance, flip_variables]");
+            "position_tolerance, boundary_tolerance, flip_variables]");
   EXPECT_EQ(OracleConfigErrorOf("kind: noisy\nnoisy: {flip_variables: sometimes}\n"),
             "oracle.yaml:2:25: noisy.flip_variables: expected true or false; got 'sometimes'");
   EXPECT_EQ(OracleConfigErrorOf("kind: perfect\nperfect: {position_tolerance: 2}\n"),

@@ -12,9 +12,11 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/error.h"
+#include "framework/dialog/review.h"
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
 #include "framework/language/text_format.h"
+#include "framework/dialog/review.h"
 #include "oracles/console_oracle.h"
 
 namespace rpd::oracles {
@@ -99,7 +101,7 @@ TEST(ConsoleOracleTest, LoopAndReviewPrompts) {
   EXPECT_THAT(out.str(), HasSubstr("invalid input: expected y or n"));
   EXPECT_THAT(out.str(), HasSubstr("invalid input: expected while or repeat"));
 
-  std::istringstream in2("n\n2 grip\n7 grip\n\n");
+  std::istringstream in2("n\n2 grip\n7 grip\nd 1\nm 2 7\nm 1 2\ni 3 depart 7 9\nm end 9\n\n");
   std::ostringstream out2;
   ConsoleOracle review(in2, out2);
   dialog::SegmentationQuestion sq;
@@ -107,8 +109,22 @@ TEST(ConsoleOracleTest, LoopAndReviewPrompts) {
   sq.lines = {"transfer(...)", "approach(...)"};
   const auto sa = review.Answer(sq);
   EXPECT_FALSE(sa.accept);
-  EXPECT_EQ(sa.corrected[1].kind, trace::BoKind::kGrip);
-  EXPECT_THAT(out2.str(), HasSubstr("invalid input: expected a number from 1 to 2"));
+  // relabel 2, delete 1, then a move that would empty BO 1 (refused with the reason), a move of
+  // BO 1's start (refused: BO 1 is deleted), an insert at the end and a move of the end (refused:
+  // the last BO is the inserted one)
+  ASSERT_EQ(sa.edits.size(), 3u);
+  EXPECT_EQ(sa.edits[0], (dialog::SegmentationEdit{dialog::EditKind::kRelabel, 1,
+                                                   trace::BoKind::kGrip, -1, -1}));
+  EXPECT_EQ(sa.edits[1].kind, dialog::EditKind::kDelete);
+  EXPECT_EQ(sa.edits[2], (dialog::SegmentationEdit{dialog::EditKind::kInsert, 2,
+                                                   trace::BoKind::kDepart, 7, 9}));
+  EXPECT_EQ(dialog::ApplyEdits(sq.items, sa.edits),
+            (std::vector<dialog::ReviewItem>{{trace::BoKind::kGrip, 0, 6},
+                                             {trace::BoKind::kDepart, 7, 9}}));
+  EXPECT_THAT(out2.str(), HasSubstr("invalid input: expected NUMBER KIND (relabel)"));
+  EXPECT_THAT(out2.str(), HasSubstr("they leave BO 1 of the result (grip) empty: [7, 6]"));
+  EXPECT_THAT(out2.str(), HasSubstr("BO 1 is deleted"));
+  EXPECT_THAT(out2.str(), HasSubstr("the last BO is inserted"));
 }
 
 }  // namespace

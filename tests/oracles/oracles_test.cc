@@ -12,6 +12,7 @@
 #include "framework/core/error.h"
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
+#include "framework/dialog/review.h"
 #include "oracles/accept_all_oracle.h"
 #include "oracles/matching.h"
 #include "oracles/noisy_oracle.h"
@@ -357,17 +358,60 @@ TEST(NoisyOracleTest, ItemsFlipAtTheErrorRate) {
   EXPECT_NEAR(static_cast<double>(fixed.Answer(iq).selected.size()), mean, bound);
 }
 
-TEST(PerfectOracleTest, ReviewCorrectsTowardTheGroundTruth) {
-  const std::vector<dialog::ReviewItem> truth = {{trace::BoKind::kTransfer, 0, 3},
-                                                 {trace::BoKind::kApproach, 4, 6}};
-  PerfectOracle oracle(PaperCase(), truth);
+TEST(PerfectOracleTest, ReviewEditsTowardTheGroundTruthWithinTheTolerance) {
+  const std::vector<dialog::ReviewItem> truth = {{trace::BoKind::kTransfer, 0, 9},
+                                                 {trace::BoKind::kApproach, 10, 16}};
+  PerfectOracle oracle(PaperCase(), truth);  // boundary_tolerance 0.3 s
   dialog::SegmentationQuestion q;
   q.items = truth;
+  q.sample_rate_hz = 10;
   EXPECT_TRUE(oracle.Answer(q).accept);
-  q.items[1].first = 5;
+  // 3 samples (0.3 s) late: accepted as proposed
+  q.items[0].last = 12;
+  q.items[1].first = 13;
+  EXPECT_TRUE(oracle.Answer(q).accept);
+  // 4 samples late and the wrong kind: one move and one relabel, never the whole truth
+  q.items[0].last = 13;
+  q.items[1].first = 14;
+  q.items[1].kind = trace::BoKind::kDepart;
   const auto a = oracle.Answer(q);
   EXPECT_FALSE(a.accept);
-  EXPECT_EQ(a.corrected, truth);
+  ASSERT_EQ(a.edits.size(), 2u);
+  EXPECT_EQ(a.edits[0], (dialog::SegmentationEdit{dialog::EditKind::kRelabel, 1,
+                                                  trace::BoKind::kApproach, -1, -1}));
+  EXPECT_EQ(a.edits[1],
+            (dialog::SegmentationEdit{dialog::EditKind::kMove, 1, trace::BoKind::kTransfer, 10, -1}));
+  EXPECT_EQ(dialog::ApplyEdits(q.items, a.edits), truth);
+  // the rate unknown: the boundaries must be exact
+  q.items = truth;
+  q.items[1].first = 11;
+  q.items[0].last = 10;
+  q.sample_rate_hz = 0;
+  EXPECT_FALSE(oracle.Answer(q).accept);
+}
+
+// the noisy oracle overlooks each wrong item at its error rate: about error_rate of the perfect
+// oracle's edits are missing from its answers, and what it answers always applies
+TEST(NoisyOracleTest, OverlooksWrongItemsAtItsErrorRate) {
+  std::vector<dialog::ReviewItem> truth, proposal;
+  for (int i = 0; i < 400; ++i) {
+    truth.push_back({static_cast<trace::BoKind>(i % 5), 10 * i, 10 * i + 9});
+    proposal.push_back(truth.back());
+    if (i % 2 == 0) proposal.back().kind = static_cast<trace::BoKind>((i + 1) % 5);
+  }
+  NoisyOracleOptions o;
+  o.error_rate = 0.25;
+  o.seed = 11;
+  NoisyOracle oracle(PaperCase(), truth, o);
+  dialog::SegmentationQuestion q;
+  q.items = proposal;
+  q.sample_rate_hz = 10;
+  const auto a = oracle.Answer(q);
+  const double n = 200, p = o.error_rate;
+  EXPECT_NEAR(n - static_cast<double>(a.edits.size()), n * p, 5 * std::sqrt(n * p * (1 - p)));
+  EXPECT_NO_THROW(dialog::ApplyEdits(q.items, a.edits));
+  o.error_rate = 0;
+  EXPECT_EQ(NoisyOracle(PaperCase(), truth, o).Answer(q).edits.size(), 200u);
 }
 
 TEST(RegistryTest, ListsEveryOracleWithOptionsAndBuildsThem) {
