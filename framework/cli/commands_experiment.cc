@@ -193,6 +193,8 @@ void AddExperimentCommands(CLI::App& app) {
       std::filesystem::remove_all(worlds_dir);
     }
     if (run_args->save_worlds) pipeline.worlds_dir = worlds_dir;
+    // content-addressed (hash of training data and config): never stale, kept across --fresh
+    pipeline.models_dir = (std::filesystem::path(options.results_dir) / "models").string();
     const experiment::RunSummary summary = experiment::RunExperiment(
         e,
         [&cache, &pipeline](const experiment::Cell& cell, int trial, std::uint64_t seed) {

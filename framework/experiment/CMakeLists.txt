@@ -1,5 +1,5 @@
 rpd_add_library(experiment
-  SOURCES experiment_config.cc metric_catalogue.cc mpi_transport.cc pipeline.cc plot.cc report.cc
+  SOURCES experiment_config.cc metric_catalogue.cc model_cache.cc mpi_transport.cc pipeline.cc plot.cc report.cc
           report_html.cc results_db.cc runner.cc
   PUBLIC_DEPS rpd::core rpd::analysis rpd::induction rpd::dialog rpd::execution rpd::oracles
   PRIVATE_DEPS rpd::world rpd::trace rpd::demo rpd::robot rpd::dialog rpd::oracles rpd::induction rpd::execution rpd::language

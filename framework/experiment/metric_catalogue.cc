@@ -84,7 +84,7 @@ std::vector<std::string> DefaultHeadline(const std::vector<std::string>& recorde
     return std::find(recorded.begin(), recorded.end(), name) != recorded.end();
   };
   std::vector<std::string> out;
-  for (const char* name : {"segmentation_frame_accuracy", "success_rate_feasible",
+  for (const char* name : {"segmentation_frame_accuracy", "review_edits", "success_rate_feasible",
                            "correct_refusal_rate", "dialog_questions"}) {
     if (has(name)) out.push_back(name);
   }

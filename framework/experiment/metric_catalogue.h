@@ -40,8 +40,8 @@ std::vector<std::string> MetricNames();
 const MetricInfo* FindMetric(std::string_view name);
 
 /// The default headline metrics (`report.headline` empty): success in feasible worlds, correct
-/// refusals and dialog questions, preceded by the segmentation frame accuracy when the results
-/// hold it (an experiment with a trained segmenter); those of them in `recorded` (the metric names
+/// refusals and dialog questions, preceded by the segmentation frame accuracy and the review's
+/// edits when the results hold them (an experiment with a segmenter); those of them in `recorded` (the metric names
 /// the results hold), or all of `recorded` when it holds none of them.
 std::vector<std::string> DefaultHeadline(const std::vector<std::string>& recorded);
 

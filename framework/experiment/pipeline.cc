@@ -18,6 +18,7 @@
 #include "framework/dialog/review.h"
 #include "framework/dialog/session.h"
 #include "framework/execution/execution.h"
+#include "framework/experiment/model_cache.h"
 #include "framework/induction/bo_sequence.h"
 #include "framework/induction/induce.h"
 #include "framework/induction/knowledge_base.h"
@@ -62,6 +63,7 @@ std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& co
                                                       const world::Scenario& scenario,
                                                       const robot::RobotModel& robot,
                                                       const demo::OperatorProfile& profile,
+                                                      const std::string& models_dir,
                                                       PipelineCache::Impl& cache) {
   const bool trained = analysis::IsTrainedSegmenter(config.segmenter.kind);
   const std::string key =
@@ -84,7 +86,7 @@ std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& co
   }
   if (!owner) return future.get();
   try {
-    std::vector<analysis::FilteredTrace> training;
+    std::vector<trace::Trace> training;
     if (trained) {
       demo::DemonstratorConfig demo_config;
       demo_config.sample_rate_hz = config.demonstrations.rate_hz;
@@ -95,14 +97,16 @@ std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& co
             "demo");
         const demo::Demonstration d =
             demo::GenerateDemonstration(scenario, robot, profile, seed, demo_config);
-        if (d.ok) training.push_back(analysis::FilterTrace(d.trace, config.segmenter.filter));
+        if (d.ok) training.push_back(d.trace);
       }
       if (training.empty()) {
         throw DataError(fmt::format("no training demonstration of {} succeeded", config.scenario));
       }
     }
+    // the untrained kinds need no file; the trained ones are cached by the hash of data and config
     auto model = std::make_shared<const analysis::SegmenterModel>(
-        analysis::TrainSegmenter(config.segmenter, training));
+        trained ? LoadOrTrainModel(models_dir, config.segmenter, training)
+                : analysis::TrainSegmenter(config.segmenter, {}));
     promise.set_value(model);
     return model;
   } catch (...) {
@@ -253,7 +257,7 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
   const auto profile = cache.Get(cache.profiles, config.demonstrations.profile, [&] {
     return demo::LoadOperatorProfile(config.demonstrations.profile);
   });
-  const auto model = Model(config, *scenario, *robot, *profile, cache);
+  const auto model = Model(config, *scenario, *robot, *profile, options.models_dir, cache);
 
   TrialResult result;
   result.world_seed = TrialWorldSeed(seed);

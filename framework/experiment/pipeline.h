@@ -52,6 +52,10 @@ struct PipelineOptions {
   /// worlds_dir/TrialWorldsFolder(cell, trial) (execution::SaveLabelledWorlds: world files and
   /// labels.yaml, as `rpd worlds` writes them).
   std::string worlds_dir;
+  /// When set, trained segmenter models are cached there by the hash of their training data and
+  /// config (model_cache.h): trials and cells share them, a resumed run does not retrain. `rpd
+  /// run` sets RESULTS/models.
+  std::string models_dir;
 };
 
 /// Runs trial `trial` of `cell` with `seed` (see the file comment). Expected failures (a

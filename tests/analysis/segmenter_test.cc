@@ -216,6 +216,40 @@ TEST(SegmenterTest, MulticlassAndLbfgsTrain) {
   EXPECT_GT(FrameAccuracy(lbfgs, Synthetic(4, 600)), 0.7);
 }
 
+// window: causal: the nets see the frame and its past only (the seed's delayed inputs), kept in
+// the model file; changing a later frame leaves every earlier activation as it was
+TEST(SegmenterTest, CausalWindowSeesOnlyThePast) {
+  const std::vector<NamedTrace> train = Synthetic(4, 700);
+  SegmenterConfig c;
+  c.kind = "tdnn_multiclass";
+  c.window = "causal";
+  c.epochs_scale = 0.02;
+  const SegmenterModel model = TrainSegmenter(c, FilterAll(train, c.filter));
+  ASSERT_EQ(model.nets.size(), 1u);
+  EXPECT_EQ(model.nets[0].shape().window, TdnnWindow::kCausal);
+  const SegmenterModel back = ParseSegmenterModel(FormatSegmenterModel(model), "m.json");
+  EXPECT_EQ(back.config.window, "causal");
+  EXPECT_EQ(back.nets[0].shape().window, TdnnWindow::kCausal);
+
+  const FilteredTrace f = FilterTrace(GenerateSyntheticTrace({}, 8), c.filter);
+  FeatureMatrix features = ComputeFeatures(f);
+  ASSERT_GT(features.rows(), 40);
+  const Eigen::MatrixXd a = ComputeActivations(model, features);
+  const Eigen::Index t = 30;
+  features.row(t + 1).setConstant(0.05);
+  const Eigen::MatrixXd changed = ComputeActivations(model, features);
+  EXPECT_EQ(changed.topRows(t + 1), a.topRows(t + 1));
+  EXPECT_NE(changed.row(t + 1), a.row(t + 1));
+  // a centred model looks ahead: the same change reaches back delays / 2 frames
+  c.window = "centred";
+  const SegmenterModel centred = TrainSegmenter(c, FilterAll(train, c.filter));
+  features = ComputeFeatures(f);
+  const Eigen::MatrixXd ac = ComputeActivations(centred, features);
+  features.row(t + 1).setConstant(0.05);
+  EXPECT_NE(ComputeActivations(centred, features).row(t), ac.row(t));
+  EXPECT_THAT(FormatSegmenterList(), HasSubstr("    window ("));
+}
+
 TEST(SegmenterTest, TrainingNeedsLabels) {
   trace::Trace unlabeled = GenerateSyntheticTrace({}, 1);
   for (trace::TraceSample& s : unlabeled.samples) s.label.reset();
