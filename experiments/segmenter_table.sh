@@ -35,14 +35,27 @@ for scenario in paper_case sorting; do
       exit "${rc}"
     fi
   done
-  for kind in tdnn tdnn_viterbi tdnn_multiclass foa rules ground_truth; do
-    model="${work}/${scenario}-${kind}.json"
+  # VARIANT = KIND or KIND:WINDOW (the TDNNs' input window, centred by default; causal: the
+  # seed's delayed inputs), shown as "KIND (WINDOW)"
+  for variant in tdnn tdnn_viterbi tdnn_multiclass tdnn:causal tdnn_viterbi:causal \
+                 tdnn_multiclass:causal foa rules ground_truth; do
+    kind="${variant%%:*}"
+    window=""
+    set_window=()
+    if [ "${variant}" != "${kind}" ]; then
+      window="${variant#*:}"
+      set_window=(--set "window=${window}")
+    fi
+    label="${kind}${window:+ (${window})}"
+    model="${work}/${scenario}-${kind}${window:+-${window}}.json"
     start=$(date +%s.%N)
-    "${rpd}" train --data "${work}/${scenario}-train" --segmenter "${kind}" -o "${model}" > /dev/null
+    "${rpd}" train --data "${work}/${scenario}-train" --segmenter "${kind}" "${set_window[@]}" \
+      -o "${model}" > /dev/null
     end=$(date +%s.%N)
-    echo "${scenario} ${kind} $(echo "${end} - ${start}" | bc)" >> "${out}/train_seconds.txt"
+    echo "${scenario} ${label// /} $(echo "${end} - ${start}" | bc)" >> "${out}/train_seconds.txt"
     "${rpd}" evaluate-segmenter --model "${model}" --data "${work}/${scenario}-test" |
-      awk -v s="${scenario}" 'NR > 2 { print "| " s " " $0 }' >> "${table}"
+      awk -v s="${scenario}" -v k="${kind}" -v l="${label}" \
+        'NR > 2 { sub("\\| " k " ", "| " l " "); print "| " s " " $0 }' >> "${table}"
   done
 done
 mv "${table}" "${out}/table.md"

@@ -44,6 +44,7 @@ TEST(AnalysisConfigRoundTripTest, SegmenterConfig) {
   c.learning_rate = 0.05;
   c.momentum = 0.5;
   c.seed = 18446744073709551557ULL;  // needs all 64 bits
+  c.window = "causal";
   c.hidden = 24;
   c.delays = 7;
   c.epochs = 345;

@@ -267,7 +267,7 @@ TEST(TdnnTest, CausalWindowsReadTheFrameAndItsPast) {
   EXPECT_FLOAT_EQ(x(2, 5), 0.0f);
   EXPECT_FLOAT_EQ(x(2, 15 + 4), (15 - 1) * 2.0f);
   // the frames of a causal window pad max_delays - 1 before each sequence
-  const TdnnFrames frames({f, f}, s, 4, TdnnWindow::kCausal);
+  const TdnnFrames frames(std::vector<FeatureMatrix>{f, f}, s, 4, TdnnWindow::kCausal);
   EXPECT_EQ(frames.window(), TdnnWindow::kCausal);
   EXPECT_THAT(frames.starts(), ::testing::ElementsAre(3, 9));
 }

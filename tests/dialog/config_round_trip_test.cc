@@ -5,16 +5,30 @@
 
 #include <unistd.h>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/yaml_archive.h"
+#include "framework/dialog/review.h"
 #include "framework/dialog/transcript.h"
 #include "tests/core/config_round_trip.h"
 
 namespace rpd::dialog {
 namespace {
+
+TEST(DialogConfigRoundTripTest, ReviewOptionsWithEveryField) {
+  ReviewOptions o;
+  o.boundary_tolerance = 0.7;
+  o.cost = {1.5, 2.5, 3.5, 4.5, 5.5};
+  const auto back = core::LoadYamlString<ReviewOptions>(test::ExpectFullRoundTrip(o));
+  EXPECT_EQ(back.boundary_tolerance, 0.7);
+  EXPECT_EQ(back.cost.check_s, 1.5);
+  EXPECT_EQ(back.cost.move_s, 5.5);
+  EXPECT_THAT([] { core::LoadYamlString<ReviewOptions>("boundary_tolerance: -1\n", "r.yaml"); },
+              ::testing::Throws<ConfigError>());
+}
 
 InteractionCost NonDefaultCost() {
   InteractionCost c;

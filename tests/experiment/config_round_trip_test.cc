@@ -105,6 +105,7 @@ ExperimentConfig NonDefaultExperiment() {
   s.learning_rate = 0.25;
   s.momentum = 0.8;
   s.seed = 99;
+  s.window = "causal";
   s.hidden = 8;
   s.delays = 5;
   s.epochs = 600;
@@ -114,6 +115,8 @@ ExperimentConfig NonDefaultExperiment() {
   s.vertical_ratio = 0.6;
   c.oracle = NonDefaultOracle();
   c.dialog = NonDefaultDialog();
+  c.review.boundary_tolerance = 0.5;
+  c.review.cost = {1.0, 2.0, 3.0, 4.0, 5.0};
   c.evaluation = NonDefaultEvaluation();
   c.baselines = {"direct_repetition", "no_dialog", "full"};
   c.report = NonDefaultReport();
@@ -134,6 +137,9 @@ TEST(ExperimentConfigRoundTripTest, ExperimentConfigWithEveryField) {
   EXPECT_EQ(back.segmenter.filter.smooth_lambda, 100.0);
   EXPECT_EQ(back.oracle.answers, c.oracle.answers);
   EXPECT_EQ(back.evaluation.instantiate, "cheapest");
+  EXPECT_EQ(back.review.boundary_tolerance, 0.5);
+  EXPECT_EQ(back.review.cost.move_s, 5.0);
+  EXPECT_EQ(back.segmenter.window, "causal");
   EXPECT_EQ(back.baselines, c.baselines);
   EXPECT_EQ(back.report.metrics, c.report.metrics);
 }

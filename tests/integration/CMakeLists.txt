@@ -25,6 +25,14 @@ add_test(NAME integration_rpd_run
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_test.cmake)
 set_tests_properties(integration_rpd_run PROPERTIES TIMEOUT 600 ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
 
+# the segmentation review's metrics in the tables; trained models cached by data and config
+add_test(NAME integration_rpd_run_review
+         COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_run_review
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_review_test.cmake)
+set_tests_properties(integration_rpd_run_review PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
 # 1 vs 2 jobs, 1 vs 2 shards merged, 1 vs 2 MPI ranks: identical metrics
 add_test(NAME integration_rpd_run_determinism
          COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
