@@ -49,7 +49,7 @@ void AddInduceCommand(CLI::App& app) {
       "intention dialog, branches, object selection criteria, loops");
   static std::string scenario_path, bos_path, trace_path, model_path, truth_path,
       oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
-  static double error_rate = 0.1;
+  static double error_rate = 0.1, boundary_tolerance = 0.3;
   static std::uint64_t seed = 0;
   cmd->add_option("--scenario", scenario_path,
                   "scenario name or file (world, script, true intention)")
@@ -73,6 +73,10 @@ void AddInduceCommand(CLI::App& app) {
   cmd->add_option("--error-rate", error_rate, "noisy: probability of flipping an item")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", seed, "noisy: seed of its random stream");
+  cmd->add_option("--boundary-tolerance", boundary_tolerance,
+                  "perfect, noisy: seconds within which a proposed BO boundary is accepted in the "
+                  "segmentation review (default 0.3)")
+      ->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--answers", answers, "scripted: the YAML answers file");
   cmd->add_option("--transcript", transcript_path, "write the dialog transcript (YAML)");
   cmd->add_option("-o,--output", output, "plan file to write (text format)")->required();
@@ -114,7 +118,8 @@ void AddInduceCommand(CLI::App& app) {
       throw ConfigError("rpd induce: --oracle scripted needs --answers FILE");
     }
     auto oracle =
-        oracles::MakeInductionOracle({oracle_kind, error_rate, seed, scenario.name(), answers},
+        oracles::MakeInductionOracle({oracle_kind, error_rate, seed, scenario.name(), answers,
+                                      boundary_tolerance},
                                      scenario, truth, std::cin, std::cerr);
     dialog::Session session(*oracle);
     const induction::InductionResult r =

@@ -120,6 +120,8 @@ FilteredTrace SeedFigure8Trace() {
     v.grip_counts = mm[i][3];
     f.vectors.push_back(v);
   }
+  // the demonstration starts where the first vector is (the first BO's start)
+  f.p_origin_W = f.vectors[0].p_WT;
   return f;
 }
 
@@ -141,7 +143,7 @@ TEST(BoSequenceTest, SegmentsInstantiateAsInSeedFigure8) {
             "(2 7) depart((220,223,429),(202,255,320))\n");
   // the start is where the previous BO ended; the rest is read at the last vector
   EXPECT_EQ(bos[1].p_start_W, f.vectors[2].p_WT);
-  EXPECT_EQ(bos[0].p_start_W, f.vectors[0].p_WT);
+  EXPECT_EQ(bos[0].p_start_W, f.p_origin_W);  // the first BO starts at the trace's origin
   EXPECT_EQ(bos[2].first_sample, 15);
   EXPECT_EQ(bos[2].last_sample, 18);
   EXPECT_EQ(bos[2].first_vector, 5);
