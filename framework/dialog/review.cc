@@ -125,11 +125,13 @@ std::vector<ReviewItem> ApplyEdits(const std::vector<ReviewItem>& items,
     Entry& a = entries[r];
     const Entry& b = entries[r + 1];
     if (a.original < 0) continue;
-    if (b.original < 0) {
+    // the gap after the proposal's BO before b stays when b keeps its start (that BO is a, or
+    // deleted: its samples are a's) and a begins before the gap
+    const int before = b.original > 0 ? items[b.original - 1].last : -1;
+    if (b.original < 0 || move[b.original] >= 0 || before < a.first || before >= b.first) {
       a.last = b.first - 1;
-    } else if (!(b.original == a.original + 1 && move[b.original] < 0 &&
-                 items[a.original].last >= a.first)) {
-      a.last = b.first - 1;
+    } else {
+      a.last = before;
     }
   }
   if (k > 0 && n > 0) {
@@ -172,31 +174,50 @@ namespace {
 constexpr int kInf = std::numeric_limits<int>::max() / 4;
 
 // the alignment of a proposal with the truth; states (i, j, f): i proposed and j true BOs
-// consumed, f = 1 when the last BO of the result so far is an inserted one. Cells are stored by
-// row i and diagonal offset k = j - i - dlo (0 <= k < width).
+// consumed; f, what the result's last BO is: 0 a proposed BO whose start was accepted (or none
+// yet), 1 an inserted BO, 2 a proposed BO whose start was moved. Cells are stored by row i and
+// diagonal offset k = j - i - dlo (0 <= k < width).
 class Aligner {
  public:
+  static constexpr int kStates = 3;
+
   Aligner(const std::vector<ReviewItem>& p, const std::vector<ReviewItem>& t, int tol)
       : p_(p), t_(t), tol_(tol), n_(static_cast<int>(p.size())), m_(static_cast<int>(t.size())) {
-    // the window of accepted starts of true BO j: within the tolerance, after the previous true
-    // BO's start, not after its own last sample (so that the result stays in order)
-    lo_.resize(m_);
-    hi_.resize(m_);
+    // what StartOf gives, precomputed for the alignment's inner loop
+    earliest_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      earliest_[i] = i > 0 ? std::min(p_[i].first, p_[i - 1].last + 1) : p_[i].first;
+    }
     after_insert_.resize(m_);
     for (int j = 0; j < m_; ++j) {
-      lo_[j] = std::max(t_[j].first - tol_, j > 0 ? t_[j - 1].first + 1 : -kInf);
-      hi_[j] = std::min(t_[j].first + tol_, t_[j].last);
-      after_insert_[j] = j > 0 && Accept(t_[j - 1].last + 1, j);
+      after_insert_[j] = j > 0 && Accept(t_[j - 1].last + 1, t_[j - 1].last + 1, j);
     }
+    first_ok_ = n_ > 0 && m_ > 0 && Accept(p_.front().first, 0, 0);
   }
 
-  // the result's boundary before true BO j when it comes from a proposed BO i (in state f)
-  int StartOf(int i, int j, int f) const {
-    if (j == 0) return p_.front().first;  // only deletions before: the sequence's start
-    if (f) return t_[j - 1].last + 1;     // after an inserted BO
-    return p_[i].first;
+  // a boundary at x, seen anywhere in [earliest, x] (samples no BO covers are standstills the
+  // filter dropped: the plot shows no movement there), within the tolerance of true BO j's
+  // start, and x itself in order: after the previous true BO's start, not after BO j's last
+  bool Accept(int x, int earliest, int j) const {
+    return std::max(earliest, t_[j].first - tol_) <= std::min(x, t_[j].first + tol_) &&
+           (j == 0 || x > t_[j - 1].first) && x <= t_[j].last;
   }
-  bool Accept(int x, int j) const { return x >= lo_[j] && x <= hi_[j]; }
+  // the start of the result's BO for true BO j from proposed BO i after state f, and the earliest
+  // sample it is seen at (as ApplyEdits leaves the gap before it)
+  void StartOf(int i, int j, int f, int* x, int* earliest) const {
+    if (j == 0) {  // only deletions before: the sequence's start, standstills before it
+      *x = p_.front().first;
+      *earliest = 0;
+    } else if (f == 1) {  // after an inserted BO
+      *x = *earliest = t_[j - 1].last + 1;
+    } else {
+      *x = p_[i].first;
+      // the gap after the proposed BO before it stays unless the result's previous BO (moved to
+      // true BO j-1's start) begins after that gap's start
+      const bool gap = i > 0 && (f == 0 || t_[j - 1].first <= p_[i - 1].last);
+      *earliest = gap ? std::min(p_[i].first, p_[i - 1].last + 1) : p_[i].first;
+    }
+  }
   bool AcceptEnd() const {
     const int x = p_.back().last;
     return std::abs(x - t_.back().last) <= tol_ && x >= t_.back().first;
@@ -208,77 +229,84 @@ class Aligner {
     const int half = (band - std::abs(d0)) / 2;
     dlo_ = std::min(0, d0) - half;
     width_ = std::max(0, d0) + half - dlo_ + 1;
-    back_.assign(static_cast<size_t>(n_ + 1) * width_, 0);
-    // two rows of costs (f = 0, f = 1), with a sentinel on either side
-    std::vector<int> rows(4 * static_cast<size_t>(width_ + 2), kInf);
-    int* prev0 = rows.data() + 1;
-    int* prev1 = prev0 + (width_ + 2);
-    int* cur0 = prev1 + (width_ + 2);
-    int* cur1 = cur0 + (width_ + 2);
-    const int s0 = n_ > 0 ? p_.front().first : 0;
+    back_.assign(static_cast<size_t>(n_ + 1) * width_ * kStates, 0);
+    const size_t row = static_cast<size_t>(width_ + 2);
+    std::vector<int> rows(2 * kStates * row, kInf);
+    int* prev[kStates];
+    int* cur[kStates];
+    for (int f = 0; f < kStates; ++f) {
+      prev[f] = rows.data() + 1 + f * row;
+      cur[f] = rows.data() + 1 + (kStates + f) * row;
+    }
     for (int i = 0; i <= n_; ++i) {
-      std::fill(cur0 - 1, cur0 + width_ + 1, kInf);
-      std::fill(cur1 - 1, cur1 + width_ + 1, kInf);
+      for (int f = 0; f < kStates; ++f) std::fill(cur[f] - 1, cur[f] + width_ + 1, kInf);
       const int kmin = std::max(0, -i - dlo_), kmax = std::min(width_ - 1, m_ - i - dlo_);
-      std::uint8_t* back = back_.data() + static_cast<size_t>(i) * width_;
-      int k = kmin;
-      if (i == 0) {
-        // the first row: only insertions (after the start state)
-        for (; k <= kmax; ++k) {
-          if (dlo_ + k == 0) {
-            cur0[k] = 0;
-            continue;
+      std::uint8_t* back = back_.data() + static_cast<size_t>(i) * width_ * kStates;
+      for (int k = kmin; k <= kmax; ++k) {
+        const int j = i + dlo_ + k;
+        if (i == 0 && j == 0) {
+          cur[0][k] = 0;
+          continue;
+        }
+        int best0 = kInf, best1 = kInf, best2 = kInf;
+        int how0 = 0, how1 = 0, how2 = 0;  // 1 + previous state (match, insert), 4 delete
+        if (i > 0 && j > 0) {  // match proposed i-1 with true j-1 (StartOf, unrolled)
+          const int relabel = p_[i - 1].kind != t_[j - 1].kind;
+          bool ok0, ok1, ok2;
+          if (j == 1) {
+            ok0 = ok2 = first_ok_;
+            ok1 = false;  // no insertion before the first true BO
+          } else {
+            const int x = p_[i - 1].first;
+            const int u = t_[j - 1].first;
+            const bool order = x > t_[j - 2].first && x <= t_[j - 1].last;
+            const bool near = x >= u - tol_ && x <= u + tol_;
+            const int e = earliest_[i - 1];
+            const bool near_gap = std::max(e, u - tol_) <= std::min(x, u + tol_);
+            ok0 = order && near_gap;
+            ok2 = order && (t_[j - 2].first <= (i > 1 ? p_[i - 2].last : -kInf) ? near_gap : near);
+            ok1 = after_insert_[j - 1];
           }
-          const bool from0 = cur0[k - 1] <= cur1[k - 1];
-          cur1[k] = std::min(cur0[k - 1], cur1[k - 1]) + 1;
-          back[k] = static_cast<std::uint8_t>((from0 ? 1 : 2) << 2);
+          const int c0 = prev[0][k] + relabel + !ok0, c1 = prev[1][k] + relabel + !ok1,
+                    c2 = prev[2][k] + relabel + !ok2;
+          // into state 0 (accepted) or 2 (moved)
+          if (ok0 && c0 < best0) best0 = c0, how0 = 1;
+          if (!ok0 && c0 < best2) best2 = c0, how2 = 1;
+          if (ok1 && c1 < best0) best0 = c1, how0 = 2;
+          if (!ok1 && c1 < best2) best2 = c1, how2 = 2;
+          if (ok2 && c2 < best0) best0 = c2, how0 = 3;
+          if (!ok2 && c2 < best2) best2 = c2, how2 = 3;
         }
-      } else {
-        if (k <= kmax && i + dlo_ + k == 0) {
-          // j = 0: only deletions of leading proposed BOs
-          cur0[k] = prev0[k + 1] + 1;
-          back[k] = 3;
-          ++k;
+        if (j > 0) {  // insert true j-1
+          const int i0 = cur[0][k - 1] + 1, i1 = cur[1][k - 1] + 1, i2 = cur[2][k - 1] + 1;
+          best1 = i0, how1 = 1;
+          if (i1 < best1) best1 = i1, how1 = 2;
+          if (i2 < best1) best1 = i2, how1 = 3;
         }
-        const ReviewItem& pi = p_[i - 1];
-        for (; k <= kmax; ++k) {
-          const int j = i + dlo_ + k;  // >= 1
-          const ReviewItem& tj = t_[j - 1];
-          const int relabel = pi.kind != tj.kind;
-          const int x = j == 1 ? s0 : pi.first;
-          const int miss = (x < lo_[j - 1]) | (x > hi_[j - 1]);
-          // f = 0: a match of proposed i-1 with true j-1 (after f' = 0 or 1), or a deletion
-          int best0 = prev0[k] + relabel + miss;
-          int how0 = 1;
-          const int v1 = prev1[k] + relabel + (after_insert_[j - 1] ? 0 : 1);
-          how0 = v1 < best0 ? 2 : how0;
-          best0 = std::min(best0, v1);
-          const int d0 = prev0[k + 1] + 1;
-          how0 = d0 < best0 ? 3 : how0;
-          best0 = std::min(best0, d0);
-          // f = 1: an insertion of true j-1 (after f' = 0 or 1), or a deletion after one
-          int best1 = cur0[k - 1] + 1;
-          int how1 = 1;
-          const int i1 = cur1[k - 1] + 1;
-          how1 = i1 < best1 ? 2 : how1;
-          best1 = std::min(best1, i1);
-          const int d1 = prev1[k + 1] + 1;
-          how1 = d1 < best1 ? 3 : how1;
-          best1 = std::min(best1, d1);
-          cur0[k] = std::min(best0, kInf);
-          cur1[k] = std::min(best1, kInf);
-          back[k] = static_cast<std::uint8_t>(how0 | (how1 << 2));
+        if (i > 0) {  // delete proposed i-1: the state stays
+          if (prev[0][k + 1] + 1 < best0) best0 = prev[0][k + 1] + 1, how0 = 4;
+          if (prev[1][k + 1] + 1 < best1) best1 = prev[1][k + 1] + 1, how1 = 4;
+          if (prev[2][k + 1] + 1 < best2) best2 = prev[2][k + 1] + 1, how2 = 4;
+        }
+        const int best[kStates] = {best0, best1, best2};
+        const std::uint8_t how[kStates] = {static_cast<std::uint8_t>(how0),
+                                           static_cast<std::uint8_t>(how1),
+                                           static_cast<std::uint8_t>(how2)};
+        for (int f = 0; f < kStates; ++f) {
+          cur[f][k] = std::min(best[f], kInf);
+          back[k * kStates + f] = how[f];
         }
       }
-      std::swap(prev0, cur0);
-      std::swap(prev1, cur1);
+      for (int f = 0; f < kStates; ++f) std::swap(prev[f], cur[f]);
     }
-    // prev: row n
     const int k = m_ - n_ - dlo_;
-    final_flag_ = 0;
+    final_state_ = 0;
     int total = kInf;
-    if (prev0[k] < kInf) total = prev0[k] + (AcceptEnd() ? 0 : 1);
-    if (prev1[k] < total) total = prev1[k], final_flag_ = 1;
+    for (int f = 0; f < kStates; ++f) {
+      if (prev[f][k] >= kInf) continue;
+      const int v = prev[f][k] + (f != 1 && !AcceptEnd() ? 1 : 0);
+      if (v < total) total = v, final_state_ = f;
+    }
     return total;
   }
 
@@ -286,20 +314,19 @@ class Aligner {
   std::vector<SegmentationEdit> Edits() const {
     enum Op { kMatch, kInsertOp, kDeleteOp };
     std::vector<Op> ops;
-    int i = n_, j = m_, f = final_flag_;
+    int i = n_, j = m_, f = final_state_;
     while (i > 0 || j > 0) {
-      const std::uint8_t b = back_[static_cast<size_t>(i) * width_ + (j - i - dlo_)];
-      const int how = f == 0 ? (b & 3) : (b >> 2);
+      const int how = back_[(static_cast<size_t>(i) * width_ + (j - i - dlo_)) * kStates + f];
       RPD_DEMAND(how != 0, "ReviewEdits: broken alignment");
-      if (f == 0 && how != 3) {
-        ops.push_back(kMatch);
-        --i, --j, f = how - 1;
-      } else if (f == 1 && how != 3) {
+      if (how == 4) {
+        ops.push_back(kDeleteOp);
+        --i;
+      } else if (f == 1) {
         ops.push_back(kInsertOp);
         --j, f = how - 1;
       } else {
-        ops.push_back(kDeleteOp);
-        --i;
+        ops.push_back(kMatch);
+        --i, --j, f = how - 1;
       }
     }
     std::reverse(ops.begin(), ops.end());
@@ -308,10 +335,11 @@ class Aligner {
     for (const Op op : ops) {
       if (op == kMatch) {
         if (p_[i].kind != t_[j].kind) out.push_back({EditKind::kRelabel, i, t_[j].kind, -1, -1});
-        if (!Accept(StartOf(i, j, f), j)) {
-          out.push_back({EditKind::kMove, i, trace::BoKind::kTransfer, t_[j].first, -1});
-        }
-        ++i, ++j, f = 0;
+        int x = 0, earliest = 0;
+        StartOf(i, j, f, &x, &earliest);
+        const bool ok = Accept(x, earliest, j);
+        if (!ok) out.push_back({EditKind::kMove, i, trace::BoKind::kTransfer, t_[j].first, -1});
+        ++i, ++j, f = ok ? 0 : 2;
       } else if (op == kInsertOp) {
         out.push_back({EditKind::kInsert, i, t_[j].kind, t_[j].first, t_[j].last});
         ++j, f = 1;
@@ -320,7 +348,7 @@ class Aligner {
         ++i;
       }
     }
-    if (f == 0 && n_ > 0 && !AcceptEnd()) {
+    if (f != 1 && n_ > 0 && !AcceptEnd()) {
       out.push_back({EditKind::kMove, n_, trace::BoKind::kTransfer, t_.back().last, -1});
     }
     return out;
@@ -330,9 +358,10 @@ class Aligner {
   const std::vector<ReviewItem>& p_;
   const std::vector<ReviewItem>& t_;
   int tol_, n_, m_;
-  std::vector<int> lo_, hi_;
+  int dlo_ = 0, width_ = 1, final_state_ = 0;
+  std::vector<int> earliest_;
   std::vector<char> after_insert_;
-  int dlo_ = 0, width_ = 1, final_flag_ = 0;
+  bool first_ok_ = false;
   std::vector<std::uint8_t> back_;
 };
 

@@ -80,14 +80,26 @@ TEST(ReviewEditsTest, ABoundaryOneSamplePastTheToleranceIsMoved) {
   EXPECT_THAT(Review(p, 0), ElementsAre(Move(1, 10)));
 }
 
-TEST(ReviewEditsTest, TheSequencesOuterBoundariesCountToo) {
+TEST(ReviewEditsTest, TheSequencesEndCounts) {
   auto p = Truth();
-  p[0].first = 2;
   p[4].last = 52;
   EXPECT_TRUE(Review(p).empty());
-  p[0].first = 3;
   p[4].last = 47;
-  EXPECT_THAT(Review(p), ElementsAre(Move(0, 0), Move(5, 50)));
+  EXPECT_THAT(Review(p), ElementsAre(Move(5, 50)));
+  // samples before the first BO are standstills: a late first start is not seen
+  p = Truth();
+  p[0].first = 6;
+  EXPECT_TRUE(Review(p).empty());
+}
+
+// the filter drops standstills, so a proposal has gaps; a person sees the boundary anywhere in
+// the gap (no movement there), and accepts it when any of it is within the tolerance
+TEST(ReviewEditsTest, ABoundaryIsSeenAnywhereInTheGapBeforeIt) {
+  const std::vector<ReviewItem> truth = {{kT, 0, 9}, {kA, 10, 19}};
+  EXPECT_TRUE(ReviewEdits({{kT, 0, 5}, {kA, 14, 19}}, truth, 0).empty());  // gap 6..13
+  EXPECT_TRUE(ReviewEdits({{kT, 0, 10}, {kA, 12, 19}}, truth, 1).empty());  // gap 11: 10 + 1
+  EXPECT_THAT(ReviewEdits({{kT, 0, 12}, {kA, 14, 19}}, truth, 0), ElementsAre(Move(1, 10)));
+  EXPECT_THAT(ReviewEdits({{kT, 0, 11}, {kA, 12, 19}}, truth, 0), ElementsAre(Move(1, 10)));
 }
 
 TEST(ReviewEditsTest, AWrongKindIsRelabelled) {
@@ -235,7 +247,8 @@ TEST(ReviewEditsTest, RandomRelabelsAndShiftsCostExactlyTheirCount) {
     const int mode = round % 3;
     int expected = 0;
     for (int b = 0; b <= n && mode != 1; ++b) {
-      // -4..4 (the first sample not before 0): beyond the tolerance of 3 counts
+      // -4..4 (the first sample not before 0): beyond the tolerance of 3 counts, except at the
+      // start (the samples before the first BO are standstills: never a correction)
       const int shift = b == 0 ? static_cast<int>(rng() % 5) : static_cast<int>(rng() % 9) - 4;
       if (b < n) {
         p[b].first += shift;
@@ -243,7 +256,7 @@ TEST(ReviewEditsTest, RandomRelabelsAndShiftsCostExactlyTheirCount) {
       } else {
         p[n - 1].last += shift;
       }
-      expected += std::abs(shift) > tol;
+      expected += b > 0 && std::abs(shift) > tol;
     }
     for (auto& item : p) {
       if (mode != 0 && rng() % 4 == 0) {
