@@ -59,7 +59,7 @@ TEST(ExperimentConfigTest, BadConfigsArePositional) {
             "foa, rules, ground_truth]; got 'tdn'");
   EXPECT_EQ(ErrorOf("name: x\ntrails: 3\n"),
             "exp.yaml:2:1: trails: unknown key; expected one of [name, description, scenario, "
-            "robot, seed, trials, demonstrations, segmenter, oracle, dialog, evaluation, "
+            "robot, seed, trials, demonstrations, segmenter, oracle, dialog, review, evaluation, "
             "baselines, report]");
   EXPECT_EQ(ErrorOf("name: x\ntrials: three\n"),
             "exp.yaml:2:9: trials: expected an integer; got 'three'");
