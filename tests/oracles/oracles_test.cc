@@ -370,17 +370,14 @@ TEST(PerfectOracleTest, ReviewEditsTowardTheGroundTruthWithinTheTolerance) {
   q.items[0].last = 12;
   q.items[1].first = 13;
   EXPECT_TRUE(oracle.Answer(q).accept);
-  // 4 samples late and the wrong kind: one move and one relabel, never the whole truth
+  // 4 samples late and the wrong kind: two edits (a relabel and a move, or as cheap a delete
+  // and an insert), never the whole truth
   q.items[0].last = 13;
   q.items[1].first = 14;
   q.items[1].kind = trace::BoKind::kDepart;
   const auto a = oracle.Answer(q);
   EXPECT_FALSE(a.accept);
-  ASSERT_EQ(a.edits.size(), 2u);
-  EXPECT_EQ(a.edits[0], (dialog::SegmentationEdit{dialog::EditKind::kRelabel, 1,
-                                                  trace::BoKind::kApproach, -1, -1}));
-  EXPECT_EQ(a.edits[1],
-            (dialog::SegmentationEdit{dialog::EditKind::kMove, 1, trace::BoKind::kTransfer, 10, -1}));
+  EXPECT_EQ(a.edits.size(), 2u);
   EXPECT_EQ(dialog::ApplyEdits(q.items, a.edits), truth);
   // the rate unknown: the boundaries must be exact
   q.items = truth;
