@@ -166,8 +166,7 @@ dialog::SegmentationAnswer ConsoleOracle::Answer(const dialog::SegmentationQuest
                sample(w[3]) && sample(w[4])) {
       e = dialog::SegmentationEdit{dialog::EditKind::kInsert, *Number(w[1], n + 1),
                                    *trace::ParseBoKind(w[2]), *sample(w[3]), *sample(w[4])};
-    } else if (w.size() == 3 && w[0] == "m" && (w[1] == "end" || Number(w[1], n)) &&
-               sample(w[2])) {
+    } else if (w.size() == 3 && w[0] == "m" && (w[1] == "end" || Number(w[1], n)) && sample(w[2])) {
       e = dialog::SegmentationEdit{dialog::EditKind::kMove,
                                    w[1] == "end" ? static_cast<int>(n) : *Number(w[1], n),
                                    trace::BoKind::kTransfer, *sample(w[2]), -1};

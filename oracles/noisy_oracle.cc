@@ -31,7 +31,8 @@ std::vector<dialog::VariableChoice> FlipVariables(const std::vector<dialog::Vari
     });
     bool member = it != vars.end();
     if (core::Bernoulli(rng, p)) member = !member;
-    if (member) out.push_back(it != vars.end() ? *it : dialog::VariableChoice{static_cast<int>(i), names[i]});
+    if (member)
+      out.push_back(it != vars.end() ? *it : dialog::VariableChoice{static_cast<int>(i), names[i]});
   }
   return out;
 }

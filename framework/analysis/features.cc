@@ -8,8 +8,7 @@ FeatureMatrix ComputeFeatures(const FilteredTrace& filtered) {
   for (int j = 0; j < n; ++j) {
     const FilteredVector& v = filtered.vectors[j];
     // the first vector moves away from the trace's first sample
-    const Eigen::Vector3d d =
-        v.p_WT - (j > 0 ? filtered.vectors[j - 1].p_WT : filtered.p_origin_W);
+    const Eigen::Vector3d d = v.p_WT - (j > 0 ? filtered.vectors[j - 1].p_WT : filtered.p_origin_W);
     f(j, 0) = d.x();
     f(j, 1) = d.y();
     f(j, 2) = d.z();

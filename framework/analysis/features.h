@@ -2,7 +2,8 @@
 
 // Per-vector features of a filtered trace, as in the seed's Figure 7 (right part):
 // (dx, dy, dz, gripper event, distance). Row j describes the step from kept vector j-1 to kept
-// vector j (row 0: from the trace's first sample, FilteredTrace::p_origin_W): dx, dy, dz = p[j] - p[j-1] in metres, gripper event in
+// vector j (row 0: from the trace's first sample, FilteredTrace::p_origin_W): dx, dy, dz = p[j] -
+// p[j-1] in metres, gripper event in
 // {-1 opening, 0, +1 closing}, distance = |p[j] - p[j-1]| in metres.
 
 #include <Eigen/Core>

@@ -21,8 +21,8 @@
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/logging.h"
-#include "framework/demo/trace_plot.h"
 #include "framework/core/safe_path.h"
+#include "framework/demo/trace_plot.h"
 #include "framework/experiment/mpi_transport.h"
 #include "framework/experiment/pipeline.h"
 #include "framework/experiment/plot.h"
@@ -71,8 +71,8 @@ void WriteReports(const std::string& results_dir, const experiment::ReportSettin
     if (format == "csv") continue;
     const std::string text =
         experiment::FormatTable(headline, format, experiment::TableStyle::kHeadline);
-    core::WriteFileAtomically(core::JoinUnder(results_dir, fmt::format("headline.{}", ext), "table"),
-                              text);
+    core::WriteFileAtomically(
+        core::JoinUnder(results_dir, fmt::format("headline.{}", ext), "table"), text);
     if (print && format == "md") std::fputs(text.c_str(), stdout);
   }
   std::vector<experiment::HtmlFigure> figures;
@@ -288,9 +288,9 @@ void AddExperimentCommands(CLI::App& app) {
     const experiment::ResultsDb db(DatabaseIn(plot_args->dir), true);
     const experiment::ReportSettings report = experiment::StoredReportSettings(db);
     const auto metrics = plot_args->all ? report.metrics : experiment::HeadlineMetrics(db, report);
-    const auto files = experiment::PlotTable(
-        experiment::BuildTable(db, report.group_by, metrics),
-        core::JoinUnder(plot_args->dir, "plots", "plots"), db.Meta("experiment"));
+    const auto files = experiment::PlotTable(experiment::BuildTable(db, report.group_by, metrics),
+                                             core::JoinUnder(plot_args->dir, "plots", "plots"),
+                                             db.Meta("experiment"));
     for (const auto& f : files) std::printf("%s\n", f.c_str());
   });
 

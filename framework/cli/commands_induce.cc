@@ -117,10 +117,9 @@ void AddInduceCommand(CLI::App& app) {
     if (oracle_kind == "scripted" && answers.empty()) {
       throw ConfigError("rpd induce: --oracle scripted needs --answers FILE");
     }
-    auto oracle =
-        oracles::MakeInductionOracle({oracle_kind, error_rate, seed, scenario.name(), answers,
-                                      boundary_tolerance},
-                                     scenario, truth, std::cin, std::cerr);
+    auto oracle = oracles::MakeInductionOracle(
+        {oracle_kind, error_rate, seed, scenario.name(), answers, boundary_tolerance}, scenario,
+        truth, std::cin, std::cerr);
     dialog::Session session(*oracle);
     const induction::InductionResult r =
         induction::Induce(scenario.world, bos, session, options, segmented ? &*segmented : nullptr);

@@ -58,8 +58,8 @@ std::vector<ReviewItem> ApplyEdits(const std::vector<ReviewItem>& items,
   std::vector<int> relabel(n, -1), deleted(n, -1), move(n + 1, -1);
   std::vector<std::vector<int>> inserts(n + 1);
   const auto fail = [&](int e, const std::string& why) {
-    throw DataError(fmt::format("segmentation edit {} ({}): {}", e + 1, FormatEdit(edits[e], n),
-                                why));
+    throw DataError(
+        fmt::format("segmentation edit {} ({}): {}", e + 1, FormatEdit(edits[e], n), why));
   };
   for (int e = 0; e < static_cast<int>(edits.size()); ++e) {
     const SegmentationEdit& x = edits[e];
@@ -150,9 +150,9 @@ std::vector<ReviewItem> ApplyEdits(const std::vector<ReviewItem>& items,
   for (int r = 0; r < k; ++r) {
     const Entry& a = entries[r];
     if (a.last < a.first) {
-      throw DataError(fmt::format(
-          "segmentation edits: they leave BO {} of the result ({}) empty: [{}, {}]", r + 1,
-          trace::BoName(a.kind), a.first, a.last));
+      throw DataError(
+          fmt::format("segmentation edits: they leave BO {} of the result ({}) empty: [{}, {}]",
+                      r + 1, trace::BoName(a.kind), a.first, a.last));
     }
     if (r > 0 && a.first <= out.back().last) {
       throw DataError(fmt::format(
@@ -250,7 +250,7 @@ class Aligner {
         }
         int best0 = kInf, best1 = kInf, best2 = kInf;
         int how0 = 0, how1 = 0, how2 = 0;  // 1 + previous state (match, insert), 4 delete
-        if (i > 0 && j > 0) {  // match proposed i-1 with true j-1 (StartOf, unrolled)
+        if (i > 0 && j > 0) {              // match proposed i-1 with true j-1 (StartOf, unrolled)
           const int relabel = p_[i - 1].kind != t_[j - 1].kind;
           bool ok0, ok1, ok2;
           if (j == 1) {
@@ -387,8 +387,7 @@ EditCounts CountEdits(const std::vector<SegmentationEdit>& edits) {
 }
 
 double ReviewTimeSeconds(const ReviewCost& cost, int proposal_size, const EditCounts& e) {
-  return cost.check_s * proposal_size +
-         cost.relabel_s * e[static_cast<int>(EditKind::kRelabel)] +
+  return cost.check_s * proposal_size + cost.relabel_s * e[static_cast<int>(EditKind::kRelabel)] +
          cost.insert_s * e[static_cast<int>(EditKind::kInsert)] +
          cost.delete_s * e[static_cast<int>(EditKind::kDelete)] +
          cost.move_s * e[static_cast<int>(EditKind::kMove)];

@@ -86,9 +86,8 @@ void ValidateAnswer(const SegmentationQuestion& q, const SegmentationAnswer& a,
                     const std::string& who) {
   if (a.accept) return;
   if (a.edits.empty()) {
-    throw DataError(
-        fmt::format("{}: segmentation review: expected at least one edit (or accept); got none",
-                    who));
+    throw DataError(fmt::format(
+        "{}: segmentation review: expected at least one edit (or accept); got none", who));
   }
   try {
     if (ApplyEdits(q.items, a.edits).empty()) {

@@ -19,8 +19,8 @@ class Session {
   /// Each Ask forwards the question to the oracle, validates the answer and records it. Throws
   /// rpd::DataError "<oracle> oracle: <question>: ..." when the answer refers to an item that was
   /// not offered, repeats one, has an empty or invalid variable name, gives segmentation
-  /// edits that do not apply to the proposal (dialog::ApplyEdits) or leave no BO, or a loop with a kind other than while/repeat or an
-  /// empty condition; rethrows what the oracle throws.
+  /// edits that do not apply to the proposal (dialog::ApplyEdits) or leave no BO, or a loop with a
+  /// kind other than while/repeat or an empty condition; rethrows what the oracle throws.
   SegmentationAnswer Ask(const SegmentationQuestion& question);
   IntentionAnswer Ask(const IntentionQuestion& question);
   CriterionAnswer Ask(const CriterionQuestion& question);

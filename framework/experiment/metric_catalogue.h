@@ -41,8 +41,8 @@ const MetricInfo* FindMetric(std::string_view name);
 
 /// The default headline metrics (`report.headline` empty): success in feasible worlds, correct
 /// refusals and dialog questions, preceded by the segmentation frame accuracy and the review's
-/// edits when the results hold them (an experiment with a segmenter); those of them in `recorded` (the metric names
-/// the results hold), or all of `recorded` when it holds none of them.
+/// edits when the results hold them (an experiment with a segmenter); those of them in `recorded`
+/// (the metric names the results hold), or all of `recorded` when it holds none of them.
 std::vector<std::string> DefaultHeadline(const std::vector<std::string>& recorded);
 
 /// The 95 % Wilson score interval of a proportion: `successes` of `events` (events > 0, 0 <=

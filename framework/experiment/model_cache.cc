@@ -31,9 +31,8 @@ std::string ModelCachePath(const std::string& dir, const analysis::SegmenterConf
 analysis::SegmenterModel LoadOrTrainModel(
     const std::string& dir, const analysis::SegmenterConfig& config,
     const std::vector<trace::Trace>& training,
-    const std::function<analysis::SegmenterModel(const analysis::SegmenterConfig&,
-                                                 const std::vector<analysis::FilteredTrace>&)>&
-        train) {
+    const std::function<analysis::SegmenterModel(
+        const analysis::SegmenterConfig&, const std::vector<analysis::FilteredTrace>&)>& train) {
   const auto filtered = [&] {
     std::vector<analysis::FilteredTrace> out;
     for (const trace::Trace& t : training) out.push_back(analysis::FilterTrace(t, config.filter));

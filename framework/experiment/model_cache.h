@@ -33,10 +33,9 @@ std::string ModelCachePath(const std::string& dir, const analysis::SegmenterConf
 analysis::SegmenterModel LoadOrTrainModel(
     const std::string& dir, const analysis::SegmenterConfig& config,
     const std::vector<trace::Trace>& training,
-    const std::function<analysis::SegmenterModel(const analysis::SegmenterConfig&,
-                                                 const std::vector<analysis::FilteredTrace>&)>&
-        train = [](const analysis::SegmenterConfig& c,
-                   const std::vector<analysis::FilteredTrace>& t) {
+    const std::function<analysis::SegmenterModel(
+        const analysis::SegmenterConfig&, const std::vector<analysis::FilteredTrace>&)>& train =
+        [](const analysis::SegmenterConfig& c, const std::vector<analysis::FilteredTrace>& t) {
           return analysis::TrainSegmenter(c, t);
         });
 

@@ -129,11 +129,10 @@ Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& confi
   const std::string answers =
       config.oracle.answers.empty() ? std::string() : demo::ResolveDataPath(config.oracle.answers);
   std::istringstream no_input;  // a console oracle in a batch run ends at once, with an error
-  auto o =
-      oracles::MakeInductionOracle({oracle_kind, config.oracle.error_rate,
-                                    core::DeriveSeed(seed, "", "oracle"), "induction", answers,
-                                    config.review.boundary_tolerance},
-                                   scenario, truth, no_input, std::cerr);
+  auto o = oracles::MakeInductionOracle(
+      {oracle_kind, config.oracle.error_rate, core::DeriveSeed(seed, "", "oracle"), "induction",
+       answers, config.review.boundary_tolerance},
+      scenario, truth, no_input, std::cerr);
   dialog::Session session(*o);
   induction::InductionOptions options;
   options.review_segmentation = segmented != nullptr && config.dialog.segmentation_review;
@@ -159,8 +158,7 @@ void AddReviewMetrics(const Induced& induced, const std::vector<dialog::ReviewIt
   auto& m = result->metrics;
   m["review_edits"] = static_cast<double>(plan.review_edits.size());
   for (int k = 0; k < dialog::kEditKinds; ++k) {
-    m[fmt::format("review_{}s", dialog::EditKindName(static_cast<dialog::EditKind>(k)))] =
-        edits[k];
+    m[fmt::format("review_{}s", dialog::EditKindName(static_cast<dialog::EditKind>(k)))] = edits[k];
   }
   m["review_time_s"] = dialog::ReviewTimeSeconds(review.cost, plan.reviewed_bos, edits);
   const std::vector<dialog::SegmentationEdit> residual =

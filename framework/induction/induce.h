@@ -119,9 +119,9 @@ struct InductionResult {
 /// trace::FormatBo). `segmented_trace`, when given, is the trace the BOs were segmented from: the
 /// review's edits (dialog::ApplyEdits) are applied to the BOs' spans, BOs whose span stays keep
 /// their instantiation (a relabelled one only changes kind), the others are re-instantiated from
-/// the trace's samples (SequenceFromSpans); without the trace only relabels may be made. Throws what the session throws (oracle
-/// input errors, invalid answers: rpd::DataError / ParseError / IoError) and rpd::ParseError when
-/// a loop answer's condition is not in the text format.
+/// the trace's samples (SequenceFromSpans); without the trace only relabels may be made. Throws
+/// what the session throws (oracle input errors, invalid answers: rpd::DataError / ParseError /
+/// IoError) and rpd::ParseError when a loop answer's condition is not in the text format.
 InductionResult Induce(const world::World& initial, const trace::BoSequence& sequence,
                        dialog::Session& session, const InductionOptions& options = {},
                        const trace::Trace* segmented_trace = nullptr);

@@ -58,8 +58,8 @@ const std::vector<std::string>& TraceColumns(TraceForm form, bool bowl_grip) {
                                                     "bowl_rx", "bowl_ry", "bowl_rz",    "tcp_x",
                                                     "tcp_y",   "tcp_z",   "grip_counts"};
   static const std::vector<std::string> kMinimalBowlGrip = {
-      "t",         "bowl_x", "bowl_y", "bowl_z", "bowl_rx",    "bowl_ry",
-      "bowl_rz",   "bowl_grip", "tcp_x", "tcp_y", "tcp_z", "grip_counts"};
+      "t",       "bowl_x",    "bowl_y", "bowl_z", "bowl_rx", "bowl_ry",
+      "bowl_rz", "bowl_grip", "tcp_x",  "tcp_y",  "tcp_z",   "grip_counts"};
   if (form == TraceForm::kFull) return kFull;
   return bowl_grip ? kMinimalBowlGrip : kMinimal;
 }

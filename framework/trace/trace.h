@@ -106,8 +106,8 @@ bool HasBowlGrip(const Trace& trace);
 /// The suffixes of an object's seven state columns, in order: x, y, z, qw, qx, qy, qz.
 const std::vector<std::string>& ObjectPoseSuffixes();
 
-/// Every column of `trace`: TraceColumns(trace.form, HasBowlGrip(trace)), then q_JOINT per joint name, then
-/// obj_OBJECT_x .. obj_OBJECT_qz per object name.
+/// Every column of `trace`: TraceColumns(trace.form, HasBowlGrip(trace)), then q_JOINT per joint
+/// name, then obj_OBJECT_x .. obj_OBJECT_qz per object name.
 std::vector<std::string> TraceColumnsOf(const Trace& trace);
 
 }  // namespace rpd::trace

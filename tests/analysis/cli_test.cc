@@ -78,8 +78,8 @@ TEST_F(AnalysisCliTest, FilterWritesFeaturesOfAMinimalTrace) {
   const RpdRun run = Rpd("filter " + trace + " -o " + dir_ + "/f.csv");
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_EQ(rpd::core::ReadFile(dir_ + "/f.csv"),
+            // sample 0 is the origin, not a vector (a kept vector is never a zero movement)
             "sample,t,dx,dy,dz,grip_event,distance\n"
-            "0,0,0,0,0,0,0\n"
             "1,0.1,0,0,-0.009500000000000008,0,0.009500000000000008\n"
             "3,0.3,0,0,0,1,0\n"
             "4,0.4,0,0,0.010099999999999998,0,0.010099999999999998\n");

@@ -100,8 +100,8 @@ TEST(FilterTest, KeepsNoZeroMovementAtEitherEnd) {
   o.max_step_m = 0.005;  // no merging
   trace::Trace ends;
   const auto add = [&](double x) {
-    ends.samples.push_back(Sample(0.1 * static_cast<double>(ends.samples.size()), x, 0, 0.4, 100,
-                                  BoKind::kTransfer));
+    ends.samples.push_back(
+        Sample(0.1 * static_cast<double>(ends.samples.size()), x, 0, 0.4, 100, BoKind::kTransfer));
   };
   for (double x : {0.2, 0.2005, 0.2009, 0.21, 0.22, 0.23, 0.2305, 0.231}) add(x);
   // 1 and 2 stand within 2 mm of the origin (sample 0), 6 and 7 within 2 mm of sample 5

@@ -96,7 +96,7 @@ TEST(ReviewEditsTest, TheSequencesEndCounts) {
 // the gap (no movement there), and accepts it when any of it is within the tolerance
 TEST(ReviewEditsTest, ABoundaryIsSeenAnywhereInTheGapBeforeIt) {
   const std::vector<ReviewItem> truth = {{kT, 0, 9}, {kA, 10, 19}};
-  EXPECT_TRUE(ReviewEdits({{kT, 0, 5}, {kA, 14, 19}}, truth, 0).empty());  // gap 6..13
+  EXPECT_TRUE(ReviewEdits({{kT, 0, 5}, {kA, 14, 19}}, truth, 0).empty());   // gap 6..13
   EXPECT_TRUE(ReviewEdits({{kT, 0, 10}, {kA, 12, 19}}, truth, 1).empty());  // gap 11: 10 + 1
   EXPECT_THAT(ReviewEdits({{kT, 0, 12}, {kA, 14, 19}}, truth, 0), ElementsAre(Move(1, 10)));
   EXPECT_THAT(ReviewEdits({{kT, 0, 11}, {kA, 12, 19}}, truth, 0), ElementsAre(Move(1, 10)));
@@ -138,8 +138,8 @@ TEST(ReviewEditsTest, ALeadingExtraBoIsDeletedAndTheNextKeepsTheStart) {
 
 TEST(ReviewEditsTest, EditsCombineMinimally) {
   // relabel + move + insert + delete in one sequence: four edits
-  const std::vector<ReviewItem> p = {{kT, 0, 14}, {kD, 15, 20}, {kD, 21, 30}, {kU, 31, 33},
-                                     {kT, 34, 50}};
+  const std::vector<ReviewItem> p = {
+      {kT, 0, 14}, {kD, 15, 20}, {kD, 21, 30}, {kU, 31, 33}, {kT, 34, 50}};
   // insert the approach (cutting the first transfer at 9), relabel the first depart grip, then the
   // ungrip and the transfer: two edits whichever way (delete + move, or relabel + delete)
   const auto edits = Review(p);
@@ -150,8 +150,8 @@ TEST(ReviewEditsTest, EditsCombineMinimally) {
 }
 
 TEST(ApplyEditsTest, IsASetWhateverTheOrder) {
-  const std::vector<ReviewItem> p = {{kT, 0, 14}, {kD, 15, 20}, {kD, 21, 30}, {kU, 31, 33},
-                                     {kT, 34, 50}};
+  const std::vector<ReviewItem> p = {
+      {kT, 0, 14}, {kD, 15, 20}, {kD, 21, 30}, {kU, 31, 33}, {kT, 34, 50}};
   std::vector<SegmentationEdit> edits = {Relabel(1, kA), Move(1, 10), Insert(2, kG, 20, 20),
                                          Relabel(3, kT), Delete(4)};
   const auto r = ApplyEdits(p, edits);
@@ -208,9 +208,8 @@ TEST(ReviewTest, TimeByTheKeystrokeLevelModel) {
   e[static_cast<int>(EditKind::kMove)] = 1;
   // 4 BOs checked, two relabels, one move; the KLM operators: M 1.35, P 1.1, B 0.1
   const double m = 1.35, p = 1.1, b = 0.1;
-  EXPECT_NEAR(ReviewTimeSeconds(cost, 4, e), 4 * m + 2 * (m + p + 2 * b + p + 2 * b) +
-                                                 (m + p + b + p + b),
-              1e-12);
+  EXPECT_NEAR(ReviewTimeSeconds(cost, 4, e),
+              4 * m + 2 * (m + p + 2 * b + p + 2 * b) + (m + p + b + p + b), 1e-12);
   EXPECT_NEAR(cost.insert_s, m + p + b + p + b + p + 2 * b, 1e-12);
   EXPECT_NEAR(cost.delete_s, m + p + 2 * b + 0.28, 1e-12);
 }

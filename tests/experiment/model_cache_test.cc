@@ -25,7 +25,8 @@ std::string FreshDir(const std::string& name) {
 }
 
 std::vector<trace::Trace> Training(std::uint64_t seed) {
-  return {analysis::GenerateSyntheticTrace({}, seed), analysis::GenerateSyntheticTrace({}, seed + 1)};
+  return {analysis::GenerateSyntheticTrace({}, seed),
+          analysis::GenerateSyntheticTrace({}, seed + 1)};
 }
 
 analysis::SegmenterConfig ShortTdnn() {
@@ -58,7 +59,8 @@ TEST(ModelCacheTest, TheKeyFollowsDataAndConfig) {
   auto other = config;
   other.seed = 2;
   EXPECT_NE(ModelCacheKey(other, data), ModelCacheKey(config, data));
-  EXPECT_THAT(ModelCachePath("m", config, 0xabc), ::testing::EndsWith("tdnn_multiclass-0000000000000abc.json"));
+  EXPECT_THAT(ModelCachePath("m", config, 0xabc),
+              ::testing::EndsWith("tdnn_multiclass-0000000000000abc.json"));
 }
 
 TEST(ModelCacheTest, SameDataSameModelChangedDataOrConfigRetrains) {

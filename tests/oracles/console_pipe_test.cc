@@ -16,7 +16,6 @@
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
 #include "framework/language/text_format.h"
-#include "framework/dialog/review.h"
 #include "oracles/console_oracle.h"
 
 namespace rpd::oracles {
@@ -116,8 +115,8 @@ TEST(ConsoleOracleTest, LoopAndReviewPrompts) {
   EXPECT_EQ(sa.edits[0], (dialog::SegmentationEdit{dialog::EditKind::kRelabel, 1,
                                                    trace::BoKind::kGrip, -1, -1}));
   EXPECT_EQ(sa.edits[1].kind, dialog::EditKind::kDelete);
-  EXPECT_EQ(sa.edits[2], (dialog::SegmentationEdit{dialog::EditKind::kInsert, 2,
-                                                   trace::BoKind::kDepart, 7, 9}));
+  EXPECT_EQ(sa.edits[2],
+            (dialog::SegmentationEdit{dialog::EditKind::kInsert, 2, trace::BoKind::kDepart, 7, 9}));
   EXPECT_EQ(dialog::ApplyEdits(sq.items, sa.edits),
             (std::vector<dialog::ReviewItem>{{trace::BoKind::kGrip, 0, 6},
                                              {trace::BoKind::kDepart, 7, 9}}));

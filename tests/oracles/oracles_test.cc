@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/error.h"
+#include "framework/dialog/review.h"
 #include "framework/dialog/session.h"
 #include "framework/induction/induce.h"
-#include "framework/dialog/review.h"
 #include "oracles/accept_all_oracle.h"
 #include "oracles/matching.h"
 #include "oracles/noisy_oracle.h"

@@ -151,8 +151,8 @@ TEST(TraceIoTest, MinimalRecordedFormWithBowlGrip) {
   EXPECT_TRUE(std::isnan(trace.samples[1].grip_width));
   EXPECT_EQ(FormatTraceCsv(trace), header + body);
   // without it: no column, NaN in memory, and not written
-  const Trace plain = ParseTraceCsv(std::string(kMinimalHeader) + "0,1,2,3,4,5,6,0.22,0.092,0.378,4939\n",
-                                    "rec.csv");
+  const Trace plain = ParseTraceCsv(
+      std::string(kMinimalHeader) + "0,1,2,3,4,5,6,0.22,0.092,0.378,4939\n", "rec.csv");
   EXPECT_FALSE(HasBowlGrip(plain));
   EXPECT_EQ(FormatTraceCsv(plain).substr(0, std::string(kMinimalHeader).size()), kMinimalHeader);
   // bowl_grip out of its place, a field short, and some samples without a value are errors
