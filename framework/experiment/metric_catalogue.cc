@@ -18,6 +18,19 @@ const std::vector<MetricInfo>& MetricCatalogue() {
        "the segmented BO sequence equals the true one"},
       {"segmentation_edit_score", K::kValue, "", "edit score",
        "segmental edit score of the BO sequence, 0 to 100"},
+      {"review_edits", K::kValue, "", "review edits",
+       "edits the segmentation review made (relabel, insert, delete, move a boundary)"},
+      {"review_relabels", K::kValue, "", "relabels", "BOs the review gave another kind"},
+      {"review_inserts", K::kValue, "", "inserts", "BOs the review inserted"},
+      {"review_deletes", K::kValue, "", "deletes", "BOs the review deleted"},
+      {"review_moves", K::kValue, "", "moves",
+       "BO boundaries the review moved (beyond review.boundary_tolerance)"},
+      {"review_time_s", K::kValue, "", "review time (s)",
+       "seconds a person spends on the review (keystroke-level model, review.cost)"},
+      {"review_residual_edits", K::kValue, "", "residual edits",
+       "edits still needed after the review (errors it left)"},
+      {"review_clean", K::kRate, "", "clean after review",
+       "the reviewed BO sequence needs no further edit"},
       {"induced", K::kRate, "", "induced", "induction returned a plan"},
       {"groups", K::kValue, "", "groups", "object groups of the demonstration"},
       {"groups_kept", K::kValue, "", "groups kept", "groups the plan keeps"},
@@ -71,7 +84,7 @@ std::vector<std::string> DefaultHeadline(const std::vector<std::string>& recorde
     return std::find(recorded.begin(), recorded.end(), name) != recorded.end();
   };
   std::vector<std::string> out;
-  for (const char* name : {"segmentation_frame_accuracy", "success_rate_feasible",
+  for (const char* name : {"segmentation_frame_accuracy", "review_edits", "success_rate_feasible",
                            "correct_refusal_rate", "dialog_questions"}) {
     if (has(name)) out.push_back(name);
   }
