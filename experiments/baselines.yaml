@@ -8,4 +8,4 @@ oracle: {kind: perfect}
 evaluation: {worlds: 8, simulate: false}
 baselines: [full, no_dialog, direct_repetition]
 sweep:
-  scenario: [paper_case, sorting, stacking]
+  scenario: [paper_case, sorting, stacking, kitting, clear_table]

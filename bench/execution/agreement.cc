@@ -6,7 +6,7 @@
 // interval, then every disagreement with its category and both reasons.
 //
 //   bench_agreement [--worlds N (50)] [--seed K (5)] [SCENARIO ...]
-//   (default scenarios: paper_case sorting stacking pallet)
+//   (default scenarios: paper_case sorting stacking pallet kitting clear_table)
 
 #include <cmath>
 #include <cstdio>
@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (scenarios.empty()) scenarios = {"paper_case", "sorting", "stacking", "pallet"};
+  if (scenarios.empty())
+    scenarios = {"paper_case", "sorting", "stacking", "pallet", "kitting", "clear_table"};
   const robot::RobotModel robot =
       robot::LoadRobotModel(std::string(RPD_SOURCE_DIR) + "/robots/puma260/puma260.urdf");
   std::printf("worlds per scenario: %d, world seed %llu\n\n", n_worlds,

@@ -7,7 +7,8 @@
 # wall time and the largest peak resident memory of one world; exits 1 on a hang or a crash.
 #
 #   bench/execution/sim_stress.sh [RPD] [WORLDS] [JOBS] [SCENARIO ...]
-#   (defaults: build/release/framework/cli/rpd, 200, 2, paper_case sorting stacking pallet)
+#   (defaults: build/release/framework/cli/rpd, 200, 2, paper_case sorting stacking pallet kitting
+#   clear_table)
 #   SIM_STRESS_TIMEOUT: seconds one world may take (default 120); SIM_STRESS_KEEP=DIR keeps the
 #   files (demonstrations, plans, worlds, one log per world) in DIR.
 set -euo pipefail
@@ -16,7 +17,7 @@ worlds="${2:-200}"
 jobs="${3:-2}"
 shift 3 2>/dev/null || shift $#
 scenarios=("$@")
-[ ${#scenarios[@]} -gt 0 ] || scenarios=(paper_case sorting stacking pallet)
+[ ${#scenarios[@]} -gt 0 ] || scenarios=(paper_case sorting stacking pallet kitting clear_table)
 limit="${SIM_STRESS_TIMEOUT:-120}"
 if [ -n "${SIM_STRESS_KEEP:-}" ]; then
   scratch="$SIM_STRESS_KEEP"

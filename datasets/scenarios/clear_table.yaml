@@ -26,7 +26,7 @@ world:
       position: [0.0, 0.30, 0.43]
       compartments:
         - {name: bin, type: bin, floor: [0.0, 0.0, 0.01], size: [0.09, 0.06, 0.02]}
-    - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], position: [0.16, 0.08, 0.46]}
+    - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], position: [0.19, 0.08, 0.46]}
     - {name: cub2, type: cube, box: [0.02, 0.02, 0.02], position: [0.22, 0.14, 0.46]}
     - {name: cub3, type: cube, box: [0.02, 0.02, 0.02], position: [0.15, 0.20, 0.46]}
     - {name: cyl1, type: cylinder, cylinder: {radius: 0.009, height: 0.04}, position: [0.24, 0.07, 0.46]}
@@ -47,7 +47,7 @@ intention:
   # any cubes (test worlds have other counts and names)
   goal_variables: ["cub1", "cub2", "cub3"]
   criteria:
-    - {object: cub1, keep: ["on(cub1,table)", "type(cub1,cube)"], variables: ["cub1", "(160 80 460)"]}
+    - {object: cub1, keep: ["on(cub1,table)", "type(cub1,cube)"], variables: ["cub1", "(190 80 460)"]}
     - {object: cub2, keep: ["on(cub2,table)", "type(cub2,cube)"], variables: ["cub2", "(220 140 460)"]}
     - {object: cub3, keep: ["on(cub3,table)", "type(cub3,cube)"], variables: ["cub3", "(150 200 460)"]}
   loops:

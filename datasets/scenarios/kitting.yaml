@@ -33,7 +33,7 @@ world:
         - {name: kslot_cyl, type: cylinder_slot, floor: [-0.01, 0.0, 0.01], size: [0.024, 0.024, 0.02]}
         - {name: kslot_bar, type: bar_slot, floor: [0.03, 0.0, 0.01], size: [0.046, 0.022, 0.02]}
     - {name: cylw, type: cylinder, cylinder: {radius: 0.009, height: 0.04}, at: kslot_cube}
-    - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], position: [0.16, 0.10, 0.46]}
+    - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], position: [0.18, 0.10, 0.46]}
     - {name: cyl1, type: cylinder, cylinder: {radius: 0.009, height: 0.04}, position: [0.22, 0.08, 0.46]}
     - {name: bar1, type: bar, box: [0.04, 0.016, 0.016], position: [0.18, 0.18, 0.46]}
   manipulator: {position: [0.22, 0.09, 0.55], opening: 0.08}
@@ -55,7 +55,7 @@ intention:
   criteria:
     # the part in the cube slot, whatever it is (its place stays: it is the cube's target)
     - {object: cylw, keep: ["in(cylw,kslot_cube)"], variables: ["cylw"]}
-    - {object: cub1, keep: ["on(cub1,tray)", "type(cub1,cube)"], variables: ["cub1", "(160 100 460)"]}
+    - {object: cub1, keep: ["on(cub1,tray)", "type(cub1,cube)"], variables: ["cub1", "(180 100 460)"]}
     - {object: cyl1, keep: ["on(cyl1,tray)", "type(cyl1,cylinder)"], variables: ["cyl1", "(220 80 460)"]}
     - {object: bar1, keep: ["on(bar1,tray)", "type(bar1,bar)"], variables: ["bar1", "(180 180 460)"]}
 variations:

@@ -123,6 +123,8 @@ TEST(InductionPropertiesTest, EveryScenarioManySeeds) {
   EXPECT_EQ(overruns["paper_case"], 0);
   EXPECT_EQ(overruns["sorting"], 0);
   EXPECT_EQ(overruns["pallet"], 0);
+  EXPECT_EQ(overruns["kitting"], 0);
+  EXPECT_EQ(overruns["clear_table"], 0);
 }
 
 // The noisy oracle also turning constants into variables at random: a variable may change what a

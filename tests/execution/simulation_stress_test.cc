@@ -35,7 +35,8 @@ TEST(ExecutionSimulationStressTest, DrawnWorldsOfEverySuiteScenarioEnd) {
   if (const char* env = std::getenv("RPD_TEST_SEED")) seed = std::strtoull(env, nullptr, 10);
   std::printf("RPD_TEST_SEED=%llu\n", static_cast<unsigned long long>(seed));
   constexpr int kWorlds = 3;
-  for (const std::string name : {"paper_case", "sorting", "stacking", "pallet"}) {
+  for (const std::string name :
+       {"paper_case", "sorting", "stacking", "pallet", "kitting", "clear_table"}) {
     const world::Scenario s =
         world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/" + name + ".yaml");
     oracles::PerfectOracle perfect(s, {});

@@ -95,11 +95,13 @@ TEST(ExperimentConfigTest, BadSweepsArePositional) {
 // the files a config names are checked before anything runs, at the value that named them
 TEST(ExperimentConfigTest, MissingInputFilesArePositional) {
   EXPECT_EQ(ErrorOf("name: x\nscenario: no_such\n"),
-            "exp.yaml:2:11: scenario: expected a scenario file or one of [pallet, paper_case, "
-            "sorting, stacking] (in " RPD_SOURCE_DIR "/datasets/scenarios); got 'no_such'");
+            "exp.yaml:2:11: scenario: expected a scenario file or one of [clear_table, kitting, "
+            "pallet, paper_case, sorting, stacking] (in " RPD_SOURCE_DIR
+            "/datasets/scenarios); got 'no_such'");
   EXPECT_EQ(ErrorOf("name: x\nsweep:\n  scenario: [paper_case, sortng]\n"),
-            "exp.yaml:3:26: scenario: expected a scenario file or one of [pallet, paper_case, "
-            "sorting, stacking] (in " RPD_SOURCE_DIR "/datasets/scenarios); got 'sortng'");
+            "exp.yaml:3:26: scenario: expected a scenario file or one of [clear_table, kitting, "
+            "pallet, paper_case, sorting, stacking] (in " RPD_SOURCE_DIR
+            "/datasets/scenarios); got 'sortng'");
   EXPECT_EQ(ErrorOf("name: x\nrobot: robots/puma560.urdf\n"),
             "exp.yaml:2:8: robot: expected a robot URDF file; got 'robots/puma560.urdf' (not "
             "found; relative paths are tried in the working folder, then in " RPD_SOURCE_DIR ")");

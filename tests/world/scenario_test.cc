@@ -47,9 +47,10 @@ World ApplyScript(const Scenario& scenario) {
   return world;
 }
 
-TEST(WorldScenarioTest, TheFourRequiredScenariosExist) {
+TEST(WorldScenarioTest, TheSuiteScenariosExist) {
   const auto files = ScenarioFiles();
-  for (const char* name : {"paper_case", "sorting", "pallet", "stacking"}) {
+  for (const char* name :
+       {"paper_case", "sorting", "pallet", "stacking", "kitting", "clear_table"}) {
     EXPECT_THAT(files, Contains(kScenarios + "/" + name + ".yaml"));
   }
 }
@@ -246,6 +247,70 @@ TEST(WorldScenarioTest, EnablingObjectsAreTheScriptsEnablingManipulations) {
             std::vector<std::string>{"cub1"});
   EXPECT_EQ(LoadScenario(kScenarios + "/pallet.yaml").EnablingObjects(),
             std::vector<std::string>{});
+}
+
+// kitting: the wrong part (cylw, a cylinder) stands in the cube slot; the cube fits only once it
+// is cleared; at the end each typed slot holds a part of its type and cylw is on the tray
+TEST(WorldScenarioTest, KittingClearsTheCubeSlotThenFillsEverySlotByType) {
+  const Scenario scenario = LoadScenario(kScenarios + "/kitting.yaml");
+  const World& start = scenario.world;
+  const Eigen::Vector3d cube_place = start.GetCompartment("kslot_cube").PlacePose().position;
+  EXPECT_TRUE(IsIn(start, "cylw", "kslot_cube"));
+  EXPECT_FALSE(HasSpace(start, "cube", cube_place));
+  ASSERT_EQ(scenario.script().size(), 4u);
+  EXPECT_EQ(scenario.script()[0].role, "enabling");
+  EXPECT_EQ(scenario.script()[0].enables, 2);
+  const auto start_texts = Texts(start);
+  for (const char* atom :
+       {"type(kslot_cube,cube_slot)", "type(kslot_cyl,cylinder_slot)", "type(kslot_bar,bar_slot)",
+        "on(cub1,tray)", "on(cyl1,tray)", "on(bar1,tray)"}) {
+    EXPECT_THAT(start_texts, Contains(atom));
+  }
+  // each slot is sized for its own part: the bar does not fit the cube or the cylinder slot
+  for (const char* slot : {"kslot_cube", "kslot_cyl"}) {
+    const CompartmentRef c = start.GetCompartment(slot);
+    EXPECT_FALSE(ShapeInCompartment(start.GetObject("bar1").shape, c.PlacePose(), c)) << slot;
+    EXPECT_TRUE(ShapeInCompartment(start.GetObject("cub1").shape, c.PlacePose(), c)) << slot;
+  }
+  const World end = ApplyScript(scenario);
+  for (const auto& [part, slot] : std::vector<std::pair<std::string, std::string>>{
+           {"cub1", "kslot_cube"}, {"cyl1", "kslot_cyl"}, {"bar1", "kslot_bar"}}) {
+    EXPECT_TRUE(IsIn(end, part, slot)) << part;
+  }
+  EXPECT_TRUE(IsOn(end, "cylw", "tray"));
+}
+
+// clear_table: the cubes go into the bin, the cylinders stay where they were on the table; the bin
+// takes the six cubes the test worlds may hold (two rows of three, one after the other)
+TEST(WorldScenarioTest, ClearTableMovesTheCubesAndLeavesTheCylinders) {
+  const Scenario scenario = LoadScenario(kScenarios + "/clear_table.yaml");
+  const World end = ApplyScript(scenario);
+  for (const char* cube : {"cub1", "cub2", "cub3"}) {
+    EXPECT_TRUE(IsIn(end, cube, "bin")) << cube;
+    EXPECT_FALSE(IsOn(end, cube, "table")) << cube;
+  }
+  for (const char* cyl : {"cyl1", "cyl2"}) {
+    EXPECT_TRUE(IsOn(end, cyl, "table")) << cyl;
+    EXPECT_LT(
+        (end.GetObject(cyl).X_WO.position - scenario.world.GetObject(cyl).X_WO.position).norm(),
+        1e-12)
+        << cyl;
+  }
+  World world = scenario.world;
+  int k = 0;
+  for (const char* cube : {"cub1", "cub2", "cub3"}) {
+    for (int copy = 0; copy < 2; ++copy, ++k) {
+      const Eigen::Vector3d p(-0.028 + 0.028 * (k % 3), 0.286 + 0.028 * (k / 3), 0.44);
+      ASSERT_TRUE(HasSpace(world, "cube", p)) << k;
+      Object o = world.GetObject(cube);
+      o.name = std::string(cube) + "_in_bin_" + std::to_string(copy);
+      o.X_WO = Pose(p);
+      world.AddObject(o);
+      EXPECT_TRUE(IsIn(world, o.name, "bin")) << o.name;
+      EXPECT_LE(p.head<2>().norm(), 0.45);
+      EXPECT_GE(p.head<2>().norm(), 0.2);
+    }
+  }
 }
 
 TEST(WorldScenarioTest, IsScenarioFileTellsScenariosFromWorlds) {

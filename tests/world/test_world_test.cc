@@ -1,8 +1,10 @@
 #include "framework/world/test_world.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -111,11 +113,66 @@ TEST(WorldTestWorldTest, PalletWorldsVarySlotsAndCubes) {
 }
 
 TEST(WorldTestWorldTest, EveryScenarioSamples) {
-  for (const char* name : {"sorting", "stacking"}) {
+  for (const char* name : {"sorting", "stacking", "kitting", "clear_table"}) {
     const Scenario scenario = LoadScenario(kScenarios + name + ".yaml");
     core::RandomGenerator rng(TestSeed() + 2);
     for (int i = 0; i < 50; ++i) ExpectPhysical(SampleTestWorld(scenario, rng));
   }
+}
+
+// kitting: the wrong part is in the cube slot in about half of the worlds (and on the tray
+// otherwise); one to three cubes and cylinders besides it, one or two bars, all on the tray
+TEST(WorldTestWorldTest, KittingWorldsSometimesBlockTheCubeSlot) {
+  const Scenario scenario = LoadScenario(kScenarios + "kitting.yaml");
+  core::RandomGenerator rng(TestSeed() + 3);
+  constexpr int kWorlds = 200;
+  int blocked = 0;
+  for (int i = 0; i < kWorlds; ++i) {
+    const World world = SampleTestWorld(scenario, rng);
+    ExpectPhysical(world);
+    if (IsIn(world, "cylw", "kslot_cube")) {
+      ++blocked;
+    } else {
+      EXPECT_TRUE(IsOn(world, "cylw", "tray"));
+    }
+    EXPECT_GE(CountType(world, "cube"), 1);
+    EXPECT_LE(CountType(world, "cube"), 3);
+    EXPECT_GE(CountType(world, "cylinder"), 2);  // cylw and one to three more
+    EXPECT_LE(CountType(world, "cylinder"), 4);
+    EXPECT_GE(CountType(world, "bar"), 1);
+    EXPECT_LE(CountType(world, "bar"), 2);
+    for (const char* slot : {"kslot_cyl", "kslot_bar"}) {
+      for (const Object& o : world.objects()) {
+        if (o.movable()) {
+          EXPECT_FALSE(IsIn(world, o.name, slot)) << o.name << " in " << slot;
+        }
+      }
+    }
+  }
+  EXPECT_NEAR(blocked, 0.5 * kWorlds, 5 * std::sqrt(0.25 * kWorlds));
+}
+
+// clear_table: one to six cubes and one to three cylinders, every one on the table
+TEST(WorldTestWorldTest, ClearTableWorldsHaveOneToSixCubes) {
+  const Scenario scenario = LoadScenario(kScenarios + "clear_table.yaml");
+  core::RandomGenerator rng(TestSeed() + 4);
+  std::map<int, int> cubes_seen;
+  for (int i = 0; i < 200; ++i) {
+    const World world = SampleTestWorld(scenario, rng);
+    ExpectPhysical(world);
+    const int cubes = CountType(world, "cube");
+    ++cubes_seen[cubes];
+    EXPECT_GE(CountType(world, "cylinder"), 1);
+    EXPECT_LE(CountType(world, "cylinder"), 3);
+    for (const Object& o : world.objects()) {
+      if (o.movable()) {
+        EXPECT_TRUE(IsOn(world, o.name, "table")) << o.name;
+      }
+    }
+  }
+  for (int n = 1; n <= 6; ++n) EXPECT_GT(cubes_seen[n], 0) << n << " cubes";
+  EXPECT_EQ(cubes_seen.begin()->first, 1);
+  EXPECT_EQ(cubes_seen.rbegin()->first, 6);
 }
 
 // test world i of a world seed: the draw on the stream (seed, "world<i>", "test_world"), named so
