@@ -6,9 +6,11 @@
 #
 # The bin (90 x 60 mm inside) holds six cubes of 20 mm in two rows of three with room to spare
 # (the cube at the demonstrated places may stand turned by up to 0.5 rad). Every place lies within
-# the PUMA 260's reach: the bin where sorting's bin_a is (0.29 m from the base axis, floor at
-# z = 0.44 m), the parts on the near part of the table (x 0.13-0.25, y 0.04-0.22, as in
-# pallet.yaml; the far corner around x 0.28, y 0.23 is not reachable at transfer height).
+# the PUMA 260's reach: the bin 0.23-0.26 m from the base axis (floor at z = 0.44 m), the parts on
+# the near part of the table (x 0.13-0.25, y 0.04-0.22, as in pallet.yaml; the far corner around
+# x 0.28, y 0.23 is not reachable at transfer height). With the bin where sorting's bin_a is
+# ((0, 0.30)) 9 of 80 novice demonstrations failed (the jaws drifted off centre of a cube after
+# 5 alignments, a demonstrator effect); at (-0.05, 0.24) 2 of 80 did.
 name: clear_table
 description: >
   Every cube on the table into the bin (one to six cubes in test worlds); the cylinders on the
@@ -23,7 +25,7 @@ world:
       type: box
       role: container
       box: [0.10, 0.07, 0.03]
-      position: [0.0, 0.30, 0.43]
+      position: [-0.05, 0.24, 0.43]
       compartments:
         - {name: bin, type: bin, floor: [0.0, 0.0, 0.01], size: [0.09, 0.06, 0.02]}
     - {name: cub1, type: cube, box: [0.02, 0.02, 0.02], position: [0.19, 0.08, 0.46]}
@@ -33,9 +35,9 @@ world:
     - {name: cyl2, type: cylinder, cylinder: {radius: 0.009, height: 0.04}, position: [0.20, 0.19, 0.46]}
   manipulator: {position: [0.22, 0.09, 0.55], opening: 0.08}
 script:
-  - {object: cub1, to_position: [-0.028, 0.286, 0.44], role: intended}
-  - {object: cub2, to_position: [0.0, 0.286, 0.44], role: intended}
-  - {object: cub3, to_position: [0.028, 0.286, 0.44], role: intended}
+  - {object: cub1, to_position: [-0.078, 0.226, 0.44], role: intended}
+  - {object: cub2, to_position: [-0.05, 0.226, 0.44], role: intended}
+  - {object: cub3, to_position: [-0.022, 0.226, 0.44], role: intended}
 intention:
   goal:
     - "in(cub1,bin)"

@@ -9,9 +9,11 @@
 # bar_slot): type(kslot_cube,cube_slot) is a relation like type(shelf9,shelf). The slots are sized
 # for their part with a few millimetres of play; the cube slot is wide enough for a cylinder
 # (the wrong part fits there, as it does in a real kit), the bar's slot is long and narrow.
-# Every place lies within the PUMA 260's reach: the kit where sorting's bin_a is (0.29 m from the
-# base axis, floors at z = 0.44 m), the parts on the near part of the tray (x 0.13-0.25,
-# y 0.04-0.22, as in pallet.yaml).
+# Every place lies within the PUMA 260's reach: the slots 0.24-0.26 m from the base axis (floors
+# at z = 0.44 m), the parts on the near part of the tray (x 0.13-0.25, y 0.04-0.22, as in
+# pallet.yaml). With the kit where sorting's bin_a is ((-0.01, 0.29)) 29 of 40 novice
+# demonstrations failed (the jaws drifted off centre of a part after 5 alignments, mostly of cylw
+# in its slot: a demonstrator effect); at (-0.05, 0.24) 5 of 80 did.
 name: kitting
 description: >
   Parts of three types (cube, cylinder, bar) from the tray into a kit with a slot per type; the
@@ -27,7 +29,7 @@ world:
       type: kit
       role: container
       box: [0.13, 0.05, 0.03]
-      position: [-0.01, 0.29, 0.43]
+      position: [-0.05, 0.24, 0.43]
       compartments:
         - {name: kslot_cube, type: cube_slot, floor: [-0.045, 0.0, 0.01], size: [0.026, 0.026, 0.02]}
         - {name: kslot_cyl, type: cylinder_slot, floor: [-0.01, 0.0, 0.01], size: [0.024, 0.024, 0.02]}

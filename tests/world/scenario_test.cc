@@ -300,7 +300,7 @@ TEST(WorldScenarioTest, ClearTableMovesTheCubesAndLeavesTheCylinders) {
   int k = 0;
   for (const char* cube : {"cub1", "cub2", "cub3"}) {
     for (int copy = 0; copy < 2; ++copy, ++k) {
-      const Eigen::Vector3d p(-0.028 + 0.028 * (k % 3), 0.286 + 0.028 * (k / 3), 0.44);
+      const Eigen::Vector3d p(-0.078 + 0.028 * (k % 3), 0.226 + 0.028 * (k / 3), 0.44);
       ASSERT_TRUE(HasSpace(world, "cube", p)) << k;
       Object o = world.GetObject(cube);
       o.name = std::string(cube) + "_in_bin_" + std::to_string(copy);
