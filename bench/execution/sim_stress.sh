@@ -68,7 +68,7 @@ for s in "${scenarios[@]}"; do
     --kb "$dir/kb" > "$dir/induce.log" 2>&1
   "$rpd" worlds --scenario "$s" --count "$worlds" --seed 5 --out "$dir/worlds" > /dev/null
   start=$(date +%s.%N)
-  ls "$dir/worlds"/world_*.yaml |
+  ls "$dir/worlds"/world*.yaml |
     xargs -P "$jobs" -I{} bash -c \
       'run_world "$0" "$1" "$2" "$3" "$4" "$5/logs/$(basename "$3" .yaml)"' \
       "$rpd" "$dir/kb" "$s" {} "$limit" "$dir" > "$dir/results.txt"
