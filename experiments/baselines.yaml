@@ -8,4 +8,4 @@ oracle: {kind: perfect}
 evaluation: {worlds: 10, simulate: true}
 baselines: [full, no_dialog, direct_repetition]
 sweep:
-  scenario: [paper_case, sorting, stacking, pallet]
+  scenario: [paper_case, sorting, stacking, pallet, kitting, clear_table]

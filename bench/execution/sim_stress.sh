@@ -7,7 +7,8 @@
 # wall time and the largest peak resident memory of one world; exits 1 on a hang or a crash.
 #
 #   bench/execution/sim_stress.sh [RPD] [WORLDS] [JOBS] [SCENARIO ...]
-#   (defaults: build/release/framework/cli/rpd, 200, 2, paper_case sorting stacking pallet)
+#   (defaults: build/release/framework/cli/rpd, 200, 2, paper_case sorting stacking pallet kitting
+#   clear_table)
 #   SIM_STRESS_TIMEOUT: seconds one world may take (default 120); SIM_STRESS_KEEP=DIR keeps the
 #   files (demonstrations, plans, worlds, one log per world) in DIR.
 set -euo pipefail
@@ -16,7 +17,7 @@ worlds="${2:-200}"
 jobs="${3:-2}"
 shift 3 2>/dev/null || shift $#
 scenarios=("$@")
-[ ${#scenarios[@]} -gt 0 ] || scenarios=(paper_case sorting stacking pallet)
+[ ${#scenarios[@]} -gt 0 ] || scenarios=(paper_case sorting stacking pallet kitting clear_table)
 limit="${SIM_STRESS_TIMEOUT:-120}"
 if [ -n "${SIM_STRESS_KEEP:-}" ]; then
   scratch="$SIM_STRESS_KEEP"
@@ -67,7 +68,7 @@ for s in "${scenarios[@]}"; do
     --kb "$dir/kb" > "$dir/induce.log" 2>&1
   "$rpd" worlds --scenario "$s" --count "$worlds" --seed 5 --out "$dir/worlds" > /dev/null
   start=$(date +%s.%N)
-  ls "$dir/worlds"/world_*.yaml |
+  ls "$dir/worlds"/world*.yaml |
     xargs -P "$jobs" -I{} bash -c \
       'run_world "$0" "$1" "$2" "$3" "$4" "$5/logs/$(basename "$3" .yaml)"' \
       "$rpd" "$dir/kb" "$s" {} "$limit" "$dir" > "$dir/results.txt"
