@@ -28,7 +28,8 @@ std::vector<dialog::VariableChoice> FlipVariables(const std::vector<dialog::Vari
     });
     bool member = it != vars.end();
     if (core::Bernoulli(rng, p)) member = !member;
-    if (member) out.push_back(it != vars.end() ? *it : dialog::VariableChoice{static_cast<int>(i), names[i]});
+    if (member)
+      out.push_back(it != vars.end() ? *it : dialog::VariableChoice{static_cast<int>(i), names[i]});
   }
   return out;
 }
@@ -38,8 +39,7 @@ std::vector<dialog::VariableChoice> FlipVariables(const std::vector<dialog::Vari
 NoisyOracle::NoisyOracle(const world::Scenario& scenario,
                          std::vector<dialog::ReviewItem> ground_truth,
                          const NoisyOracleOptions& options)
-    : perfect_(scenario, std::move(ground_truth),
-               PerfectOracleOptions{options.position_tolerance}),
+    : perfect_(scenario, std::move(ground_truth), PerfectOracleOptions{options.position_tolerance}),
       options_(options),
       rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy")) {}
 
@@ -75,6 +75,16 @@ dialog::LoopAnswer NoisyOracle::Answer(const dialog::LoopQuestion& q) {
       a.kind = "while";
       a.condition = q.proposal;
     }
+  }
+  return a;
+}
+
+dialog::PlaceAnswer NoisyOracle::Answer(const dialog::PlaceQuestion& q) {
+  dialog::PlaceAnswer a = perfect_.Answer(q);
+  const int n = static_cast<int>(q.options.size());
+  if (n > 1 && core::Bernoulli(rng_, options_.error_rate)) {  // another option, uniformly
+    const int other = static_cast<int>(core::UniformInt(rng_, 0, n - 2));
+    a.choice = other >= a.choice ? other + 1 : other;
   }
   return a;
 }

@@ -4,7 +4,8 @@
 // probability `error_rate`: each offered intention atom (selected <-> not), each criterion literal
 // (kept <-> dropped), each offered constant (variable <-> constant, with the suggested name), and
 // the loop's acceptance (a flipped rejection accepts `while <proposal>`; without a proposal it
-// stays rejected). The segmentation review is answered perfectly. The random stream is
+// stays rejected), and the place's meaning (a flipped one is another offered option, uniformly).
+// The segmentation review is answered perfectly. The random stream is
 // core::DeriveStream(seed, key, "oracle.noisy"): the same seed and key give the same answers.
 
 #include <cstdint>
@@ -45,6 +46,7 @@ class NoisyOracle : public dialog::Oracle {
   dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override;
   dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override;
   dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
+  dialog::PlaceAnswer Answer(const dialog::PlaceQuestion& q) override;
 
  private:
   PerfectOracle perfect_;

@@ -14,13 +14,13 @@ PerfectOracle::PerfectOracle(const world::Scenario& scenario,
     : scenario_name_(scenario.name()), ground_truth_(std::move(ground_truth)), options_(options) {
   const auto& in = scenario.intention();
   for (size_t i = 0; i < in.goal.size(); ++i) {
-    goal_.push_back(
-        ParseLiteral(in.goal[i], fmt::format("scenario {}: intention.goal[{}]", scenario_name_, i)));
+    goal_.push_back(ParseLiteral(
+        in.goal[i], fmt::format("scenario {}: intention.goal[{}]", scenario_name_, i)));
   }
   for (size_t i = 0; i < in.goal_variables.size(); ++i) {
-    goal_variables_.push_back(ParseTerm(
-        in.goal_variables[i],
-        fmt::format("scenario {}: intention.goal_variables[{}]", scenario_name_, i)));
+    goal_variables_.push_back(
+        ParseTerm(in.goal_variables[i],
+                  fmt::format("scenario {}: intention.goal_variables[{}]", scenario_name_, i)));
   }
   for (size_t i = 0; i < in.criteria.size(); ++i) {
     Criterion c;
@@ -38,6 +38,7 @@ PerfectOracle::PerfectOracle(const world::Scenario& scenario,
     criteria_.push_back(std::move(c));
   }
   loops_ = in.loops;
+  places_ = in.places;
 }
 
 dialog::SegmentationAnswer PerfectOracle::Answer(const dialog::SegmentationQuestion& q) {
@@ -110,6 +111,38 @@ dialog::LoopAnswer PerfectOracle::Answer(const dialog::LoopQuestion& q) {
     }
   }
   a.accept = false;
+  return a;
+}
+
+dialog::PlaceAnswer PerfectOracle::Answer(const dialog::PlaceQuestion& q) {
+  std::string kind;
+  for (const auto& p : places_) {
+    if (p.object == q.object) kind = p.meaning;
+  }
+  if (kind.empty()) {
+    bool position = false, onto_support = false;
+    for (const auto& l : goal_) {
+      if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_symbol() ||
+          l.atom.args[0].name() != q.object) {
+        continue;
+      }
+      if (l.atom.predicate == "position") position = true;
+      if ((l.atom.predicate == "in" || l.atom.predicate == "on") && l.atom.args[1].is_symbol() &&
+          l.atom.args[1].name() == q.support) {
+        onto_support = true;
+      }
+    }
+    kind = position ? "point" : (onto_support ? "free" : "point");
+    if (kind == "free" &&
+        std::none_of(q.options.begin(), q.options.end(),
+                     [](const dialog::PlaceMeaning& m) { return m.kind == "free"; })) {
+      kind = "on_top";  // put on an object, not on a fixed support
+    }
+  }
+  dialog::PlaceAnswer a;
+  for (size_t i = 0; i < q.options.size(); ++i) {
+    if (q.options[i].kind == kind) a.choice = static_cast<int>(i);
+  }
   return a;
 }
 

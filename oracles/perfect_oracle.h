@@ -10,6 +10,10 @@
 //    variables of its `variables`;
 //  - loop: accepts when a scenario loop lists exactly the offered groups' manipulations (group k
 //    is manipulation k+1), with its kind and condition; rejects otherwise;
+//  - place: the scenario's `places` entry for the object (point / free / on_top), else from the
+//    goal: point when it gives the object's position, free when it puts the object in / on the
+//    offered support, on_top when it puts it on the support object and on_top is offered, else
+//    point (an offered option of that kind; point when none is offered);
 //  - segmentation: accepts when the proposal equals the ground truth (same kinds and spans),
 //    otherwise answers the ground truth (an empty ground truth: accepts).
 // Variable names are the question's suggestions.
@@ -46,6 +50,7 @@ class PerfectOracle : public dialog::Oracle {
   dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override;
   dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override;
   dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
+  dialog::PlaceAnswer Answer(const dialog::PlaceQuestion& q) override;
 
  private:
   struct Criterion {
@@ -58,6 +63,7 @@ class PerfectOracle : public dialog::Oracle {
   std::vector<language::Term> goal_variables_;
   std::vector<Criterion> criteria_;
   std::vector<world::LoopConfig> loops_;
+  std::vector<world::PlaceConfig> places_;
   std::vector<dialog::ReviewItem> ground_truth_;
   PerfectOracleOptions options_;
 };

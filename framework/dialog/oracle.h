@@ -20,6 +20,12 @@ class Oracle {
   virtual IntentionAnswer Answer(const IntentionQuestion& question) = 0;
   virtual CriterionAnswer Answer(const CriterionQuestion& question) = 0;
   virtual LoopAnswer Answer(const LoopQuestion& question) = 0;
+  /// The meaning of a release place. The default keeps the proposal (options[0], the
+  /// demonstrated point: the seed's constant place), for oracles that have no view on places.
+  virtual PlaceAnswer Answer(const PlaceQuestion& question) {
+    (void)question;
+    return PlaceAnswer{};
+  }
 };
 
 }  // namespace rpd::dialog

@@ -12,8 +12,16 @@ std::string_view QuestionKindName(QuestionKind kind) {
       return "criterion";
     case QuestionKind::kLoop:
       return "loop";
+    case QuestionKind::kPlace:
+      return "place";
   }
   return "?";
+}
+
+std::string FormatPlaceMeaning(const PlaceMeaning& m) {
+  if (m.kind == "free") return "free on " + m.reference;
+  if (m.kind == "on_top") return "on_top of " + m.reference;
+  return m.kind;
 }
 
 }  // namespace rpd::dialog

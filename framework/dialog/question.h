@@ -7,6 +7,8 @@
 //  - object selection criterion: here is the tightest criterion of the object gripped in a group,
 //    which literals may go, which constants become variables;
 //  - loop: these consecutive groups look like repetitions; a loop? while or repeat, until when?
+//  - place: here is where the object of a group was released; what does that place mean: this
+//    exact point, any free place on/in its support, or on top of the object placed before?
 // Every question offers numbered items (0-based in memory, shown 1-based to people); an answer
 // refers to offered items by index. Answers are checked against their question by the Session
 // (framework/dialog/session.h): an index that was not offered is an rpd::DataError.
@@ -21,8 +23,8 @@
 
 namespace rpd::dialog {
 
-/// The kinds of question, named "segmentation", "intention", "criterion", "loop" in files.
-enum class QuestionKind { kSegmentation, kIntention, kCriterion, kLoop };
+/// The kinds of question, named "segmentation", "intention", "criterion", "loop", "place" in files.
+enum class QuestionKind { kSegmentation, kIntention, kCriterion, kLoop, kPlace };
 std::string_view QuestionKindName(QuestionKind kind);
 
 /// One BO of a segmentation as the review shows it: its kind and its span of trace samples
@@ -97,6 +99,34 @@ struct LoopAnswer {
   std::string kind = "repeat";  // "while" or "repeat"
   /// while: the go-on condition; repeat: the end condition (text format, may hold variables).
   std::string condition;
+};
+
+/// What a release place means (issue 16):
+///   point   the demonstrated point itself (the seed: a constant place);
+///   free    any free place on/in `reference`, the support or compartment the object rested on /
+///           in after the release (a compartment bound by a loop counts as the same meaning);
+///   on_top  on top of the object `reference` names, "previous": the object the group run before
+///           released (the tower's current top), at the demonstrated offset from it.
+struct PlaceMeaning {
+  std::string kind = "point";
+  std::string reference;  // empty for point
+  bool operator==(const PlaceMeaning&) const = default;
+};
+/// "point", "free on tray", "on_top of previous" (for display and transcripts).
+std::string FormatPlaceMeaning(const PlaceMeaning& meaning);
+
+/// "Group `group` released `object` at `place`, resting on/in `support`; what does that place
+/// mean?" options[0] is always point (the proposal).
+struct PlaceQuestion {
+  int group = 0;
+  std::string group_name;
+  std::string object;
+  language::Term place;  // the release place (a position)
+  std::string support;   // what the object rested on / in there
+  std::vector<PlaceMeaning> options;
+};
+struct PlaceAnswer {
+  int choice = 0;  // index into options
 };
 
 }  // namespace rpd::dialog

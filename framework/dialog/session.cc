@@ -117,6 +117,13 @@ void ValidateAnswer(const LoopQuestion& q, const LoopAnswer& a, const std::strin
   }
 }
 
+void ValidateAnswer(const PlaceQuestion& q, const PlaceAnswer& a, const std::string& who) {
+  if (a.choice < 0 || a.choice >= static_cast<int>(q.options.size())) {
+    throw DataError(fmt::format("{}: place {}: expected an option 1..{}; got {}", who, q.group_name,
+                                q.options.size(), a.choice + 1));
+  }
+}
+
 Session::Session(Oracle& oracle) : oracle_(oracle) { transcript_.oracle = oracle.name(); }
 
 SegmentationAnswer Session::Ask(const SegmentationQuestion& q) {
@@ -193,6 +200,20 @@ LoopAnswer Session::Ask(const LoopQuestion& q) {
     e.items_answered = 1;
     e.corrections = 1;
   }
+  transcript_.Add(std::move(e));
+  return a;
+}
+
+PlaceAnswer Session::Ask(const PlaceQuestion& q) {
+  PlaceAnswer a = oracle_.Answer(q);
+  ValidateAnswer(q, a, oracle_.name() + " oracle");
+  TranscriptEntry e;
+  e.kind = "place";
+  e.subject = fmt::format("{} ({})", q.group_name, q.object);
+  for (const PlaceMeaning& m : q.options) e.offered.push_back(FormatPlaceMeaning(m));
+  e.answer = {FormatPlaceMeaning(q.options[static_cast<size_t>(a.choice)])};
+  e.items_answered = 1;
+  e.corrections = a.choice == 0 ? 0 : 1;
   transcript_.Add(std::move(e));
   return a;
 }

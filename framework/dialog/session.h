@@ -25,6 +25,8 @@ class Session {
   IntentionAnswer Ask(const IntentionQuestion& question);
   CriterionAnswer Ask(const CriterionQuestion& question);
   LoopAnswer Ask(const LoopQuestion& question);
+  /// A place answer must name one of the offered options.
+  PlaceAnswer Ask(const PlaceQuestion& question);
 
   const Transcript& transcript() const { return transcript_; }
   const std::string& oracle_name() const { return transcript_.oracle; }
@@ -41,6 +43,7 @@ void ValidateAnswer(const SegmentationQuestion& q, const SegmentationAnswer& a,
 void ValidateAnswer(const IntentionQuestion& q, const IntentionAnswer& a, const std::string& who);
 void ValidateAnswer(const CriterionQuestion& q, const CriterionAnswer& a, const std::string& who);
 void ValidateAnswer(const LoopQuestion& q, const LoopAnswer& a, const std::string& who);
+void ValidateAnswer(const PlaceQuestion& q, const PlaceAnswer& a, const std::string& who);
 
 /// True for names usable as a variable: a letter or '_' then letters, digits, '_' or '-'.
 bool IsValidVariableName(const std::string& name);

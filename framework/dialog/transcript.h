@@ -40,7 +40,7 @@ struct InteractionCost {
 };
 
 struct TranscriptEntry {
-  std::string kind;     // segmentation, intention, criterion, loop
+  std::string kind;     // segmentation, intention, criterion, loop, place
   std::string subject;  // "OG1 (cyl1)", "OG2-OG4", "BO sequence"
   std::vector<std::string> offered;
   std::vector<std::string> answer;
@@ -48,7 +48,8 @@ struct TranscriptEntry {
   int corrections = 0;
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("kind", &kind, core::OneOf{{"segmentation", "intention", "criterion", "loop"}});
+    a->Visit("kind", &kind,
+             core::OneOf{{"segmentation", "intention", "criterion", "loop", "place"}});
     a->Visit("subject", &subject);
     a->Visit("offered", &offered);
     a->Visit("answer", &answer);

@@ -50,6 +50,11 @@ struct ExecutionOptions {
   std::string key = "world";
   /// Largest number of bindings considered per plan (cost estimate, random choice).
   std::size_t max_bindings = 64;
+  /// Joint instantiation (issue 16): the precondition's bindings are tried in the policy's order
+  /// (first: language::CompareBindings order; random: a seeded shuffle) by a dry run of the whole
+  /// plan on the world model, and the first whose run reaches the goal is taken; a plan with no
+  /// such binding (among max_bindings) is refused. false: one binding by the policy (the seed).
+  bool joint = true;
   /// Largest number of loop iterations before the run is stopped (goal_not_reached).
   int max_loop_iterations = 1000;
   /// Symbolic time model: TCP speed (m/s) and the time of one grip or ungrip (s).

@@ -4,6 +4,9 @@
 #include <limits>
 #include <set>
 
+#include <fmt/format.h>
+
+#include "framework/world/fact.h"
 #include "framework/world/relations.h"
 
 namespace rpd::execution {
@@ -128,7 +131,151 @@ Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& 
   return best ? *best : place;
 }
 
+// The free spot nearest to `seed` for `object` (type `type`) on a grid over a rectangle
+// (`X_WF` its centre, `half` its half size) with the object's footprint inside, at height z.
+std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string& object,
+                                        const std::string& type, const world::Pose& X_WF,
+                                        const Eigen::Vector2d& half_size, double z,
+                                        const Eigen::Vector3d& seed,
+                                        const world::RelationOptions& relations) {
+  const std::optional<world::Shape> shape = w.TypeShape(type);
+  if (!shape) return std::nullopt;
+  const world::Aabb box = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
+  const Eigen::Vector2d half = 0.5 * (box.max - box.min).head<2>();
+  const Eigen::Vector2d room = half_size - half;
+  if (room.minCoeff() < 0.0) return std::nullopt;
+  std::vector<std::string> ignore;
+  if (!object.empty()) ignore.push_back(object);
+  const double step = 0.005;
+  std::vector<std::pair<double, Eigen::Vector3d>> spots;
+  for (double x = -room.x(); x <= room.x() + 1e-9; x += step) {
+    for (double y = -room.y(); y <= room.y() + 1e-9; y += step) {
+      Eigen::Vector3d p = X_WF * Eigen::Vector3d(x, y, 0.0);
+      p.z() = z;
+      spots.push_back({(p - seed).norm(), p});
+    }
+  }
+  std::stable_sort(spots.begin(), spots.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d, p] : spots) {
+    if (world::HasSpace(w, type, p, relations, ignore)) return p;
+  }
+  return std::nullopt;
+}
+
+// the free spot nearest to `seed` in/on the compartment or fixed object `where`
+std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::string& where,
+                                          const std::string& object, const std::string& type,
+                                          const Eigen::Vector3d& seed,
+                                          const world::RelationOptions& relations) {
+  if (auto c = w.FindCompartment(where)) {
+    const world::Pose floor = c->FloorPose();
+    const Eigen::Vector3d place = c->PlacePose().position;
+    return FreeSpot(w, object, type, floor, 0.5 * c->compartment->size.head<2>(), place.z(), seed,
+                    relations);
+  }
+  const world::Object* support = w.FindObject(where);
+  if (support == nullptr || support->movable()) return std::nullopt;
+  const world::Aabb box = world::ComputeAabb(support->shape, support->X_WO);
+  const Eigen::Vector3d centre(0.5 * (box.min.x() + box.max.x()), 0.5 * (box.min.y() + box.max.y()),
+                               box.max.z());
+  return FreeSpot(w, object, type, world::Pose(centre), 0.5 * (box.max - box.min).head<2>(),
+                  box.max.z(), seed, relations);
+}
+
 }  // namespace
+
+std::optional<Eigen::Vector3d> MeaningPlace(const world::World& w, const language::Operator& group,
+                                            const induction::KnowledgeGroup& kg, const Binding& gb,
+                                            const std::string& previous,
+                                            const world::RelationOptions& relations,
+                                            std::string* reason) {
+  if (kg.place_meaning.empty()) return TargetPlace(w, group, kg, gb, relations);
+  if (kg.place_meaning == "point") return kg.place;
+  auto bound = gb.find(kg.object);
+  const std::string object = bound == gb.end() ? kg.object : bound->second.name();
+  if (kg.place_meaning == "free") {
+    // the support / compartment of the postcondition (a loop's slot bound), the reference first
+    std::vector<std::string> where;
+    for (const Literal& l : AllLiterals(language::Substitute(group.post, gb))) {
+      if (l.negated || l.atom.args.size() != 2 || !l.atom.args[1].is_symbol() ||
+          l.atom.args[0].is_variable() || l.atom.args[0].name() != object) {
+        continue;
+      }
+      if (l.atom.predicate != "in" && l.atom.predicate != "on") continue;
+      const std::string x = l.atom.args[1].name();
+      if (x == kg.place_reference) {
+        where.insert(where.begin(), x);
+      } else if (l.atom.predicate == "in" && w.FindCompartment(x)) {
+        where.insert(where.begin(), x);  // a compartment bound by a loop (a pallet's slot)
+      } else {
+        where.push_back(x);
+      }
+    }
+    if (where.empty()) where.push_back(kg.place_reference);
+    const world::Object* obj = w.FindObject(object);
+    const std::string type = obj != nullptr ? obj->type : kg.type;
+    if (auto p = FreeSpotAt(w, where.front(), object, type, kg.place, relations)) return p;
+    if (reason != nullptr) {
+      *reason =
+          fmt::format("{}: no free place for {} on / in {}", group.name, object, where.front());
+    }
+    return std::nullopt;
+  }
+  // on_top
+  const std::string ref =
+      kg.place_reference == "previous" || kg.place_reference.empty()
+          ? previous
+          : (gb.count(kg.place_reference) ? gb.at(kg.place_reference).name() : kg.place_reference);
+  const world::Object* below = ref.empty() ? nullptr : w.FindObject(ref);
+  if (below == nullptr) {
+    if (reason != nullptr) {
+      *reason = fmt::format("{}: no object placed before {} to put it on", group.name, object);
+    }
+    return std::nullopt;
+  }
+  Eigen::Vector3d p = below->X_WO.position;
+  p.z() = below->TopZ();
+  p += kg.place_offset;
+  const world::Object* obj = w.FindObject(object);
+  const std::vector<std::string> ignore = {object};
+  if (obj != nullptr && !world::HasSpace(w, obj->type, p, relations, ignore)) {
+    if (reason != nullptr) {
+      *reason = fmt::format("{}: no room for {} on top of {} at {} mm", group.name, object, ref,
+                            world::FormatPositionMm(p));
+    }
+    return std::nullopt;
+  }
+  return p;
+}
+
+Condition RestatePlaces(const Condition& pre, const std::vector<induction::KnowledgeGroup>& groups,
+                        const world::World& w, const world::RelationOptions& relations) {
+  std::vector<Conjunction> out;
+  for (const Conjunction& d : pre.disjuncts()) {
+    Conjunction c;
+    for (Literal l : d) {
+      bool drop = false;
+      if (!l.negated && l.atom.predicate == "space" && l.atom.args.size() == 2 &&
+          l.atom.args[1].kind() == Term::Kind::kPosition) {
+        for (const auto& kg : groups) {
+          if (kg.place_meaning != "free" && kg.place_meaning != "on_top") continue;
+          if ((l.atom.args[1].position() - kg.place).norm() > world::kPositionTolerance) continue;
+          if (l.atom.args[0].is_symbol() && l.atom.args[0].name() != kg.type) continue;
+          if (kg.place_meaning == "on_top") {
+            drop = true;
+          } else if (auto p = FreeSpotAt(w, kg.place_reference, "", kg.type, kg.place, relations)) {
+            l.atom.args[1] = Term::Position(*p);
+          }
+          break;
+        }
+      }
+      if (!drop) c.push_back(std::move(l));
+    }
+    out.push_back(std::move(c));
+  }
+  return Condition::FromDisjuncts(std::move(out));
+}
 
 Eigen::Vector3d TargetPlace(const world::World& w, const language::Operator& group,
                             const induction::KnowledgeGroup& kg, const Binding& gb,

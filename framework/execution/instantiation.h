@@ -93,7 +93,34 @@ Eigen::Vector3d TargetPlace(const world::World& world, const language::Operator&
                             const induction::KnowledgeGroup& data, const language::Binding& binding,
                             const world::RelationOptions& relations);
 
-/// Execution's instantiator: choices by policy, no extra bindings, TargetPlace.
+/// The place a group's place meaning (KnowledgeGroup::place_meaning, issue 16) gives in `world`,
+/// for the group's object bound in `binding`:
+///   point   the demonstrated place;
+///   free    the free spot nearest to the demonstrated place on the support / in the compartment
+///           X of the postcondition's in(O,X) / on(O,X) (X bound: a loop's slot; the one named
+///           place_reference first), searched on a 5 mm grid with the object's footprint inside
+///           the compartment's floor or the support's top face, collision-checked
+///           (world::HasSpace, the object itself ignored);
+///   on_top  the top centre of `previous` (the object the group run before released; a named
+///           object for another reference) plus place_offset, when it has room there.
+/// An empty meaning is TargetPlace. nullopt with `reason` when no such place exists.
+std::optional<Eigen::Vector3d> MeaningPlace(
+    const world::World& world, const language::Operator& group,
+    const induction::KnowledgeGroup& data, const language::Binding& binding,
+    const std::string& previous, const world::RelationOptions& relations, std::string* reason);
+
+/// `pre` with every space(T, p) literal at the demonstrated place p of a group whose place is not
+/// a point (free / on_top) stated over the place that group would take now: free, the free spot
+/// MeaningPlace finds on / in its reference in `world` (kept as it is when there is none);
+/// on_top, dropped (the top of a tower being built is decided when the group runs).
+language::Condition RestatePlaces(const language::Condition& pre,
+                                  const std::vector<induction::KnowledgeGroup>& groups,
+                                  const world::World& world,
+                                  const world::RelationOptions& relations);
+
+/// Execution's instantiator: choices by policy, no extra bindings, MeaningPlace (TargetPlace for
+/// groups without a place meaning); it remembers the object each group released, which is the
+/// next group's `previous` (a loop's per-iteration binding of "the tower's top").
 class PolicyInstantiator final : public Instantiator {
  public:
   PolicyInstantiator(const ExecutionOptions& options, core::RandomGenerator* rng)
@@ -106,13 +133,18 @@ class PolicyInstantiator final : public Instantiator {
     return true;
   }
   std::optional<Eigen::Vector3d> Place(const GroupVisit& visit, const world::World& world,
-                                       const language::Binding& binding, std::string*) override {
-    return TargetPlace(world, visit.group, visit.data, binding, o_.relations);
+                                       const language::Binding& binding,
+                                       std::string* reason) override {
+    auto p = MeaningPlace(world, visit.group, visit.data, binding, previous_, o_.relations, reason);
+    auto it = binding.find(visit.data.object);
+    previous_ = it == binding.end() ? visit.data.object : it->second.name();
+    return p;
   }
 
  private:
   const ExecutionOptions& o_;
   core::RandomGenerator* rng_;
+  std::string previous_;  // the object the last group released
 };
 
 }  // namespace internal

@@ -120,8 +120,13 @@ bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction&
     if (l.atom.predicate == "type" && l.atom.args[1].is_symbol()) {
       type_of[l.atom.args[0].name()] = l.atom.args[1].name();
     }
-    if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
+    // every object variable counts (in(?c,bin_a), on(?b2,?b1), type(?b1,block)), not only the
+    // ones placed into a variable container
+    if (l.atom.predicate == "type" || l.atom.predicate == "in" || l.atom.predicate == "on" ||
+        l.atom.predicate == "position") {
       object_vars.insert(l.atom.args[0].name());
+    }
+    if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
       container_vars.insert(l.atom.args[1].name());
     }
   }

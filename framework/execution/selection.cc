@@ -1,5 +1,6 @@
 #include "framework/execution/selection.h"
 
+#include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
@@ -101,12 +102,43 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
     const std::optional<Binding> initial = MatchGoal(main.post, goal);
     if (!initial) continue;
     ++best.goal_matches;
-    const std::vector<Binding> bs = Instantiations(main.pre, *initial, state, o.max_bindings);
+    // space at a place that is not a point is asked where the group would put its object now
+    const Condition pre =
+        internal::RestatePlaces(main.pre, plans[i].entry.groups, world, o.relations);
+    std::vector<Binding> bs = Instantiations(pre, *initial, state, o.max_bindings);
     if (bs.empty()) continue;
-    ++best.applicable_plans;
     size_t chosen = 0;
     double cost = 0.0;
-    if (o.instantiation == InstantiationPolicy::kCheapest) {
+    if (o.joint && o.instantiation != InstantiationPolicy::kCheapest) {
+      // joint instantiation: the candidates in the policy's order, each checked by a dry run of
+      // the whole plan (every precondition, branch and loop iteration reached along it); the
+      // first that reaches the goal is taken
+      std::vector<size_t> order(std::min(bs.size(), o.max_bindings));
+      for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+      if (o.instantiation == InstantiationPolicy::kRandom) {
+        for (size_t k = order.size(); k > 1; --k) {
+          const auto j =
+              static_cast<size_t>(core::UniformInt(rng, 0, static_cast<std::int64_t>(k) - 1));
+          std::swap(order[k - 1], order[j]);
+        }
+      }
+      std::optional<size_t> found;
+      for (size_t k : order) {
+        const double c = EstimateCost(plans[i], bs[k], world, goal, o);
+        if (std::isfinite(c)) {
+          found = k;
+          cost = c;
+          break;
+        }
+      }
+      if (!found) {
+        ++best.jointly_refused;
+        continue;
+      }
+      chosen = *found;
+      ++best.applicable_plans;
+    } else if (o.instantiation == InstantiationPolicy::kCheapest) {
+      ++best.applicable_plans;
       cost = std::numeric_limits<double>::infinity();
       for (size_t k = 0; k < bs.size() && k < o.max_bindings; ++k) {
         const double c = EstimateCost(plans[i], bs[k], world, goal, o);
@@ -115,7 +147,13 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
           chosen = k;
         }
       }
+      if (o.joint && !std::isfinite(cost)) {
+        ++best.jointly_refused;
+        --best.applicable_plans;
+        continue;
+      }
     } else {
+      ++best.applicable_plans;
       chosen = internal::ChooseIndex(bs.size(), o.instantiation, &rng);
       if (o.selection == SelectionPolicy::kCost) {
         cost = EstimateCost(plans[i], bs[chosen], world, goal, o);
@@ -132,7 +170,13 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
   }
   if (!best.applicable) {
     best.reason =
-        best.goal_matches == 0
+        best.jointly_refused > 0
+            ? fmt::format(
+                  "no binding of the precondition of the {} plan(s) matching the goal "
+                  "reaches the goal in a dry run on the world model (at most {} tried "
+                  "per plan)",
+                  best.goal_matches, o.max_bindings)
+        : best.goal_matches == 0
             ? fmt::format("no plan's postcondition matches the goal ({} plans)", plans.size())
             : fmt::format(
                   "the precondition of none of the {} plans matching the goal "

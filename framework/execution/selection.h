@@ -36,6 +36,7 @@ struct Selection {
   double estimated_cost = 0;  // metres of TCP path (cost policy / cheapest instantiation)
   int goal_matches = 0;       // plans passing phase 1
   int applicable_plans = 0;   // plans passing phase 2 (greedy stops at the first)
+  int jointly_refused = 0;    // plans whose precondition holds but no binding's dry run succeeds
 };
 /// Selects a plan for `world` and `goal` (see the file comment) and instantiates it.
 Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::World& world,

@@ -554,6 +554,40 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
     steps = std::move(out);
   }
 
+  // 7. places: what each kept group's release place means (a loop's body once, from its first
+  // demonstrated group)
+  plan.places.assign(static_cast<size_t>(n), PlaceChoice{});
+  if (options.ask_places) {
+    for (int k = 0; k < n; ++k) {
+      if (back.roles[k] == GroupRole::kSuperfluous || looped[k]) continue;
+      const GroupTrace& g = groups[k];
+      dialog::PlaceQuestion q;
+      q.group = k;
+      q.group_name = g.name;
+      q.object = g.object;
+      q.place = Term::Position(g.X_WO_end.position);
+      q.support = g.support_end;
+      q.options.push_back({"point", ""});
+      const world::Object* support = initial.FindObject(g.support_end);
+      const bool movable_support = support != nullptr && support->movable();
+      if (!g.support_end.empty() && !movable_support) q.options.push_back({"free", g.support_end});
+      // on top of the object the group before released (the tower's top)
+      const world::Object* below = nullptr;
+      if (movable_support && k > 0 && groups[k - 1].object == g.support_end) {
+        below = support;
+        q.options.push_back({"on_top", "previous"});
+      }
+      const dialog::PlaceAnswer a = session.Ask(q);
+      PlaceChoice& c = plan.places[static_cast<size_t>(k)];
+      c.meaning = q.options[static_cast<size_t>(a.choice)];
+      if (c.meaning.kind == "on_top" && below != nullptr) {
+        Eigen::Vector3d top = groups[k - 1].X_WO_end.position;
+        top.z() += below->shape.Height();
+        c.offset = g.X_WO_end.position - top;
+      }
+    }
+  }
+
   // assemble
   std::vector<Operator> body;
   for (auto& s : steps) body.push_back(std::move(s.op));

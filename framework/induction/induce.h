@@ -13,7 +13,11 @@
 //      the oracle names become variables everywhere in the plan;
 //   6. loops: runs of consecutive unconditioned groups with the same BO structure whose
 //      pre/postconditions anti-unify (same predicates in the same order) are offered as a loop;
-//      the oracle accepts (while / repeat and the end condition) or rejects.
+//      the oracle accepts (while / repeat and the end condition) or rejects;
+//   7. places (issue 16): per kept group (a loop's body once), what its release place means:
+//      the demonstrated point, any free place on/in its support, or on top of the object the
+//      group before it released (offered when it was released onto that object). Stored with
+//      the plan's group data (KnowledgeGroup), not in the plan text.
 // The result is a language::PlanFile: plans[0] is the plan (pre = the final UPreC, post = the
 // intention, body: calls of the group plans OG1..., `if C then OGk` for conditioned groups,
 // `repeat OGk until C` / `while C do OGk` for loops); then one plan per kept group (named OGk, one
@@ -24,6 +28,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "framework/dialog/session.h"
 #include "framework/induction/bo_sequence.h"
@@ -70,6 +76,9 @@ struct InductionOptions {
   bool ask_criteria = true;
   /// Look for loops (step 6).
   bool detect_loops = true;
+  /// Ask what each release place means (step 7); without it every place is the demonstrated
+  /// point.
+  bool ask_places = true;
   /// Shortest run of groups offered as a loop.
   int min_loop_groups = 2;
   /// Name of the induced plan.
@@ -84,6 +93,14 @@ struct InducedLoop {
   std::string body_plan;  // name of the generalized group plan (the first group's name)
 };
 
+/// What a group's release place means (step 7).
+struct PlaceChoice {
+  dialog::PlaceMeaning meaning;  // point / free on REF / on_top of previous
+  /// on_top: the demonstrated release point minus the top centre of the object it was put on
+  /// (the reference point of that object with z at its top), metres.
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+};
+
 /// Everything the induction produced.
 struct InducedPlan {
   language::PlanFile plans;                            // plans[0]: the plan; then the group plans
@@ -92,6 +109,8 @@ struct InducedPlan {
   std::vector<GroupRole> roles;                        // per group
   std::vector<language::Condition> branch_conditions;  // per group (after generalization)
   std::vector<InducedLoop> loops;
+  /// Per group: what its release place means (point where not asked).
+  std::vector<PlaceChoice> places;
   /// Per group: the term standing for its object in the plan (the object or a variable).
   std::vector<language::Term> object_terms;
   /// Constant -> variable replacements made by the dialog (text of the constant -> name).

@@ -85,9 +85,10 @@ bool IsPlanName(const std::string& s) {
 StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
                           const std::string& name, const std::string& scenario) {
   if (!IsPlanName(name)) {
-    throw DataError(fmt::format("knowledge base: expected a plan name (a letter, then letters, "
-                                "digits or _); got '{}'",
-                                name));
+    throw DataError(
+        fmt::format("knowledge base: expected a plan name (a letter, then letters, "
+                    "digits or _); got '{}'",
+                    name));
   }
   Objectify obj;
   for (const auto& o : world.objects()) {
@@ -170,6 +171,11 @@ StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
     kg.grasp_offset = g.p_grip_W - g.X_WO_start.position;
     kg.place = g.X_WO_end.position;
     kg.place_support = g.support_end;
+    if (k < plan.places.size()) {
+      kg.place_meaning = plan.places[k].meaning.kind;
+      kg.place_reference = plan.places[k].meaning.reference;
+      kg.place_offset = plan.places[k].offset;
+    }
     e.groups.push_back(kg);
   }
   return out;

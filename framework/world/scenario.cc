@@ -121,6 +121,15 @@ void CheckScenario(const ScenarioConfig& config, const World& world, const YAML:
                          Join(manipulated), c.object));
     }
   }
+  const YAML::Node places = Child(intention, "places");
+  for (size_t k = 0; k < config.intention.places.size(); ++k) {
+    const PlaceConfig& c = config.intention.places[k];
+    if (std::find(manipulated.begin(), manipulated.end(), c.object) == manipulated.end()) {
+      FailAt(Child(Element(places, k), "object"), file, Indexed("intention.places", k) + ".object",
+             fmt::format("expected an object of the script (one of {}); got '{}'",
+                         Join(manipulated), c.object));
+    }
+  }
   const YAML::Node loops = Child(intention, "loops");
   for (size_t k = 0; k < config.intention.loops.size(); ++k) {
     for (int number : config.intention.loops[k].manipulations) {

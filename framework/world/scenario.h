@@ -106,12 +106,30 @@ struct LoopConfig {
   }
 };
 
+/// What the release place of a manipulated object means (issue 16; the perfect oracle answers the
+/// dialog's place question from it): point (the demonstrated point), free (any free place on/in
+/// what the object was released onto / into: a support or a compartment), on_top (on top of the
+/// object placed before it: a tower). Objects without an entry: point when the goal gives their
+/// position, free when the goal puts them in / on a support or compartment, on_top when the
+/// goal puts them on the object manipulated before them, else point.
+struct PlaceConfig {
+  std::string object;
+  std::string meaning = "point";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("object", &object, core::Required{}, core::Doc{"an object of the script"});
+    a->Visit("meaning", &meaning, core::Required{}, core::OneOf{{"point", "free", "on_top"}},
+             core::Doc{"point | free | on_top"});
+  }
+};
+
 /// The true intention: goal atoms (text) and the intended generalization.
 struct IntentionConfig {
   std::vector<std::string> goal;
   std::vector<CriterionConfig> criteria;
   std::vector<LoopConfig> loops;
   std::vector<std::string> goal_variables;  // constants of the goal that may become variables
+  std::vector<PlaceConfig> places;          // what release places mean (optional)
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("goal", &goal, core::Required{},
@@ -120,6 +138,7 @@ struct IntentionConfig {
     a->Visit("loops", &loops);
     a->Visit("goal_variables", &goal_variables,
              core::Doc{"constants of the goal that become variables"});
+    a->Visit("places", &places, core::Doc{"what each release place means (issue 16)"});
     if (!a->reading()) return;
     if (goal.empty()) a->Fail("goal", "expected at least one goal atom; got none");
     for (size_t i = 0; i < goal.size(); ++i) {
