@@ -120,19 +120,20 @@ dialog::PlaceAnswer PerfectOracle::Answer(const dialog::PlaceQuestion& q) {
     if (p.object == q.object) kind = p.meaning;
   }
   if (kind.empty()) {
-    bool position = false, onto_support = false;
+    bool onto_support = false;  // the goal puts it in / on what it was released onto
     for (const auto& l : goal_) {
       if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_symbol() ||
           l.atom.args[0].name() != q.object) {
         continue;
       }
-      if (l.atom.predicate == "position") position = true;
       if ((l.atom.predicate == "in" || l.atom.predicate == "on") && l.atom.args[1].is_symbol() &&
           l.atom.args[1].name() == q.support) {
         onto_support = true;
       }
     }
-    kind = position ? "point" : (onto_support ? "free" : "point");
+    // a position the goal also places in / on a support is not part of the task (TaskGoal
+    // drops it): any free place there
+    kind = onto_support ? "free" : "point";
     if (kind == "free" &&
         std::none_of(q.options.begin(), q.options.end(),
                      [](const dialog::PlaceMeaning& m) { return m.kind == "free"; })) {

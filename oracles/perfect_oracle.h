@@ -11,9 +11,10 @@
 //  - loop: accepts when a scenario loop lists exactly the offered groups' manipulations (group k
 //    is manipulation k+1), with its kind and condition; rejects otherwise;
 //  - place: the scenario's `places` entry for the object (point / free / on_top), else from the
-//    goal: point when it gives the object's position, free when it puts the object in / on the
-//    offered support, on_top when it puts it on the support object and on_top is offered, else
-//    point (an offered option of that kind; point when none is offered);
+//    goal: free when it puts the object in / on the support it was released onto (on_top when
+//    that support is the object placed before), else point (a position the goal gives along with
+//    an in / on atom is not part of the task: execution::TaskGoal drops it); the offered option of
+//    that kind, point when none is offered;
 //  - segmentation: accepts when the proposal equals the ground truth (same kinds and spans),
 //    otherwise answers the ground truth (an empty ground truth: accepts).
 // Variable names are the question's suggestions.

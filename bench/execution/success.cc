@@ -6,7 +6,8 @@
 // and the most frequent failure reasons in feasible worlds (the first 90 characters).
 //
 //   bench_success [--trials T (10)] [--worlds W (10)] [--seed K (5)] [--simulate]
-//                 [--reasons N (6)] [SCENARIO ...]
+//                 [--reasons N (6)] [--no-joint] [SCENARIO ...]
+//   --no-joint: one binding by the instantiation policy (ExecutionOptions::joint = false)
 //   (default scenarios: paper_case sorting stacking pallet)
 
 #include <cmath>
@@ -46,7 +47,7 @@ Wilson WilsonInterval(int k, int n) {
 int main(int argc, char** argv) {
   int n_trials = 10, n_worlds = 10, n_reasons = 6;
   std::uint64_t seed = 5;
-  bool simulate = false;
+  bool simulate = false, joint = true;
   std::vector<std::string> scenarios;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
       n_reasons = std::atoi(argv[++i]);
     } else if (a == "--seed" && i + 1 < argc) {
       seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--no-joint") {
+      joint = false;
     } else if (a == "--simulate") {
       simulate = true;
     } else if (!a.empty() && a[0] != '-') {
@@ -65,7 +68,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: bench_success [--trials T] [--worlds W] [--seed K] [--simulate] "
-                   "[--reasons N] [SCENARIO ...]\n");
+                   "[--reasons N] [--no-joint] [SCENARIO ...]\n");
       return 2;
     }
   }
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
         o.seed = k;
         o.key = w.name;
         o.simulate = simulate;
+        o.joint = joint;
         const execution::ExecutionOutcome out = execution::ExecuteInWorld(plans, w.world, goal, o);
         ++worlds;
         const bool f = w.feasible.value_or(true);

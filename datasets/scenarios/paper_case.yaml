@@ -62,10 +62,12 @@ intention:
     - object: cyl2
       keep: ["on(cyl2,tray)", "type(cyl2,cylinder)"]
       variables: ["(307 65 460)"]
-  # what the release places mean (issue 16): the cylinders' exact points (the goal gives them);
-  # cub1 only has to get out of shelf10's way: any free place on the tray will do
+  # what the release places mean (issue 16): the cylinders' exact points (seed Figure 11 gives
+  # them); cub1 only has to get out of shelf10's way: any free place on the tray will do
   places:
+    - {object: cyl1, meaning: point}
     - {object: cub1, meaning: free}
+    - {object: cyl2, meaning: point}
 variations:
   placements:
     # cyl1 (demonstrated at (220, 225)) stays within the PUMA's reach at transfer height (the

@@ -131,6 +131,10 @@ Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& 
   return best ? *best : place;
 }
 
+// Free places keep this far from a compartment's walls (metres): a part placed a little off
+// still lies inside.
+constexpr double kPlaceInset = 0.002;
+
 // The free spot nearest to `seed` for `object` (type `type`) on a grid over a rectangle
 // (`X_WF` its centre, `half` its half size) with the object's footprint inside, at height z.
 std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string& object,
@@ -171,8 +175,25 @@ std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::stri
   if (auto c = w.FindCompartment(where)) {
     const world::Pose floor = c->FloorPose();
     const Eigen::Vector3d place = c->PlacePose().position;
-    return FreeSpot(w, object, type, floor, 0.5 * c->compartment->size.head<2>(), place.z(), seed,
-                    relations);
+    const Eigen::Vector2d half =
+        0.5 * c->compartment->size.head<2>() - Eigen::Vector2d::Constant(kPlaceInset);
+    const std::optional<world::Shape> shape = w.TypeShape(type);
+    if (!shape) return std::nullopt;
+    const world::Aabb box = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
+    const Eigen::Vector2d size = (box.max - box.min).head<2>();
+    // a compartment that takes one such part (a slot): its place point when free; a larger one
+    // (a bin) is packed from its floor's corner nearest to the demonstrated place
+    if ((2.0 * half - size).maxCoeff() < size.minCoeff()) {
+      std::vector<std::string> ignore;
+      if (!object.empty()) ignore.push_back(object);
+      if (world::HasSpace(w, type, place, relations, ignore)) return place;
+      return FreeSpot(w, object, type, floor, half, place.z(), place, relations);
+    }
+    const Eigen::Vector3d local = floor.Inverse() * seed;
+    const Eigen::Vector2d room = half - 0.5 * size;
+    Eigen::Vector3d corner = floor * Eigen::Vector3d(local.x() < 0 ? -room.x() : room.x(),
+                                                     local.y() < 0 ? -room.y() : room.y(), 0.0);
+    return FreeSpot(w, object, type, floor, half, place.z(), corner, relations);
   }
   const world::Object* support = w.FindObject(where);
   if (support == nullptr || support->movable()) return std::nullopt;

@@ -142,6 +142,25 @@ bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction&
       return false;
     }
   }
+  // a position of a variable object (a tower's base) must be free of everything but the
+  // movable blockers and objects that could be that object (its type)
+  for (const Literal& l : d) {
+    if (l.negated || l.atom.predicate != "position" || l.atom.args.size() != 2 ||
+        !l.atom.args[0].is_variable() || l.atom.args[1].kind() != Term::Kind::kPosition) {
+      continue;
+    }
+    const auto t = type_of.find(l.atom.args[0].name());
+    if (t == type_of.end() || !world.TypeShape(t->second)) continue;
+    std::vector<std::string> ignore = movable_blockers;
+    for (const world::Object& x : world.objects()) {
+      if (x.movable() && x.type == t->second) ignore.push_back(x.name);
+    }
+    if (!world::HasSpace(world, t->second, l.atom.args[1].position(), options, ignore)) {
+      *why = fmt::format("{} mm is not free for a {}",
+                         world::FormatPositionMm(l.atom.args[1].position()), t->second);
+      return false;
+    }
+  }
   if (container_vars.empty()) return true;
   int free = 0;
   for (const world::CompartmentRef& c : world.Compartments()) {
