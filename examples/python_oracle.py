@@ -66,6 +66,14 @@ class PaperCaseIntention(rpd.Oracle):
         self.asked.append(("loop", tuple(question.group_names)))
         return rpd.LoopAnswer(accept=False)
 
+    def place(self, question):
+        # the cylinders' exact points; cub1 only has to leave shelf10: anywhere free on the tray
+        self.asked.append(("place", question.group_name))
+        kinds = [m.kind for m in question.options]
+        if question.object == "cub1" and "free" in kinds:
+            return rpd.PlaceAnswer(kinds.index("free"))
+        return rpd.PlaceAnswer(0)
+
 
 def induce_paper_case():
     """(scenario, Induction, oracle) of the paper_case script answered by PaperCaseIntention."""

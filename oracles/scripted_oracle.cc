@@ -3,6 +3,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
@@ -264,6 +265,27 @@ dialog::LoopAnswer ScriptedOracle::Answer(const dialog::LoopQuestion& q) {
     return a;
   }
   throw ConfigError(fmt::format("{}: no answer for the loop question about {}", file_, subject));
+}
+
+dialog::PlaceAnswer ScriptedOracle::Answer(const dialog::PlaceQuestion& q) {
+  dialog::PlaceAnswer a;
+  for (size_t i = 0; i < answers_.places.size(); ++i) {
+    const auto& p = answers_.places[i];
+    if (p.group != q.group_name) continue;
+    for (size_t k = 0; k < q.options.size(); ++k) {
+      if (q.options[k].kind == p.meaning) {
+        a.choice = static_cast<int>(k);
+        return a;
+      }
+    }
+    std::vector<std::string> offered;
+    for (const auto& m : q.options) offered.push_back(dialog::FormatPlaceMeaning(m));
+    Locator(file_, root_)
+        .Fail(root_["places"][i]["meaning"], fmt::format("places[{}].meaning", i),
+              fmt::format("expected one of the offered meanings ({}); got '{}'",
+                          fmt::join(offered, ", "), p.meaning));
+  }
+  return a;  // no entry: the proposal (the demonstrated point)
 }
 
 }  // namespace rpd::oracles

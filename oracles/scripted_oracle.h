@@ -17,6 +17,8 @@
 //       variables: [{constant: "(220 225 460)", name: p1}]
 //   loops:
 //     - {groups: [OG1, OG2, OG3], accept: true, kind: repeat, condition: "not on(?x,tray)"}
+//   places:                                   # optional (issue 16); a group without an entry:
+//     - {group: OG2, meaning: free}           # point (the proposal); point | free | on_top
 //
 // Reading is strict (core archive): unknown keys, wrong types: `FILE:LINE:COL: key: ...`. When a
 // question is asked, its entry is checked against what the question offers; rpd::ConfigError
@@ -112,17 +114,28 @@ struct ScriptedSegmentation {
     }
   }
 };
+struct ScriptedPlace {
+  std::string group;
+  std::string meaning = "point";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("group", &group, core::Required{});
+    a->Visit("meaning", &meaning, core::Required{}, core::OneOf{{"point", "free", "on_top"}});
+  }
+};
 struct AnswersFile {
   std::optional<ScriptedSegmentation> segmentation;
   std::vector<ScriptedIntention> intention;
   std::vector<ScriptedCriterion> criteria;
   std::vector<ScriptedLoop> loops;
+  std::vector<ScriptedPlace> places;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("segmentation", &segmentation);
     a->Visit("intention", &intention);
     a->Visit("criteria", &criteria);
     a->Visit("loops", &loops);
+    a->Visit("places", &places);
   }
 };
 
@@ -155,6 +168,7 @@ class ScriptedOracle : public dialog::Oracle {
   dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override;
   dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override;
   dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
+  dialog::PlaceAnswer Answer(const dialog::PlaceQuestion& q) override;
 
  private:
   std::string file_;

@@ -8,6 +8,8 @@
 //   bench_success [--trials T (10)] [--worlds W (10)] [--seed K (5)] [--simulate]
 //                 [--reasons N (6)] [--no-joint] [SCENARIO ...]
 //   --no-joint: one binding by the instantiation policy (ExecutionOptions::joint = false)
+//   --before: execution as before issue 16 (no place meanings: every group's place_meaning
+//             cleared, TargetPlace; no joint instantiation), the same worlds and labels
 //   (default scenarios: paper_case sorting stacking pallet)
 
 #include <cmath>
@@ -47,7 +49,7 @@ Wilson WilsonInterval(int k, int n) {
 int main(int argc, char** argv) {
   int n_trials = 10, n_worlds = 10, n_reasons = 6;
   std::uint64_t seed = 5;
-  bool simulate = false, joint = true;
+  bool simulate = false, joint = true, before = false;
   std::vector<std::string> scenarios;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -59,6 +61,9 @@ int main(int argc, char** argv) {
       n_reasons = std::atoi(argv[++i]);
     } else if (a == "--seed" && i + 1 < argc) {
       seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--before") {
+      before = true;
+      joint = false;
     } else if (a == "--no-joint") {
       joint = false;
     } else if (a == "--simulate") {
@@ -68,16 +73,17 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: bench_success [--trials T] [--worlds W] [--seed K] [--simulate] "
-                   "[--reasons N] [--no-joint] [SCENARIO ...]\n");
+                   "[--reasons N] [--no-joint] [--before] [SCENARIO ...]\n");
       return 2;
     }
   }
   if (scenarios.empty()) scenarios = {"paper_case", "sorting", "stacking", "pallet"};
   const robot::RobotModel robot =
       robot::LoadRobotModel(std::string(RPD_SOURCE_DIR) + "/robots/puma260/puma260.urdf");
-  std::printf("%s, %d trials x %d worlds per scenario, world seeds %llu..%llu\n\n",
-              simulate ? "simulated PUMA" : "symbolic (IK checked)", n_trials, n_worlds,
-              static_cast<unsigned long long>(seed),
+  std::printf("%s%s, %d trials x %d worlds per scenario, world seeds %llu..%llu\n\n",
+              simulate ? "simulated PUMA" : "symbolic (IK checked)",
+              before ? ", execution before issue 16" : (joint ? "" : ", no joint instantiation"),
+              n_trials, n_worlds, static_cast<unsigned long long>(seed),
               static_cast<unsigned long long>(seed + n_trials - 1));
   std::printf("| scenario | worlds | feasible | succeeded (feasible) | share | Wilson 95 %% |\n");
   std::printf("|---|---|---|---|---|---|\n");
@@ -93,8 +99,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: induction failed: %s\n", name.c_str(), induced.reason.c_str());
       return 1;
     }
-    const std::vector<execution::ExecutablePlan> plans = {
-        execution::FromStored(induction::MakeStoredPlan(induced.plan, s.world, name, s.name()))};
+    induction::StoredPlan stored = induction::MakeStoredPlan(induced.plan, s.world, name, s.name());
+    if (before) {
+      for (auto& g : stored.entry.groups) g.place_meaning.clear();
+    }
+    const std::vector<execution::ExecutablePlan> plans = {execution::FromStored(stored)};
     const language::Condition goal = execution::TaskGoal(s);
     int worlds = 0, feasible = 0, ok = 0;
     std::map<std::string, int> classes, reasons;

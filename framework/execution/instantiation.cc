@@ -134,26 +134,60 @@ Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& 
 // Free places keep this far from a compartment's walls (metres): a part placed a little off
 // still lies inside.
 constexpr double kPlaceInset = 0.002;
+// and this far from other objects (metres)
+constexpr double kPlaceClearance = 0.001;
 
-// The free spot nearest to `seed` for `object` (type `type`) on a grid over a rectangle
-// (`X_WF` its centre, `half` its half size) with the object's footprint inside, at height z.
-std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string& object,
-                                        const std::string& type, const world::Pose& X_WF,
-                                        const Eigen::Vector2d& half_size, double z,
-                                        const Eigen::Vector3d& seed,
-                                        const world::RelationOptions& relations) {
-  const std::optional<world::Shape> shape = w.TypeShape(type);
+// The shape a free spot must have room for: the object as it will be released (the yaw it was
+// gripped with: not followed, README "Departures"), as an upright box around its footprint (a
+// cylinder stays one), grown by kPlaceClearance; the type's shape when no object is named.
+std::optional<world::Shape> PlacingShape(const world::World& w, const std::string& object,
+                                         const std::string& type) {
+  const world::Object* obj = object.empty() ? nullptr : w.FindObject(object);
+  std::optional<world::Shape> shape = obj != nullptr ? obj->shape : w.TypeShape(type);
   if (!shape) return std::nullopt;
-  const world::Aabb box = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
-  const Eigen::Vector2d half = 0.5 * (box.max - box.min).head<2>();
-  const Eigen::Vector2d room = half_size - half;
+  if (shape->kind == world::Shape::Kind::kCylinder) {
+    return world::Shape::Cylinder(shape->radius + kPlaceClearance, shape->height);
+  }
+  const world::Pose X(Eigen::Vector3d::Zero(),
+                      obj != nullptr ? obj->X_WO.rotation : Eigen::Quaterniond::Identity());
+  const world::Aabb box = world::ComputeAabb(*shape, X);
+  return world::Shape::Box(box.max.x() - box.min.x() + 2 * kPlaceClearance,
+                           box.max.y() - box.min.y() + 2 * kPlaceClearance, shape->Height());
+}
+
+bool Room(const world::World& w, const world::Shape& shape, const Eigen::Vector3d& p,
+          const std::string& object, const world::RelationOptions& relations) {
+  const world::Pose X_WO(p);
+  for (const world::Object& o : w.objects()) {
+    if (o.name == object) continue;
+    if (world::CollidesWith(shape, X_WO, o, relations)) return false;
+  }
+  return true;
+}
+
+// The free spot nearest to `seed` for `shape` on a grid over a rectangle (`X_WF` its
+// centre, `half_size` its half size) with the shape's footprint inside, at height z.
+// Compartments are searched on a 2.5 mm grid, supports (larger) on a 5 mm one.
+constexpr double kFineStep = 0.0025;
+constexpr double kCoarseStep = 0.005;
+std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string& object,
+                                        const world::Shape& shape, const world::Pose& X_WF,
+                                        const Eigen::Vector2d& half_size, double z,
+                                        const Eigen::Vector3d& seed, double step,
+                                        const world::RelationOptions& relations) {
+  const world::Aabb box = world::ComputeAabb(shape, world::Pose(Eigen::Vector3d::Zero()));
+  const Eigen::Vector2d room = half_size - 0.5 * (box.max - box.min).head<2>();
   if (room.minCoeff() < 0.0) return std::nullopt;
-  std::vector<std::string> ignore;
-  if (!object.empty()) ignore.push_back(object);
-  const double step = 0.005;
+  // the grid's values along one axis: -r, -r + step, ..., and r itself (the far edge)
+  const auto axis = [step](double r) {
+    std::vector<double> v;
+    for (double x = -r; x < r - 1e-9; x += step) v.push_back(x);
+    v.push_back(r);
+    return v;
+  };
   std::vector<std::pair<double, Eigen::Vector3d>> spots;
-  for (double x = -room.x(); x <= room.x() + 1e-9; x += step) {
-    for (double y = -room.y(); y <= room.y() + 1e-9; y += step) {
+  for (double x : axis(room.x())) {
+    for (double y : axis(room.y())) {
       Eigen::Vector3d p = X_WF * Eigen::Vector3d(x, y, 0.0);
       p.z() = z;
       spots.push_back({(p - seed).norm(), p});
@@ -162,46 +196,45 @@ std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string
   std::stable_sort(spots.begin(), spots.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [d, p] : spots) {
-    if (world::HasSpace(w, type, p, relations, ignore)) return p;
+    if (Room(w, shape, p, object, relations)) return p;
   }
   return std::nullopt;
 }
 
-// the free spot nearest to `seed` in/on the compartment or fixed object `where`
+// the free spot in/on the compartment or fixed object `where`: a compartment that takes one such
+// part (a slot) gives its place point when free; a larger one (a bin) is packed from its floor's
+// corner nearest to `seed`; a support's top face gives the spot nearest to `seed`
 std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::string& where,
                                           const std::string& object, const std::string& type,
                                           const Eigen::Vector3d& seed,
                                           const world::RelationOptions& relations) {
+  const std::optional<world::Shape> shape = PlacingShape(w, object, type);
+  if (!shape) return std::nullopt;
+  const world::Aabb own = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
+  const Eigen::Vector2d size = (own.max - own.min).head<2>();
   if (auto c = w.FindCompartment(where)) {
     const world::Pose floor = c->FloorPose();
     const Eigen::Vector3d place = c->PlacePose().position;
     const Eigen::Vector2d half =
         0.5 * c->compartment->size.head<2>() - Eigen::Vector2d::Constant(kPlaceInset);
-    const std::optional<world::Shape> shape = w.TypeShape(type);
-    if (!shape) return std::nullopt;
-    const world::Aabb box = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
-    const Eigen::Vector2d size = (box.max - box.min).head<2>();
-    // a compartment that takes one such part (a slot): its place point when free; a larger one
-    // (a bin) is packed from its floor's corner nearest to the demonstrated place
     if ((2.0 * half - size).maxCoeff() < size.minCoeff()) {
-      std::vector<std::string> ignore;
-      if (!object.empty()) ignore.push_back(object);
-      if (world::HasSpace(w, type, place, relations, ignore)) return place;
-      return FreeSpot(w, object, type, floor, half, place.z(), place, relations);
+      if (Room(w, *shape, place, object, relations)) return place;
+      return FreeSpot(w, object, *shape, floor, half, place.z(), place, kFineStep, relations);
     }
     const Eigen::Vector3d local = floor.Inverse() * seed;
     const Eigen::Vector2d room = half - 0.5 * size;
-    Eigen::Vector3d corner = floor * Eigen::Vector3d(local.x() < 0 ? -room.x() : room.x(),
-                                                     local.y() < 0 ? -room.y() : room.y(), 0.0);
-    return FreeSpot(w, object, type, floor, half, place.z(), corner, relations);
+    const Eigen::Vector3d corner =
+        floor * Eigen::Vector3d(local.x() < 0 ? -room.x() : room.x(),
+                                local.y() < 0 ? -room.y() : room.y(), 0.0);
+    return FreeSpot(w, object, *shape, floor, half, place.z(), corner, kFineStep, relations);
   }
   const world::Object* support = w.FindObject(where);
   if (support == nullptr || support->movable()) return std::nullopt;
   const world::Aabb box = world::ComputeAabb(support->shape, support->X_WO);
   const Eigen::Vector3d centre(0.5 * (box.min.x() + box.max.x()), 0.5 * (box.min.y() + box.max.y()),
                                box.max.z());
-  return FreeSpot(w, object, type, world::Pose(centre), 0.5 * (box.max - box.min).head<2>(),
-                  box.max.z(), seed, relations);
+  return FreeSpot(w, object, *shape, world::Pose(centre), 0.5 * (box.max - box.min).head<2>(),
+                  box.max.z(), seed, kCoarseStep, relations);
 }
 
 }  // namespace

@@ -43,8 +43,8 @@ namespace py = pybind11;
 namespace rpd::python {
 namespace {
 
-// An Oracle implemented in Python: each of the four Answer overloads calls the method of its
-// question type (segmentation, intention, criterion, loop).
+// An Oracle implemented in Python: each Answer overload calls the method of its question type
+// (segmentation, intention, criterion, loop; place is optional).
 class PyOracle : public dialog::Oracle {
  public:
   std::string name() const override { PYBIND11_OVERRIDE_PURE(std::string, dialog::Oracle, name); }
@@ -60,6 +60,10 @@ class PyOracle : public dialog::Oracle {
   }
   dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override {
     PYBIND11_OVERRIDE_PURE_NAME(dialog::LoopAnswer, dialog::Oracle, "loop", Answer, q);
+  }
+  // optional in Python: without place(q) the proposal (the demonstrated point)
+  dialog::PlaceAnswer Answer(const dialog::PlaceQuestion& q) override {
+    PYBIND11_OVERRIDE_NAME(dialog::PlaceAnswer, dialog::Oracle, "place", Answer, q);
   }
 };
 
@@ -298,11 +302,31 @@ void BindPipeline(py::module_& m) {
       .def_readwrite("kind", &dialog::LoopAnswer::kind)
       .def_readwrite("condition", &dialog::LoopAnswer::condition);
 
+  py::class_<dialog::PlaceMeaning>(m, "PlaceMeaning",
+                                   "What a release place means: kind 'point', 'free' (on / in "
+                                   "reference) or 'on_top' (of reference, 'previous').")
+      .def_readonly("kind", &dialog::PlaceMeaning::kind)
+      .def_readonly("reference", &dialog::PlaceMeaning::reference)
+      .def("__str__", &dialog::FormatPlaceMeaning);
+  py::class_<dialog::PlaceQuestion>(m, "PlaceQuestion",
+                                    "Where a group released its object; what does the place "
+                                    "mean? options[0] is point.")
+      .def_readonly("group", &dialog::PlaceQuestion::group)
+      .def_readonly("group_name", &dialog::PlaceQuestion::group_name)
+      .def_readonly("object", &dialog::PlaceQuestion::object)
+      .def_readonly("place", &dialog::PlaceQuestion::place)
+      .def_readonly("support", &dialog::PlaceQuestion::support)
+      .def_readonly("options", &dialog::PlaceQuestion::options);
+  py::class_<dialog::PlaceAnswer>(m, "PlaceAnswer", "The index of the chosen option.")
+      .def(py::init([](int choice) { return dialog::PlaceAnswer{choice}; }), py::arg("choice") = 0)
+      .def_readwrite("choice", &dialog::PlaceAnswer::choice);
+
   py::class_<dialog::Oracle, PyOracle>(
       m, "Oracle",
       "Whoever answers the induction's questions. Subclass it in Python and implement name(), "
       "segmentation(q), intention(q), criterion(q) and loop(q) (each returns the answer of its "
-      "question type); call super().__init__() in __init__. make_oracle() gives the registered "
+      "question type), optionally place(q) (default: the demonstrated point); call "
+      "super().__init__() in __init__. make_oracle() gives the registered "
       "ones, whose methods can be called too (to delegate).")
       .def(py::init<>())
       .def("name", &dialog::Oracle::name)
@@ -316,6 +340,8 @@ void BindPipeline(py::module_& m) {
            py::overload_cast<const dialog::CriterionQuestion&>(&dialog::Oracle::Answer),
            py::arg("question"))
       .def("loop", py::overload_cast<const dialog::LoopQuestion&>(&dialog::Oracle::Answer),
+           py::arg("question"))
+      .def("place", py::overload_cast<const dialog::PlaceQuestion&>(&dialog::Oracle::Answer),
            py::arg("question"));
 
   m.def(

@@ -39,6 +39,7 @@ def test_python_oracle_induces_figures_12_and_13(example, source_dir):
     # the Python oracle was asked: intention for every group, criteria for the kept ones
     kinds = [k for k, _ in oracle.asked]
     assert kinds.count("intention") == 4 and kinds.count("criterion") == 3
+    assert kinds.count("place") == 3  # the kept groups' release places
     assert "segmentation" not in kinds  # the script's BOs are not reviewed
     assert result.cost.questions == len(oracle.asked)
     assert "python-intention" in result.transcript

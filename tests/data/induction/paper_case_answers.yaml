@@ -20,3 +20,6 @@ criteria:
   - group: OG4
     keep: ["on(cyl2,tray)", "type(cyl2,cylinder)"]
     variables: [{constant: "(307 65 460)", name: p2}]
+# what the release places mean (issue 16): the cylinders' points; cub1 anywhere free on the tray
+places:
+  - {group: OG2, meaning: free}
