@@ -120,5 +120,57 @@ void BM_SymbolicExecution(benchmark::State& state) {
 }
 BENCHMARK(BM_SymbolicExecution)->Unit(benchmark::kMillisecond);
 
+// Joint instantiation (issue 16) of the stacking plan in a 100-object world: the stacking
+// scenario's world plus a second tray of cylinders (100 objects in all); SelectPlan tries the
+// precondition's bindings by dry runs of the whole plan (tower base, loop iterations on top).
+struct Stacking {
+  world::Scenario s;
+  ExecutablePlan plan;
+  language::Condition goal;
+  world::World world;
+  Stacking() {
+    s = world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/stacking.yaml");
+    oracles::PerfectOracle oracle(s, {});
+    dialog::Session session(oracle);
+    auto r = induction::Induce(s.world, induction::GroundTruthFromScenario(s), session);
+    plan = FromStored(induction::MakeStoredPlan(r.plan, s.world, "stacking", "stacking"));
+    goal = TaskGoal(s);
+    world::WorldConfig c = world::DescribeWorld(s.world);
+    world::ObjectConfig tray2;
+    tray2.name = "tray2";
+    tray2.type = "tray";
+    tray2.role = "support";
+    tray2.box = Eigen::Vector3d(0.40, 0.40, 0.01);
+    tray2.position = Eigen::Vector3d(0.0, -0.30, 0.45);
+    c.objects.push_back(tray2);
+    for (int i = 0; static_cast<int>(c.objects.size()) < 100; ++i) {
+      world::ObjectConfig o;
+      o.name = "d" + std::to_string(i);
+      o.type = "cylinder";
+      o.cylinder = world::CylinderConfig{0.009, 0.04};
+      o.position = Eigen::Vector3d(-0.18 + 0.04 * (i % 10), -0.48 + 0.04 * (i / 10), 0.46);
+      c.objects.push_back(o);
+    }
+    world = world::LoadWorldString(core::SaveYamlString(c), "stacking100.yaml");
+  }
+};
+
+void BM_JointInstantiationStacking100(benchmark::State& state) {
+  static const Stacking st;
+  ExecutionOptions o;
+  o.joint = true;
+  o.seed = 1;
+  std::size_t tried = 0;
+  for (auto _ : state) {
+    const Selection sel = SelectPlan({st.plan}, st.world, st.goal, o);
+    if (!sel.applicable) state.SkipWithError(sel.reason.c_str());
+    tried = sel.bindings;
+    benchmark::DoNotOptimize(sel);
+  }
+  state.counters["objects"] = static_cast<double>(st.world.objects().size());
+  state.counters["bindings"] = static_cast<double>(tried);
+}
+BENCHMARK(BM_JointInstantiationStacking100)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace rpd::execution
