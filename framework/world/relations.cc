@@ -66,16 +66,24 @@ Value Sym(std::string_view s) { return Value::Symbol(std::string(s)); }
 
 }  // namespace
 
-bool IsOn(const World& world, std::string_view o1, std::string_view o2,
-          const RelationOptions& options) {
-  const Object& top = GetMovable(world, o1);
-  const Object& below = world.GetObject(o2);
+namespace {
+
+// on(top, below) for two objects already looked up (ExtractRelations: no name lookups in its
+// pair loop)
+bool OnObject(const Object& top, const Object& below, const RelationOptions& options) {
   if (top.name == below.name) return false;
   const double gap = BottomZ(top.shape, top.X_WO) - TopZ(below.shape, below.X_WO);
   if (std::abs(gap) > options.rest_tolerance) return false;
   Eigen::Vector3d c;
   c << CentreXY(top.shape, top.X_WO), 0.0;
   return PointOverFootprint(below.shape, below.X_WO, c, 0.0);
+}
+
+}  // namespace
+
+bool IsOn(const World& world, std::string_view o1, std::string_view o2,
+          const RelationOptions& options) {
+  return OnObject(GetMovable(world, o1), world.GetObject(o2), options);
 }
 
 bool ShapeInCompartment(const Shape& shape, const Pose& X_WO, const CompartmentRef& compartment,
@@ -176,7 +184,7 @@ std::vector<Fact> ExtractRelations(const World& world, const RelationOptions& op
     if (o.movable()) {
       facts.push_back(Fact{"position", {Sym(o.name), Value::Position(o.X_WO.position)}});
       for (const Object& other : world.objects()) {
-        if (other.name != o.name && IsOn(world, o.name, other.name, options)) {
+        if (other.name != o.name && OnObject(o, other, options)) {
           facts.push_back(Fact{"on", {Sym(o.name), Sym(other.name)}});
         }
       }

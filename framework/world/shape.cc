@@ -174,8 +174,21 @@ bool ContainsPoint(const Shape& shape, const Pose& X_WO, const Eigen::Vector3d& 
          q.z() <= shape.height - depth;
 }
 
+namespace {
+// The largest distance of a point of `shape` from its reference point (the base centre), in any
+// orientation.
+double ReachFromReference(const Shape& shape) {
+  if (shape.kind == Shape::Kind::kCylinder) return std::hypot(shape.radius, shape.height);
+  return std::sqrt(0.25 * shape.size.x() * shape.size.x() + 0.25 * shape.size.y() * shape.size.y() +
+                   shape.size.z() * shape.size.z());
+}
+}  // namespace
+
 bool ShapesOverlap(const Shape& a, const Pose& X_WA, const Shape& b, const Pose& X_WB,
                    double margin) {
+  // far apart: no point of one is within reach of the other (a cheap, exact-if-false test)
+  const double reach = ReachFromReference(a) + ReachFromReference(b) + std::abs(margin);
+  if ((X_WA.position - X_WB.position).squaredNorm() > reach * reach) return false;
   if (IsUpright(X_WA) && IsUpright(X_WB)) {
     const double za = X_WA.position.z();
     const double zb = X_WB.position.z();

@@ -132,8 +132,8 @@ TEST(PaperCaseTest, ScriptedFigure11AnswersGiveTheSamePlan) {
             language::ParseCondition("position(cyl1,(-68 240 530)) ^ in(cyl1,shelf9) ^ "
                                      "type(cyl1,cylinder) ^ position(cyl2,(-70 180 530)) ^ "
                                      "in(cyl2,shelf10) ^ type(cyl2,cylinder)"));
-  // 4 intention questions + 3 criteria (OG3 is dropped before the criteria are asked)
-  EXPECT_EQ(transcript.cost.questions, 7);
+  // 4 intention questions + 3 criteria (OG3 is dropped before the criteria are asked) + 3 places
+  EXPECT_EQ(transcript.cost.questions, 10);
   EXPECT_EQ(transcript.oracle, "scripted");
   // the cylinders' start positions are variables in the group plans' postconditions
   EXPECT_EQ(r.plan.variables.at("(220 225 460)"), "p1");
@@ -178,7 +178,7 @@ TEST(PaperCaseTest, AcceptAllKeepsEveryGroupWithoutBranches) {
                 "on(cyl2,tray) ^ type(cyl2,cylinder) ^ position(cyl2,(307 65 460))"))
       << FormatPrecondition(r.plan);
   EXPECT_EQ(transcript.cost.corrections, 0);
-  EXPECT_EQ(transcript.cost.questions, 8);
+  EXPECT_EQ(transcript.cost.questions, 12);  // 4 intention, 4 criteria, 4 places
   const language::Operator* og1 = r.plan.plans.Find("OG1");
   ASSERT_NE(og1, nullptr);
   EXPECT_EQ(language::FormatStep(og1->body[2]).find("grip(cyl1 | on(cyl1,tray)"),
