@@ -134,25 +134,27 @@ Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& 
 // Free places keep this far from a compartment's walls (metres): a part placed a little off
 // still lies inside.
 constexpr double kPlaceInset = 0.002;
-// and this far from other objects (metres)
+// and this far from other objects (metres): in a compartment (packed) and on a support (room
+// to spare; the simulated release lands a few millimetres off the target)
 constexpr double kPlaceClearance = 0.001;
+constexpr double kSupportClearance = 0.004;
 
 // The shape a free spot must have room for: the object as it will be released (the yaw it was
 // gripped with: not followed, README "Departures"), as an upright box around its footprint (a
-// cylinder stays one), grown by kPlaceClearance; the type's shape when no object is named.
+// cylinder stays one), grown by `clearance`; the type's shape when no object is named.
 std::optional<world::Shape> PlacingShape(const world::World& w, const std::string& object,
-                                         const std::string& type) {
+                                         const std::string& type, double clearance) {
   const world::Object* obj = object.empty() ? nullptr : w.FindObject(object);
   std::optional<world::Shape> shape = obj != nullptr ? obj->shape : w.TypeShape(type);
   if (!shape) return std::nullopt;
   if (shape->kind == world::Shape::Kind::kCylinder) {
-    return world::Shape::Cylinder(shape->radius + kPlaceClearance, shape->height);
+    return world::Shape::Cylinder(shape->radius + clearance, shape->height);
   }
   const world::Pose X(Eigen::Vector3d::Zero(),
                       obj != nullptr ? obj->X_WO.rotation : Eigen::Quaterniond::Identity());
   const world::Aabb box = world::ComputeAabb(*shape, X);
-  return world::Shape::Box(box.max.x() - box.min.x() + 2 * kPlaceClearance,
-                           box.max.y() - box.min.y() + 2 * kPlaceClearance, shape->Height());
+  return world::Shape::Box(box.max.x() - box.min.x() + 2 * clearance,
+                           box.max.y() - box.min.y() + 2 * clearance, shape->Height());
 }
 
 bool Room(const world::World& w, const world::Shape& shape, const Eigen::Vector3d& p,
@@ -186,6 +188,12 @@ std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string
     return v;
   };
   std::vector<std::pair<double, Eigen::Vector3d>> spots;
+  // the seed itself first when the shape fits there (the demonstrated place on a support)
+  const Eigen::Vector3d local =
+      X_WF.Inverse() * Eigen::Vector3d(seed.x(), seed.y(), X_WF.position.z());
+  if (std::abs(local.x()) <= room.x() + 1e-9 && std::abs(local.y()) <= room.y() + 1e-9) {
+    spots.push_back({0.0, Eigen::Vector3d(seed.x(), seed.y(), z)});
+  }
   for (double x : axis(room.x())) {
     for (double y : axis(room.y())) {
       Eigen::Vector3d p = X_WF * Eigen::Vector3d(x, y, 0.0);
@@ -208,7 +216,9 @@ std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::stri
                                           const std::string& object, const std::string& type,
                                           const Eigen::Vector3d& seed,
                                           const world::RelationOptions& relations) {
-  const std::optional<world::Shape> shape = PlacingShape(w, object, type);
+  const bool compartment = w.FindCompartment(where).has_value();
+  const std::optional<world::Shape> shape =
+      PlacingShape(w, object, type, compartment ? kPlaceClearance : kSupportClearance);
   if (!shape) return std::nullopt;
   const world::Aabb own = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
   const Eigen::Vector2d size = (own.max - own.min).head<2>();

@@ -79,11 +79,21 @@ TEST(DialogConfigRoundTripTest, TranscriptWithEveryEntryKind) {
   loop.answer = {"no"};
   loop.corrections = 1;
   t.entries.push_back(loop);
+  TranscriptEntry place;
+  place.kind = "place";
+  place.subject = "OG2 (cub1)";
+  place.offered = {"point", "free on tray"};
+  place.answer = {"free on tray"};
+  place.items_answered = 1;
+  place.corrections = 1;
+  t.entries.push_back(place);
   const std::string text = test::ExpectFullRoundTrip(t);
   const Transcript back = core::LoadYamlString<Transcript>(text);
   EXPECT_EQ(back.oracle, "scripted");
   EXPECT_EQ(back.cost, t.cost);
-  ASSERT_EQ(back.entries.size(), 4u);
+  ASSERT_EQ(back.entries.size(), 5u);
+  EXPECT_EQ(back.entries[4].kind, "place");
+  EXPECT_EQ(back.entries[4].answer, t.entries[4].answer);
   EXPECT_EQ(back.entries[0].answer, t.entries[0].answer);
   EXPECT_EQ(back.entries[1].kind, "segmentation");
   EXPECT_TRUE(back.entries[2].answer.empty());
@@ -125,7 +135,7 @@ TEST(DialogConfigRoundTripTest, MalformedTranscriptsGiveLocatedMessages) {
             "FILE:4:21: entries[0].items_answered: expected an integer; got 'many'");
   EXPECT_EQ(LoadErrorOf("entries:\n  - kind: question\n"),
             "FILE:2:11: entries[0].kind: expected one of [segmentation, intention, criterion, "
-            "loop]; got 'question'");
+            "loop, place]; got 'question'");
 }
 
 }  // namespace

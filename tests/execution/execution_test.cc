@@ -209,13 +209,20 @@ TEST(ExecutionMacroTest, APlanCallingAKnowledgeBaseMacroExecutes) {
     ASSERT_EQ(r.outcome, OutcomeClass::kSucceeded) << r.reason;
     EXPECT_EQ(r.plan, "outer");
   }
-  // no knowledge base: the call names no plan
+  // no knowledge base: the call names no plan (joint instantiation refuses the plan before
+  // anything moves: its dry run stops there; without it the run stops at the call)
   {
-    const ExecutionOutcome r =
-        ExecuteInWorld({outer}, Paper().s.world, Paper().goal, Options(false));
+    ExecutionOptions one = Options(false);
+    one.joint = false;
+    const ExecutionOutcome r = ExecuteInWorld({outer}, Paper().s.world, Paper().goal, one);
     EXPECT_EQ(r.outcome, OutcomeClass::kGoalNotReached);
     EXPECT_THAT(r.reason, HasSubstr("no plan named paper_case in the plan's file or the knowledge "
                                     "base"));
+    const ExecutionOutcome j =
+        ExecuteInWorld({outer}, Paper().s.world, Paper().goal, Options(false));
+    EXPECT_EQ(j.outcome, OutcomeClass::kNotApplicable);
+    EXPECT_THAT(j.reason, HasSubstr("dry run"));
+    EXPECT_TRUE(j.sequenced.groups.empty());
   }
   // the macro's precondition is checked when the call is reached
   {
@@ -499,7 +506,10 @@ TEST(ExecutionValIITest, ProgramsTheRobotCannotRunNameTheirStatement) {
 // ------------------------------------------------------------------ failure classes
 
 TEST(ExecutionFailureTest, EveryClassFromAWorldMadeForIt) {
-  const ExecutionOptions o = Options(false);
+  // the classes of a run that goes ahead: joint instantiation off (it would refuse these worlds
+  // after a dry run, tested in places_test.cc)
+  ExecutionOptions o = Options(false);
+  o.joint = false;
   const auto& p = Paper();
   // IK: the tray extends beyond the reach and cyl2 stands at its far end
   {
@@ -516,11 +526,14 @@ TEST(ExecutionFailureTest, EveryClassFromAWorldMadeForIt) {
     EXPECT_EQ(r.outcome, OutcomeClass::kCollision) << r.reason;
     EXPECT_THAT(r.reason, HasSubstr("wall"));
   }
-  // dropped: a short tray; cub1's demonstrated place lies beyond its edge
+  // dropped: a short tray; cub1's demonstrated place lies beyond its edge (with the place taken
+  // as that point: the perfect oracle's "free on the tray" puts cub1 on the short tray)
   {
     const world::World w = Edit(p.s.world, {Support("tray", {0.24, 0.16, 0.01}, {0.22, 0.09, 0.45}),
                                             Movable("cyl1", "cylinder", {0.22, 0.12, 0.46})});
-    const ExecutionOutcome r = ExecutePlanInWorld(p.plan, w, p.goal, o);
+    ExecutablePlan point = p.plan;
+    for (auto& g : point.entry.groups) g.place_meaning = "point";
+    const ExecutionOutcome r = ExecutePlanInWorld(point, w, p.goal, o);
     EXPECT_EQ(r.outcome, OutcomeClass::kObjectDropped) << r.reason;
     EXPECT_THAT(r.reason, HasSubstr("cub1"));
   }

@@ -26,6 +26,9 @@ KnowledgeGroup NonDefaultGroup() {
   g.grasp_offset = Eigen::Vector3d(0.001, -0.002, 0.02);
   g.place = Eigen::Vector3d(-0.068, 0.24, 1.0 / 3.0);
   g.place_support = "shelf9";
+  g.place_meaning = "on_top";
+  g.place_reference = "previous";
+  g.place_offset = Eigen::Vector3d(0.001, 0.0, 1.0 / 7.0);
   return g;
 }
 

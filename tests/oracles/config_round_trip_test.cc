@@ -179,6 +179,7 @@ TEST(OraclesConfigRoundTripTest, AnswersFileWithEverySection) {
   f.intention.push_back(og2);
   f.criteria = {NonDefaultCriterion()};
   f.loops = {NonDefaultLoop()};
+  f.places = {ScriptedPlace{"OG2", "free"}};
   const std::string text = test::ExpectFullRoundTrip(f);
   const auto back = core::LoadYamlString<AnswersFile>(text);
   ASSERT_TRUE(back.segmentation.has_value());
@@ -188,6 +189,8 @@ TEST(OraclesConfigRoundTripTest, AnswersFileWithEverySection) {
   EXPECT_TRUE(back.intention[1].select.empty());
   ASSERT_EQ(back.criteria.size(), 1u);
   EXPECT_EQ(back.criteria[0].drop, f.criteria[0].drop);
+  ASSERT_EQ(back.places.size(), 1u);
+  EXPECT_EQ(back.places[0].meaning, "free");
   ASSERT_EQ(back.loops.size(), 1u);
   EXPECT_EQ(back.loops[0].kind, "while");
   // the written text is an answers file the scripted oracle reads

@@ -251,6 +251,7 @@ IntentionConfig NonDefaultIntention() {
   i.criteria = {NonDefaultCriterion()};
   i.loops = {NonDefaultLoop()};
   i.goal_variables = {"cyl1"};
+  i.places = {PlaceConfig{"cub1", "free"}};
   return i;
 }
 
@@ -337,6 +338,8 @@ TEST(WorldConfigRoundTripTest, ScriptAndIntentionStructs) {
       core::LoadYamlString<IntentionConfig>(test::ExpectFullRoundTrip(NonDefaultIntention()));
   EXPECT_EQ(i.goal, NonDefaultIntention().goal);
   EXPECT_EQ(i.goal_variables, (std::vector<std::string>{"cyl1"}));
+  ASSERT_EQ(i.places.size(), 1u);
+  EXPECT_EQ(i.places[0].meaning, "free");
   ASSERT_EQ(i.loops.size(), 1u);
   EXPECT_EQ(i.loops[0].condition, "on(?x,tray)");
 }
