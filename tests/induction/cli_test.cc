@@ -256,7 +256,8 @@ TEST(InduceCliTest, AcceptAllKeepsEveryGroup) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("plan (Figure 12):\n  OG1 ; OG2 ; OG3 ; OG4\n"));
   EXPECT_THAT(r.out, HasSubstr("precondition (Figure 13), 1 disjunct:\n"));
-  EXPECT_THAT(r.out, HasSubstr("dialog (accept_all): 8 questions"));
+  // 4 intention, 4 criteria, 4 place questions
+  EXPECT_THAT(r.out, HasSubstr("dialog (accept_all): 12 questions"));
   EXPECT_THAT(r.out, HasSubstr("0 corrections"));
 }
 
