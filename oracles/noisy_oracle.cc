@@ -105,4 +105,14 @@ dialog::LoopAnswer NoisyOracle::Answer(const dialog::LoopQuestion& q) {
   return a;
 }
 
+dialog::PlaceAnswer NoisyOracle::Answer(const dialog::PlaceQuestion& q) {
+  dialog::PlaceAnswer a = perfect_.Answer(q);
+  const int n = static_cast<int>(q.options.size());
+  if (n > 1 && core::Bernoulli(rng_, options_.error_rate)) {  // another option, uniformly
+    const int other = static_cast<int>(core::UniformInt(rng_, 0, n - 2));
+    a.choice = other >= a.choice ? other + 1 : other;
+  }
+  return a;
+}
+
 }  // namespace rpd::oracles

@@ -4,7 +4,8 @@
 // probability `error_rate`: each offered intention atom (selected <-> not), each criterion literal
 // (kept <-> dropped), each offered constant (variable <-> constant, with the suggested name), and
 // the loop's acceptance (a flipped rejection accepts `while <proposal>`; without a proposal it
-// stays rejected). In the segmentation review it overlooks each wrong item (each edit the perfect
+// stays rejected), and the place's meaning (a flipped one is another offered option, uniformly).
+// In the segmentation review it overlooks each wrong item (each edit the perfect
 // oracle makes) with probability `error_rate`; an overlooked edit that the remaining ones cannot
 // do without (the result would be out of order) is made after all. The random streams are
 // core::DeriveStream(seed, key, "oracle.noisy") and, for the review, (seed, key,
@@ -51,6 +52,7 @@ class NoisyOracle : public dialog::Oracle {
   dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override;
   dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override;
   dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
+  dialog::PlaceAnswer Answer(const dialog::PlaceQuestion& q) override;
 
  private:
   PerfectOracle perfect_;

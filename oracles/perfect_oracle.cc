@@ -39,6 +39,7 @@ PerfectOracle::PerfectOracle(const world::Scenario& scenario,
     criteria_.push_back(std::move(c));
   }
   loops_ = in.loops;
+  places_ = in.places;
 }
 
 dialog::SegmentationAnswer PerfectOracle::Answer(const dialog::SegmentationQuestion& q) {
@@ -112,6 +113,39 @@ dialog::LoopAnswer PerfectOracle::Answer(const dialog::LoopQuestion& q) {
     }
   }
   a.accept = false;
+  return a;
+}
+
+dialog::PlaceAnswer PerfectOracle::Answer(const dialog::PlaceQuestion& q) {
+  std::string kind;
+  for (const auto& p : places_) {
+    if (p.object == q.object) kind = p.meaning;
+  }
+  if (kind.empty()) {
+    bool onto_support = false;  // the goal puts it in / on what it was released onto
+    for (const auto& l : goal_) {
+      if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_symbol() ||
+          l.atom.args[0].name() != q.object) {
+        continue;
+      }
+      if ((l.atom.predicate == "in" || l.atom.predicate == "on") && l.atom.args[1].is_symbol() &&
+          l.atom.args[1].name() == q.support) {
+        onto_support = true;
+      }
+    }
+    // a position the goal also places in / on a support is not part of the task (TaskGoal
+    // drops it): any free place there
+    kind = onto_support ? "free" : "point";
+    if (kind == "free" &&
+        std::none_of(q.options.begin(), q.options.end(),
+                     [](const dialog::PlaceMeaning& m) { return m.kind == "free"; })) {
+      kind = "on_top";  // put on an object, not on a fixed support
+    }
+  }
+  dialog::PlaceAnswer a;
+  for (size_t i = 0; i < q.options.size(); ++i) {
+    if (q.options[i].kind == kind) a.choice = static_cast<int>(i);
+  }
   return a;
 }
 

@@ -4,6 +4,9 @@
 #include <limits>
 #include <set>
 
+#include <fmt/format.h>
+
+#include "framework/world/fact.h"
 #include "framework/world/relations.h"
 
 namespace rpd::execution {
@@ -128,7 +131,215 @@ Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& 
   return best ? *best : place;
 }
 
+// Free places keep this far from a compartment's walls (metres): a part placed a little off
+// still lies inside.
+constexpr double kPlaceInset = 0.002;
+// and this far from other objects (metres): in a compartment (packed) and on a support (room
+// to spare; the simulated release lands a few millimetres off the target)
+constexpr double kPlaceClearance = 0.001;
+constexpr double kSupportClearance = 0.004;
+
+// The shape a free spot must have room for: the object as it will be released (the yaw it was
+// gripped with: not followed, README "Departures"), as an upright box around its footprint (a
+// cylinder stays one), grown by `clearance`; the type's shape when no object is named.
+std::optional<world::Shape> PlacingShape(const world::World& w, const std::string& object,
+                                         const std::string& type, double clearance) {
+  const world::Object* obj = object.empty() ? nullptr : w.FindObject(object);
+  std::optional<world::Shape> shape = obj != nullptr ? obj->shape : w.TypeShape(type);
+  if (!shape) return std::nullopt;
+  if (shape->kind == world::Shape::Kind::kCylinder) {
+    return world::Shape::Cylinder(shape->radius + clearance, shape->height);
+  }
+  const world::Pose X(Eigen::Vector3d::Zero(),
+                      obj != nullptr ? obj->X_WO.rotation : Eigen::Quaterniond::Identity());
+  const world::Aabb box = world::ComputeAabb(*shape, X);
+  return world::Shape::Box(box.max.x() - box.min.x() + 2 * clearance,
+                           box.max.y() - box.min.y() + 2 * clearance, shape->Height());
+}
+
+bool Room(const world::World& w, const world::Shape& shape, const Eigen::Vector3d& p,
+          const std::string& object, const world::RelationOptions& relations) {
+  const world::Pose X_WO(p);
+  for (const world::Object& o : w.objects()) {
+    if (o.name == object) continue;
+    if (world::CollidesWith(shape, X_WO, o, relations)) return false;
+  }
+  return true;
+}
+
+// The free spot nearest to `seed` for `shape` on a grid over a rectangle (`X_WF` its
+// centre, `half_size` its half size) with the shape's footprint inside, at height z.
+// Compartments are searched on a 2.5 mm grid, supports (larger) on a 5 mm one.
+constexpr double kFineStep = 0.0025;
+constexpr double kCoarseStep = 0.005;
+std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string& object,
+                                        const world::Shape& shape, const world::Pose& X_WF,
+                                        const Eigen::Vector2d& half_size, double z,
+                                        const Eigen::Vector3d& seed, double step,
+                                        const world::RelationOptions& relations) {
+  const world::Aabb box = world::ComputeAabb(shape, world::Pose(Eigen::Vector3d::Zero()));
+  const Eigen::Vector2d room = half_size - 0.5 * (box.max - box.min).head<2>();
+  if (room.minCoeff() < 0.0) return std::nullopt;
+  // the grid's values along one axis: -r, -r + step, ..., and r itself (the far edge)
+  const auto axis = [step](double r) {
+    std::vector<double> v;
+    for (double x = -r; x < r - 1e-9; x += step) v.push_back(x);
+    v.push_back(r);
+    return v;
+  };
+  std::vector<std::pair<double, Eigen::Vector3d>> spots;
+  // the seed itself first when the shape fits there (the demonstrated place on a support)
+  const Eigen::Vector3d local =
+      X_WF.Inverse() * Eigen::Vector3d(seed.x(), seed.y(), X_WF.position.z());
+  if (std::abs(local.x()) <= room.x() + 1e-9 && std::abs(local.y()) <= room.y() + 1e-9) {
+    spots.push_back({0.0, Eigen::Vector3d(seed.x(), seed.y(), z)});
+  }
+  for (double x : axis(room.x())) {
+    for (double y : axis(room.y())) {
+      Eigen::Vector3d p = X_WF * Eigen::Vector3d(x, y, 0.0);
+      p.z() = z;
+      spots.push_back({(p - seed).norm(), p});
+    }
+  }
+  std::stable_sort(spots.begin(), spots.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d, p] : spots) {
+    if (Room(w, shape, p, object, relations)) return p;
+  }
+  return std::nullopt;
+}
+
+// the free spot in/on the compartment or fixed object `where`: a compartment that takes one such
+// part (a slot) gives its place point when free; a larger one (a bin) is packed from its floor's
+// corner nearest to `seed`; a support's top face gives the spot nearest to `seed`
+std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::string& where,
+                                          const std::string& object, const std::string& type,
+                                          const Eigen::Vector3d& seed,
+                                          const world::RelationOptions& relations) {
+  const bool compartment = w.FindCompartment(where).has_value();
+  const std::optional<world::Shape> shape =
+      PlacingShape(w, object, type, compartment ? kPlaceClearance : kSupportClearance);
+  if (!shape) return std::nullopt;
+  const world::Aabb own = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
+  const Eigen::Vector2d size = (own.max - own.min).head<2>();
+  if (auto c = w.FindCompartment(where)) {
+    const world::Pose floor = c->FloorPose();
+    const Eigen::Vector3d place = c->PlacePose().position;
+    const Eigen::Vector2d half =
+        0.5 * c->compartment->size.head<2>() - Eigen::Vector2d::Constant(kPlaceInset);
+    if ((2.0 * half - size).maxCoeff() < size.minCoeff()) {
+      if (Room(w, *shape, place, object, relations)) return place;
+      return FreeSpot(w, object, *shape, floor, half, place.z(), place, kFineStep, relations);
+    }
+    const Eigen::Vector3d local = floor.Inverse() * seed;
+    const Eigen::Vector2d room = half - 0.5 * size;
+    const Eigen::Vector3d corner =
+        floor * Eigen::Vector3d(local.x() < 0 ? -room.x() : room.x(),
+                                local.y() < 0 ? -room.y() : room.y(), 0.0);
+    return FreeSpot(w, object, *shape, floor, half, place.z(), corner, kFineStep, relations);
+  }
+  const world::Object* support = w.FindObject(where);
+  if (support == nullptr || support->movable()) return std::nullopt;
+  const world::Aabb box = world::ComputeAabb(support->shape, support->X_WO);
+  const Eigen::Vector3d centre(0.5 * (box.min.x() + box.max.x()), 0.5 * (box.min.y() + box.max.y()),
+                               box.max.z());
+  return FreeSpot(w, object, *shape, world::Pose(centre), 0.5 * (box.max - box.min).head<2>(),
+                  box.max.z(), seed, kCoarseStep, relations);
+}
+
 }  // namespace
+
+std::optional<Eigen::Vector3d> MeaningPlace(const world::World& w, const language::Operator& group,
+                                            const induction::KnowledgeGroup& kg, const Binding& gb,
+                                            const std::string& previous,
+                                            const world::RelationOptions& relations,
+                                            std::string* reason) {
+  if (kg.place_meaning.empty()) return TargetPlace(w, group, kg, gb, relations);
+  if (kg.place_meaning == "point") return kg.place;
+  auto bound = gb.find(kg.object);
+  const std::string object = bound == gb.end() ? kg.object : bound->second.name();
+  if (kg.place_meaning == "free") {
+    // the support / compartment of the postcondition (a loop's slot bound), the reference first
+    std::vector<std::string> where;
+    for (const Literal& l : AllLiterals(language::Substitute(group.post, gb))) {
+      if (l.negated || l.atom.args.size() != 2 || !l.atom.args[1].is_symbol() ||
+          l.atom.args[0].is_variable() || l.atom.args[0].name() != object) {
+        continue;
+      }
+      if (l.atom.predicate != "in" && l.atom.predicate != "on") continue;
+      const std::string x = l.atom.args[1].name();
+      if (x == kg.place_reference) {
+        where.insert(where.begin(), x);
+      } else if (l.atom.predicate == "in" && w.FindCompartment(x)) {
+        where.insert(where.begin(), x);  // a compartment bound by a loop (a pallet's slot)
+      } else {
+        where.push_back(x);
+      }
+    }
+    if (where.empty()) where.push_back(kg.place_reference);
+    const world::Object* obj = w.FindObject(object);
+    const std::string type = obj != nullptr ? obj->type : kg.type;
+    if (auto p = FreeSpotAt(w, where.front(), object, type, kg.place, relations)) return p;
+    if (reason != nullptr) {
+      *reason =
+          fmt::format("{}: no free place for {} on / in {}", group.name, object, where.front());
+    }
+    return std::nullopt;
+  }
+  // on_top
+  const std::string ref =
+      kg.place_reference == "previous" || kg.place_reference.empty()
+          ? previous
+          : (gb.count(kg.place_reference) ? gb.at(kg.place_reference).name() : kg.place_reference);
+  const world::Object* below = ref.empty() ? nullptr : w.FindObject(ref);
+  if (below == nullptr) {
+    if (reason != nullptr) {
+      *reason = fmt::format("{}: no object placed before {} to put it on", group.name, object);
+    }
+    return std::nullopt;
+  }
+  Eigen::Vector3d p = below->X_WO.position;
+  p.z() = below->TopZ();
+  p += kg.place_offset;
+  const world::Object* obj = w.FindObject(object);
+  const std::vector<std::string> ignore = {object};
+  if (obj != nullptr && !world::HasSpace(w, obj->type, p, relations, ignore)) {
+    if (reason != nullptr) {
+      *reason = fmt::format("{}: no room for {} on top of {} at {} mm", group.name, object, ref,
+                            world::FormatPositionMm(p));
+    }
+    return std::nullopt;
+  }
+  return p;
+}
+
+Condition RestatePlaces(const Condition& pre, const std::vector<induction::KnowledgeGroup>& groups,
+                        const world::World& w, const world::RelationOptions& relations) {
+  std::vector<Conjunction> out;
+  for (const Conjunction& d : pre.disjuncts()) {
+    Conjunction c;
+    for (Literal l : d) {
+      bool drop = false;
+      if (!l.negated && l.atom.predicate == "space" && l.atom.args.size() == 2 &&
+          l.atom.args[1].kind() == Term::Kind::kPosition) {
+        for (const auto& kg : groups) {
+          if (kg.place_meaning != "free" && kg.place_meaning != "on_top") continue;
+          if ((l.atom.args[1].position() - kg.place).norm() > world::kPositionTolerance) continue;
+          if (l.atom.args[0].is_symbol() && l.atom.args[0].name() != kg.type) continue;
+          if (kg.place_meaning == "on_top") {
+            drop = true;
+          } else if (auto p = FreeSpotAt(w, kg.place_reference, "", kg.type, kg.place, relations)) {
+            l.atom.args[1] = Term::Position(*p);
+          }
+          break;
+        }
+      }
+      if (!drop) c.push_back(std::move(l));
+    }
+    out.push_back(std::move(c));
+  }
+  return Condition::FromDisjuncts(std::move(out));
+}
 
 Eigen::Vector3d TargetPlace(const world::World& w, const language::Operator& group,
                             const induction::KnowledgeGroup& kg, const Binding& gb,

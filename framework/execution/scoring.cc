@@ -120,8 +120,13 @@ bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction&
     if (l.atom.predicate == "type" && l.atom.args[1].is_symbol()) {
       type_of[l.atom.args[0].name()] = l.atom.args[1].name();
     }
-    if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
+    // every object variable counts (in(?c,bin_a), on(?b2,?b1), type(?b1,block)), not only the
+    // ones placed into a variable container
+    if (l.atom.predicate == "type" || l.atom.predicate == "in" || l.atom.predicate == "on" ||
+        l.atom.predicate == "position") {
       object_vars.insert(l.atom.args[0].name());
+    }
+    if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
       container_vars.insert(l.atom.args[1].name());
     }
   }
@@ -134,6 +139,25 @@ bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction&
     if (have < n) {
       *why = fmt::format("{} {} object(s) needed, {} present", n,
                          type.empty() ? std::string("movable") : type, have);
+      return false;
+    }
+  }
+  // a position of a variable object (a tower's base) must be free of everything but the
+  // movable blockers and objects that could be that object (its type)
+  for (const Literal& l : d) {
+    if (l.negated || l.atom.predicate != "position" || l.atom.args.size() != 2 ||
+        !l.atom.args[0].is_variable() || l.atom.args[1].kind() != Term::Kind::kPosition) {
+      continue;
+    }
+    const auto t = type_of.find(l.atom.args[0].name());
+    if (t == type_of.end() || !world.TypeShape(t->second)) continue;
+    std::vector<std::string> ignore = movable_blockers;
+    for (const world::Object& x : world.objects()) {
+      if (x.movable() && x.type == t->second) ignore.push_back(x.name);
+    }
+    if (!world::HasSpace(world, t->second, l.atom.args[1].position(), options, ignore)) {
+      *why = fmt::format("{} mm is not free for a {}",
+                         world::FormatPositionMm(l.atom.args[1].position()), t->second);
       return false;
     }
   }
