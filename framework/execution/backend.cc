@@ -36,23 +36,29 @@ world::Pose ToolPose(const Eigen::Vector3d& p) {
   return world::Pose(p, language::ToolDownOrientation());
 }
 
+world::Pose ToolPose(const language::Frame& f) {
+  return f.q_WT ? world::Pose(f.p_WT, f.q_WT->normalized()) : ToolPose(f.p_WT);
+}
+
 MoveReport SymbolicBackend::Start(const world::World& w) {
   if (!check_ik_) return {};
   q_ = o_.robot->home;
-  return Reach(w.manipulator().X_WT.position, "the initial tool pose");
+  return Reach(w.manipulator().X_WT, "the initial tool pose");
 }
 
-MoveReport SymbolicBackend::Move(BoKind kind, const Eigen::Vector3d& from,
-                                 const Eigen::Vector3d& to) {
+MoveReport SymbolicBackend::Move(BoKind kind, const world::Pose& from, const world::Pose& to) {
   MoveReport r;
-  r.duration = (to - from).norm() / o_.estimate_speed;
+  const double length = (to.position - from.position).norm();
+  r.duration = length / o_.estimate_speed;
   if (!check_ik_) return r;
   const bool linear = kind != BoKind::kTransfer;
-  const int n = linear ? std::max(1, int(std::ceil((to - from).norm() / 0.02))) : 1;
+  const int n = linear ? std::max(1, int(std::ceil(length / 0.02))) : 1;
   for (int i = 1; i <= n; ++i) {
-    const Eigen::Vector3d p = from + (to - from) * (double(i) / n);
+    const double s = double(i) / n;
+    const world::Pose X(from.position + (to.position - from.position) * s,
+                        from.rotation.slerp(s, to.rotation));
     const Eigen::VectorXd q_before = q_;
-    MoveReport ik = Reach(p, fmt::format("{} target", trace::BoName(kind)));
+    MoveReport ik = Reach(X, fmt::format("{} target", trace::BoName(kind)));
     if (!ik.ok) return ik;
     // a straight line the arm cannot follow in one configuration: a joint that turns by more
     // than kMaxJointStep over one 2 cm sample (an elbow or wrist flip; the simulated robot
@@ -60,13 +66,13 @@ MoveReport SymbolicBackend::Move(BoKind kind, const Eigen::Vector3d& from,
     Eigen::Index joint = 0;
     const double jump = linear ? (q_ - q_before).cwiseAbs().maxCoeff(&joint) : 0.0;
     if (jump > kMaxJointStep) {
-      return {
-          false, OutcomeClass::kIkUnreachable,
-          fmt::format("{} to {} mm: the straight line leaves the arm's configuration at {:.0f}% "
-                      "of its length: joint '{}' would jump {:.3g} rad there",
-                      trace::BoName(kind), world::FormatPositionMm(to), 100.0 * (i - 1) / n,
-                      o_.robot->chain.joint(static_cast<int>(joint)).name, jump),
-          0.0};
+      return {false, OutcomeClass::kIkUnreachable,
+              fmt::format(
+                  "{} to {} mm: the straight line leaves the arm's configuration at {:.0f}% "
+                  "of its length: joint '{}' would jump {:.3g} rad there",
+                  trace::BoName(kind), world::FormatPositionMm(to.position), 100.0 * (i - 1) / n,
+                  o_.robot->chain.joint(static_cast<int>(joint)).name, jump),
+              0.0};
     }
   }
   return r;
@@ -77,11 +83,12 @@ std::optional<std::string> SymbolicBackend::Grip(const world::World& w, double* 
   return world::FindObjectAtTool(w, o_.relations);
 }
 
-MoveReport SymbolicBackend::Reach(const Eigen::Vector3d& p, const std::string& what) {
-  const robot::IkResult ik = robot::SolveIk(*o_.robot, ToIsometry(p), q_);
+MoveReport SymbolicBackend::Reach(const world::Pose& X_WT, const std::string& what) {
+  const robot::IkResult ik = robot::SolveIk(*o_.robot, IsometryOf(X_WT), q_);
   if (!ik.ok()) {
     return {false, OutcomeClass::kIkUnreachable,
-            fmt::format("{} {} mm: {}", what, world::FormatPositionMm(p), ik.reason), 0.0};
+            fmt::format("{} {} mm: {}", what, world::FormatPositionMm(X_WT.position), ik.reason),
+            0.0};
   }
   q_ = ik.q;
   return {};

@@ -3,7 +3,8 @@
 // Where the BOs of a program go (internal to framework/execution): the Backend interface and
 // the symbolic backend (the world model only; IK checked along every motion when a robot is
 // given). The simulated one (the Simbody PUMA) is in simulation_backend.h.
-//   in:  BO motions (kind, from, to: TCP positions in metres, tool pointing down), grips, ungrips,
+//   in:  BO motions (kind, from, to: tool poses, TCP positions in metres, the tool pointing down,
+//        turned about the vertical by the frame's yaw), grips, ungrips,
 //        the world model as the executor keeps it;
 //   out: MoveReport (ok, or a failure class and reason; the duration in seconds), the gripped
 //        object's name, a released object's pose when the backend knows it.
@@ -26,8 +27,10 @@ namespace rpd::execution::internal {
 Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p);
 /// A pose as an isometry.
 Eigen::Isometry3d IsometryOf(const world::Pose& X);
-/// The world model's tool pose pointing down at p.
+/// The world model's tool pose pointing down at p (language::ToolDownOrientation).
 world::Pose ToolPose(const Eigen::Vector3d& p);
+/// The tool pose of a frame: its orientation, or language::ToolDownOrientation when it has none.
+world::Pose ToolPose(const language::Frame& f);
 
 struct MoveReport {
   bool ok = true;
@@ -41,8 +44,7 @@ class Backend {
  public:
   virtual ~Backend() = default;
   virtual MoveReport Start(const world::World& w) = 0;
-  virtual MoveReport Move(trace::BoKind kind, const Eigen::Vector3d& from,
-                          const Eigen::Vector3d& to) = 0;
+  virtual MoveReport Move(trace::BoKind kind, const world::Pose& from, const world::Pose& to) = 0;
   // The gripped object's name or nullopt; `w` is the world model before the grip.
   virtual std::optional<std::string> Grip(const world::World& w, double* duration) = 0;
   virtual void Ungrip(double* duration) = 0;
@@ -53,15 +55,14 @@ class Backend {
 };
 
 /// The world model only: durations from the symbolic time model (ExecutionOptions::
-/// estimate_speed, estimate_grip_time); with `check_ik`, every motion's target (and points every
-/// 2 cm along straight lines) must have an IK solution, searched from the previous one, starting
-/// at the robot's home configuration.
+/// estimate_speed, estimate_grip_time); with `check_ik`, every motion's target pose (and poses
+/// every 2 cm along straight lines, the orientation interpolated) must have an IK solution,
+/// searched from the previous one, starting at the robot's home configuration.
 class SymbolicBackend final : public Backend {
  public:
   SymbolicBackend(const ExecutionOptions& o, bool check_ik) : o_(o), check_ik_(check_ik) {}
   MoveReport Start(const world::World& w) override;
-  MoveReport Move(trace::BoKind kind, const Eigen::Vector3d& from,
-                  const Eigen::Vector3d& to) override;
+  MoveReport Move(trace::BoKind kind, const world::Pose& from, const world::Pose& to) override;
   std::optional<std::string> Grip(const world::World& w, double* duration) override;
   void Ungrip(double* duration) override { *duration = o_.estimate_grip_time; }
   std::optional<world::Pose> ObjectPose(const world::World&, const std::string&) override {
@@ -69,7 +70,7 @@ class SymbolicBackend final : public Backend {
   }
 
  private:
-  MoveReport Reach(const Eigen::Vector3d& p, const std::string& what);
+  MoveReport Reach(const world::Pose& X_WT, const std::string& what);
   const ExecutionOptions& o_;
   bool check_ik_;
   Eigen::VectorXd q_;

@@ -28,11 +28,12 @@ bool Executor::Start() {
 }
 
 Eigen::Vector3d Executor::WithinReach(BoKind kind, const Eigen::Vector3d& from,
-                                      const Eigen::Vector3d& to) const {
+                                      const Eigen::Vector3d& to,
+                                      const Eigen::Quaterniond& q_WT) const {
   if (o_.robot == nullptr || (kind != BoKind::kDepart && kind != BoKind::kTransfer)) return to;
   const Eigen::VectorXd& seed = o_.robot->home;
   const auto reachable = [&](const Eigen::Vector3d& p) {
-    return robot::SolveIk(*o_.robot, ToIsometry(p), seed).ok();
+    return robot::SolveIk(*o_.robot, IsometryOf(world::Pose(p, q_WT)), seed).ok();
   };
   if (reachable(to)) return to;
   const double floor_z = kind == BoKind::kDepart ? from.z() : -1e9;
@@ -51,20 +52,22 @@ bool Executor::Step(const BasicOperation& bo) {
       return Abort(OutcomeClass::kGoalNotReached,
                    "a motion without a frame: " + language::FormatBasicOperation(bo));
     }
-    const Eigen::Vector3d from = w_.manipulator().X_WT.position;
-    const Eigen::Vector3d to = WithinReach(bo.kind, from, bo.destination.position());
+    const world::Pose from = w_.manipulator().X_WT;
+    const world::Pose target = ToolPose(bo.destination.frame());
+    const world::Pose to(WithinReach(bo.kind, from.position, target.position, target.rotation),
+                         target.rotation);
     // the program as run: a target lowered within reach is the one moved to (and translated)
-    if ((to - bo.destination.position()).norm() > 0.0) {
+    if ((to.position - target.position).norm() > 0.0) {
       language::Frame f = bo.destination.frame();
-      f.p_WT = to;
+      f.p_WT = to.position;
       program_.back().destination = Term::FrameTerm(f);
     }
     if (!CheckPath(from, to)) return false;
     const MoveReport r = backend_->Move(bo.kind, from, to);
     time_ += r.duration;
     if (!r.ok) return Abort(r.failure, r.reason);
-    path_length_ += (to - from).norm();
-    w_.SetToolPose(ToolPose(to));
+    path_length_ += (to.position - from.position).norm();
+    w_.SetToolPose(to);
     return true;
   }
   return bo.kind == BoKind::kGrip ? Grip(bo) : Ungrip();
@@ -120,15 +123,18 @@ bool Executor::Abort(OutcomeClass c, std::string reason) {
   return false;
 }
 
-bool Executor::CheckPath(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+bool Executor::CheckPath(const world::Pose& from_pose, const world::Pose& to_pose) {
+  const Eigen::Vector3d& from = from_pose.position;
+  const Eigen::Vector3d& to = to_pose.position;
   const double d = (to - from).norm();
   const int n = std::max(1, int(std::ceil(d / o_.collision_step)));
   const world::Shape tip = world::Shape::Box(0.004, 0.004, 0.004);
   const std::optional<std::string>& held = w_.manipulator().held;
   const world::Object* held_obj = held ? w_.FindObject(*held) : nullptr;
   for (int i = 1; i <= n; ++i) {
-    const Eigen::Vector3d p = from + (to - from) * (double(i) / n);
-    const world::Pose X_WT = ToolPose(p);
+    const double s = double(i) / n;
+    const Eigen::Vector3d p = from + (to - from) * s;
+    const world::Pose X_WT(p, from_pose.rotation.slerp(s, to_pose.rotation));
     for (const world::Object& obj : w_.objects()) {
       if (obj.movable()) continue;
       if (held_obj) {

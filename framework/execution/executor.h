@@ -8,8 +8,11 @@
 //        support below), the BO program as run, path length (m) and time (s), and the first
 //        failure: an abort (collision, ik_unreachable, simulation_failed, goal_not_reached) that
 //        stops the run, or a missed grip / a dropped object that lets it run on.
+// A motion's frame gives the tool's pose (its orientation, or language::ToolDownOrientation when it
+// has none): a held object keeps its pose relative to the tool, so it turns with the tool.
 // Checks: every motion's straight line is sampled every collision_step metres against the fixed
-// objects (the held object and a 4 mm tool-tip box, with a contact margin of at least 1 mm); a
+// objects (the held object, at the tool's interpolated orientation, and a 4 mm tool-tip box, with a
+// contact margin of at least 1 mm); a
 // released object must not overlap another movable object; a grip that names an object must
 // close on it. A depart or transfer target just beyond the arm's reach is lowered (WithinReach).
 
@@ -39,8 +42,9 @@ class Executor {
   /// closer) is lowered to the highest reachable one, by at most max_reach_lowering: the move
   /// still lifts and travels, and the collision check judges the lower path. Approaches and the
   /// places themselves are never moved.
+  /// `q_WT` is the tool's orientation at the target.
   Eigen::Vector3d WithinReach(trace::BoKind kind, const Eigen::Vector3d& from,
-                              const Eigen::Vector3d& to) const;
+                              const Eigen::Vector3d& to, const Eigen::Quaterniond& q_WT) const;
 
   /// Runs one BO. false when the run is aborted (the outcome is set).
   bool Step(const language::BasicOperation& bo);
@@ -60,7 +64,7 @@ class Executor {
  private:
   // The held object (and the tool tip) along the straight line from -> to against every support
   // and container.
-  bool CheckPath(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  bool CheckPath(const world::Pose& from, const world::Pose& to);
   bool Grip(const language::BasicOperation& bo);
   bool Ungrip();
 

@@ -1,7 +1,9 @@
 #include "framework/execution/instantiation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
 #include <set>
 
 #include "framework/world/relations.h"
@@ -97,20 +99,31 @@ namespace {
 
 // Where the group's object goes in compartment c: its place point when that is free, else the
 // free spot nearest to it on the compartment's floor (a bin takes several parts: "any place in
-// the bin will do"), searched on a 5 mm grid with the object's footprint inside the floor. The
-// place point itself when nothing is free (the collision check then reports it).
+// the bin will do"), searched on a 5 mm grid with the object's footprint, turned to `yaw`, inside
+// the floor. The place point itself when nothing is free (the collision check then reports it).
 Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& c,
-                            const std::string& object, const world::RelationOptions& relations) {
+                            const std::string& object, double yaw,
+                            const world::RelationOptions& relations) {
   const Eigen::Vector3d place = c.PlacePose().position;
   const world::Object* obj = w.FindObject(object);
   if (obj == nullptr) return place;
-  const std::vector<std::string> ignore = {object};
-  if (world::HasSpace(w, obj->type, place, relations, ignore)) return place;
-  const world::Aabb box = world::ComputeAabb(obj->shape, world::Pose(Eigen::Vector3d::Zero()));
+  // the object at p, turned to yaw, collides with nothing but itself (space(type, p) for the
+  // turned footprint)
+  const auto fits = [&](const Eigen::Vector3d& p) {
+    const world::Pose X_WO = world::Pose::FromYaw(p, yaw);
+    for (const world::Object& other : w.objects()) {
+      if (other.name == object) continue;
+      if (world::CollidesWith(obj->shape, X_WO, other, relations)) return false;
+    }
+    return true;
+  };
+  if (fits(place)) return place;
+  const world::Pose floor = c.FloorPose();
+  const world::Aabb box = world::ComputeAabb(
+      obj->shape, world::Pose::FromYaw(Eigen::Vector3d::Zero(), yaw - world::YawOf(floor)));
   const Eigen::Vector2d half = 0.5 * (box.max - box.min).head<2>();
   const Eigen::Vector2d room = 0.5 * c.compartment->size.head<2>() - half;
   if (room.minCoeff() < 0.0) return place;
-  const world::Pose floor = c.FloorPose();
   const double step = 0.005;
   std::optional<Eigen::Vector3d> best;
   double best_distance = std::numeric_limits<double>::infinity();
@@ -119,7 +132,7 @@ Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& 
       Eigen::Vector3d p = floor * Eigen::Vector3d(x, y, 0.0);
       p.z() = place.z();
       const double d = (p - place).norm();
-      if (d < best_distance && world::HasSpace(w, obj->type, p, relations, ignore)) {
+      if (d < best_distance && fits(p)) {
         best = p;
         best_distance = d;
       }
@@ -128,7 +141,76 @@ Eigen::Vector3d FreePlaceIn(const world::World& w, const world::CompartmentRef& 
   return best ? *best : place;
 }
 
+// x wrapped into (-pi, pi]
+double Wrap(double x) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  double a = std::fmod(x, two_pi);
+  if (a <= -std::numbers::pi) a += two_pi;
+  if (a > std::numbers::pi) a -= two_pi;
+  return a;
+}
+
+// x modulo a half turn, into (-pi/2, pi/2]
+double WrapHalf(double x) {
+  double a = Wrap(x);
+  if (a > std::numbers::pi / 2) a -= std::numbers::pi;
+  if (a <= -std::numbers::pi / 2) a += std::numbers::pi;
+  return a;
+}
+
+double FirstReachable(const std::vector<double>& candidates,
+                      const std::function<bool(double)>& reachable) {
+  for (double c : candidates) {
+    if (!reachable || reachable(c)) return c;
+  }
+  return candidates.front();
+}
+
 }  // namespace
+
+double YawPeriod(const world::Shape& shape) {
+  if (shape.kind != world::Shape::Kind::kBox) return 0.0;
+  const double a = shape.size.x();
+  const double b = shape.size.y();
+  return std::abs(a - b) <= 1e-9 * std::max({1.0, a, b}) ? std::numbers::pi / 2 : std::numbers::pi;
+}
+
+std::vector<double> EquivalentYaws(double yaw, double period, double near, int count) {
+  std::vector<double> out;
+  if (period <= 0.0) {
+    const int steps[] = {0, 1, -1, 2, -2, 3, -3, 4};
+    for (int j : steps) out.push_back(Wrap(near + j * std::numbers::pi / 4));
+  } else {
+    const int n = std::max(1, int(std::lround(2.0 * std::numbers::pi / period)));
+    for (int k = 0; k < n; ++k) out.push_back(Wrap(yaw + k * period));
+    std::sort(out.begin(), out.end(), [&](double a, double b) {
+      const double da = std::abs(Wrap(a - near));
+      const double db = std::abs(Wrap(b - near));
+      if (std::abs(da - db) > 1e-12) return da < db;
+      return a < b;
+    });
+  }
+  if (int(out.size()) > count) out.resize(std::max(1, count));
+  return out;
+}
+
+GroupYaws ChooseGroupYaws(const world::Object& part, const DemoYaws& demo, double tool_yaw,
+                          const std::function<bool(double)>& pick_reachable,
+                          const std::function<bool(double)>& place_reachable) {
+  const double period = YawPeriod(part.shape);
+  const double part_now = world::YawOf(part.X_WO);
+  GroupYaws y;
+  // the grasp relative to the part as demonstrated, turned with the part
+  y.grip = FirstReachable(
+      EquivalentYaws(demo.tool_grip - demo.part_pick + part_now, period, tool_yaw), pick_reachable);
+  // the part turns with the tool: placed at the demonstrated place yaw (modulo its period)
+  y.release = FirstReachable(EquivalentYaws(y.grip + demo.part_place - part_now, period, y.grip),
+                             place_reachable);
+  y.pick_turn = WrapHalf(y.grip - demo.tool_grip);
+  y.place_turn = WrapHalf(y.release - demo.tool_release);
+  y.placed = Wrap(part_now + y.release - y.grip);
+  return y;
+}
 
 Eigen::Vector3d TargetPlace(const world::World& w, const language::Operator& group,
                             const induction::KnowledgeGroup& kg, const Binding& gb,
@@ -142,7 +224,9 @@ Eigen::Vector3d TargetPlace(const world::World& w, const language::Operator& gro
     if (o.is_variable() || o.name() != object) continue;
     const Term& t = l.atom.args[1];
     if (l.atom.predicate == "in" && t.is_symbol()) {
-      if (auto c = w.FindCompartment(t.name())) place = FreePlaceIn(w, *c, object, relations);
+      if (auto c = w.FindCompartment(t.name())) {
+        place = FreePlaceIn(w, *c, object, kg.place_yaw, relations);
+      }
     }
   }
   if (!place) {

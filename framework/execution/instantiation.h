@@ -18,6 +18,7 @@
 // which loop runs) and read the place variable in Place.
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -85,9 +86,51 @@ class Instantiator {
                                                std::string* reason) = 0;
 };
 
+/// The turn about world z (radians) that maps a shape's footprint onto itself: 0 for a cylinder
+/// (every turn does), pi/2 for a box with a square footprint, pi for any other box.
+double YawPeriod(const world::Shape& shape);
+
+/// The angle a in (-pi, pi] nearest to `near` among yaw + k * period (k any integer), then the
+/// others (at most `count` in all, distinct modulo 2 pi), in order of their angular distance from
+/// `near` (ties: the smaller angle first). period 0 (any turn): near, near +- pi/4, +- pi/2, ...
+std::vector<double> EquivalentYaws(double yaw, double period, double near, int count = 8);
+
+/// The tool yaw (heading of the tool's x axis, world::YawOf of a tool-down pose; the default tool
+/// orientation language::ToolDownOrientation is yaw pi) at a group's grip and release, and the
+/// turns about the vertical applied to the demonstrated frames of its pick and its place.
+struct GroupYaws {
+  double grip = 0.0;        // tool yaw for the frames up to the transfer after the grip
+  double release = 0.0;     // tool yaw for the later frames
+  double pick_turn = 0.0;   // grip minus the demonstrated tool yaw at the grip, in (-pi/2, pi/2]
+  double place_turn = 0.0;  // release minus the demonstrated one at the ungrip, in (-pi/2, pi/2]
+  double placed = 0.0;      // the part's yaw after the release
+};
+
+/// The demonstrated tool yaw and part yaws of a group (yaws in radians).
+struct DemoYaws {
+  double tool_grip = 0.0;     // tool yaw at the demonstrated grip
+  double tool_release = 0.0;  // at the demonstrated ungrip
+  double part_pick = 0.0;     // the part's yaw when gripped (KnowledgeGroup::pick_yaw)
+  double part_place = 0.0;    // after the ungrip (KnowledgeGroup::place_yaw)
+};
+
+/// The grasp of a part turned in the test world: at the grip the tool takes the part as the
+/// demonstration did, relative to the part (demonstrated tool yaw - demonstrated part yaw + the
+/// part's yaw now, modulo the part's YawPeriod and the gripper's half turn), the equivalent nearest
+/// `tool_yaw` (the tool's yaw now) for which `pick_reachable` holds; carried, the part keeps its
+/// pose relative to the tool; at the release the tool yaw is the one that places the part with the
+/// demonstrated place yaw (modulo its period), the equivalent nearest the grip yaw for which
+/// `place_reachable` holds (the footprint is the same for all of them, so a free place found for
+/// the demonstrated place yaw fits). When no candidate is reachable, the nearest is taken (the
+/// backend reports ik_unreachable). A cylinder is gripped and released at the tool's yaw now.
+GroupYaws ChooseGroupYaws(const world::Object& part, const DemoYaws& demo, double tool_yaw,
+                          const std::function<bool(double)>& pick_reachable,
+                          const std::function<bool(double)>& place_reachable);
+
 /// The target place of a group: for a postcondition literal in(O, C) with C a compartment of the
 /// world, C's place point when that is free, else the free spot nearest to it on C's floor (a bin
-/// takes several parts), searched on a 5 mm grid with the object's footprint inside the floor;
+/// takes several parts), searched on a 5 mm grid with the object's footprint, turned to the
+/// demonstrated place yaw (KnowledgeGroup::place_yaw), inside the floor and free of other objects;
 /// else the place of position(O, p) with p ground; else the demonstrated place.
 Eigen::Vector3d TargetPlace(const world::World& world, const language::Operator& group,
                             const induction::KnowledgeGroup& data, const language::Binding& binding,

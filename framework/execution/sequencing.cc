@@ -9,7 +9,9 @@
 #include "framework/execution/scoring.h"
 #include "framework/execution/valii_run_internal.h"
 #include "framework/language/text_format.h"
+#include "framework/language/translator.h"
 #include "framework/language/world_state.h"
+#include "framework/robot/inverse_kinematics.h"
 #include "framework/world/relations.h"
 
 namespace rpd::execution::internal {
@@ -29,6 +31,24 @@ Term Substitute(const Term& t, const Binding& b) {
   if (!t.is_variable()) return t;
   auto it = b.find(t.name());
   return it == b.end() ? t : it->second;
+}
+
+// The tool yaw of a demonstrated frame (no orientation: the demonstration's yaw was 0).
+double DemoToolYaw(const language::Frame& f) {
+  return f.q_WT ? world::YawOf(world::Pose(f.p_WT, f.q_WT->normalized())) : 0.0;
+}
+
+// The frame orientation of the tool pointing down at `yaw`; none (the translator's and the
+// executor's default, language::ToolDownOrientation, yaw pi) when it is the default.
+std::optional<Eigen::Quaterniond> ToolOrientation(double yaw) {
+  const Eigen::Quaterniond q = world::Pose::ToolDown(Eigen::Vector3d::Zero(), yaw).rotation;
+  if (q.angularDistance(language::ToolDownOrientation()) <= 1e-9) return std::nullopt;
+  return q;
+}
+
+// `p` turned by `turn` about the vertical through `centre`.
+Eigen::Vector3d TurnAbout(const Eigen::Vector3d& p, const Eigen::Vector3d& centre, double turn) {
+  return centre + Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * (p - centre);
 }
 
 }  // namespace
@@ -267,6 +287,47 @@ bool Sequencer::RunGroup(const Operator& group, const induction::KnowledgeGroup&
       break;
     }
   }
+  // the tool's yaw at the grip and the release (instantiation.h, ChooseGroupYaws): a turned part
+  // is gripped as demonstrated relative to it and placed with the demonstrated yaw
+  DemoYaws demo;
+  demo.part_pick = kg.pick_yaw;
+  demo.part_place = kg.place_yaw;
+  int ungrip = -1;
+  for (size_t k = 0; k < body.size(); ++k) {
+    if (body[k].kind != Operator::Kind::kBasic) continue;
+    const BasicOperation& b = body[k].basic;
+    if (b.is_motion() && b.destination.kind() == Term::Kind::kFrame) {
+      if (grip < 0 || int(k) < grip) demo.tool_grip = DemoToolYaw(b.destination.frame());
+      if (ungrip < 0) demo.tool_release = DemoToolYaw(b.destination.frame());
+    }
+    if (grip >= 0 && int(k) > grip && b.kind == BoKind::kUngrip && ungrip < 0) {
+      ungrip = static_cast<int>(k);
+    }
+  }
+  // the approaches' targets (the grip and the release points, never lowered) must have an IK
+  // solution with the tool turned to the yaw (the wrist's limits)
+  const auto reachable = [&](bool place_phase, double yaw) {
+    if (o_.robot == nullptr) return true;
+    bool after_grip_transfer = false;
+    for (size_t k = 0; k < body.size(); ++k) {
+      if (body[k].kind != Operator::Kind::kBasic) continue;
+      const BasicOperation& b = body[k].basic;
+      if (grip >= 0 && int(k) > grip && b.kind == BoKind::kTransfer) after_grip_transfer = true;
+      if (after_grip_transfer != place_phase || b.kind != BoKind::kApproach ||
+          b.destination.kind() != Term::Kind::kFrame) {
+        continue;
+      }
+      const Eigen::Vector3d p = b.destination.position() - (place_phase ? kg.place : pick_demo) +
+                                (place_phase ? place : pick);
+      const world::Pose X_WT = world::Pose::ToolDown(p, yaw);
+      if (!robot::SolveIk(*o_.robot, IsometryOf(X_WT), o_.robot->home).ok()) return false;
+    }
+    return true;
+  };
+  const GroupYaws yaws = ChooseGroupYaws(
+      *obj, demo, world::YawOf(ex_->world().manipulator().X_WT),
+      [&](double yaw) { return reachable(false, yaw); },
+      [&](double yaw) { return reachable(true, yaw); });
   ExecutedGroup eg;
   eg.plan = group.name;
   eg.object = object.name();
@@ -284,8 +345,12 @@ bool Sequencer::RunGroup(const Operator& group, const induction::KnowledgeGroup&
         return ex_->Abort(OutcomeClass::kGoalNotReached,
                           "a motion without a frame in " + group.name);
       }
+      // moved with the object (the pick) or with the target place, the demonstrated grasp turned
+      // about the part's vertical axis with the tool
       language::Frame f = bo.destination.frame();
-      f.p_WT = f.p_WT - (place_phase ? kg.place : pick_demo) + (place_phase ? place : pick);
+      f.p_WT = place_phase ? TurnAbout(f.p_WT - kg.place + place, place, yaws.place_turn)
+                           : TurnAbout(f.p_WT - pick_demo + pick, pick, yaws.pick_turn);
+      f.q_WT = ToolOrientation(place_phase ? yaws.release : yaws.grip);
       bo.source = Term::FrameTerm(language::Frame{ex_->world().manipulator().X_WT.position, {}});
       bo.destination = Term::FrameTerm(f);
     } else {

@@ -16,8 +16,7 @@ class SimulationBackend final : public Backend {
   explicit SimulationBackend(const ExecutionOptions& o) : o_(o) {}
   MoveReport Start(const world::World& w) override {
     const Eigen::VectorXd seed = o_.robot->home;
-    const robot::IkResult ik =
-        robot::SolveIk(*o_.robot, ToIsometry(w.manipulator().X_WT.position), seed);
+    const robot::IkResult ik = robot::SolveIk(*o_.robot, IsometryOf(w.manipulator().X_WT), seed);
     if (!ik.ok()) {
       return {false, OutcomeClass::kIkUnreachable, "the initial tool pose: " + ik.reason, 0.0};
     }
@@ -45,24 +44,25 @@ class SimulationBackend final : public Backend {
     }
     return {};
   }
-  MoveReport Move(BoKind kind, const Eigen::Vector3d&, const Eigen::Vector3d& to) override {
+  MoveReport Move(BoKind kind, const world::Pose&, const world::Pose& to) override {
     const double t0 = robot_->time();
     robot::MotionResult r;
     if (kind == BoKind::kTransfer) {
-      const robot::IkResult ik = robot::SolveIk(*o_.robot, ToIsometry(to), robot_->q());
+      const robot::IkResult ik = robot::SolveIk(*o_.robot, IsometryOf(to), robot_->q());
       if (!ik.ok()) {
         return {false, OutcomeClass::kIkUnreachable,
-                fmt::format("transfer target {} mm: {}", world::FormatPositionMm(to), ik.reason),
+                fmt::format("transfer target {} mm: {}", world::FormatPositionMm(to.position),
+                            ik.reason),
                 0.0};
       }
       r = robot_->MoveJoints(ik.q, o_.limits);
     } else {
-      r = robot_->MoveLinear(ToIsometry(to), o_.limits);
+      r = robot_->MoveLinear(IsometryOf(to), o_.limits);
     }
     MoveReport out;
     out.duration = robot_->time() - t0;
     const std::string move =
-        fmt::format("{} to {} mm", trace::BoName(kind), world::FormatPositionMm(to));
+        fmt::format("{} to {} mm", trace::BoName(kind), world::FormatPositionMm(to.position));
     if (r.status == robot::MotionStatus::kUnreachable) {
       return {false, OutcomeClass::kIkUnreachable, fmt::format("{}: {}", move, r.reason),
               out.duration};

@@ -10,6 +10,7 @@
 #include "framework/core/error.h"
 #include "framework/core/safe_path.h"
 #include "framework/language/text_format.h"
+#include "framework/world/shape.h"
 
 namespace rpd::induction {
 namespace {
@@ -85,9 +86,10 @@ bool IsPlanName(const std::string& s) {
 StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
                           const std::string& name, const std::string& scenario) {
   if (!IsPlanName(name)) {
-    throw DataError(fmt::format("knowledge base: expected a plan name (a letter, then letters, "
-                                "digits or _); got '{}'",
-                                name));
+    throw DataError(
+        fmt::format("knowledge base: expected a plan name (a letter, then letters, "
+                    "digits or _); got '{}'",
+                    name));
   }
   Objectify obj;
   for (const auto& o : world.objects()) {
@@ -170,6 +172,8 @@ StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
     kg.grasp_offset = g.p_grip_W - g.X_WO_start.position;
     kg.place = g.X_WO_end.position;
     kg.place_support = g.support_end;
+    kg.pick_yaw = world::YawOf(g.X_WO_start);
+    kg.place_yaw = world::YawOf(g.X_WO_end);
     e.groups.push_back(kg);
   }
   return out;

@@ -52,6 +52,11 @@ struct KnowledgeGroup {
   Eigen::Vector3d grasp_offset = Eigen::Vector3d::Zero();
   Eigen::Vector3d place = Eigen::Vector3d::Zero();
   std::string place_support;
+  /// The demonstrated object's yaw about world z when it was gripped and after the ungrip
+  /// (radians; world::YawOf). Execution turns the tool to grasp a turned part as demonstrated
+  /// and to place it with the demonstrated yaw (framework/execution/instantiation.h, GraspYaw).
+  double pick_yaw = 0.0;
+  double place_yaw = 0.0;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("plan", &plan, core::Required{});
@@ -61,6 +66,9 @@ struct KnowledgeGroup {
     a->Visit("grasp_offset", &grasp_offset, core::Doc{"TCP minus object reference point, metres"});
     a->Visit("place", &place, core::Doc{"object reference point after the ungrip, metres"});
     a->Visit("place_support", &place_support);
+    a->Visit("pick_yaw", &pick_yaw, core::Doc{"object yaw at the grip, radians (default 0)"});
+    a->Visit("place_yaw", &place_yaw,
+             core::Doc{"object yaw after the ungrip, radians (default 0)"});
   }
 };
 
