@@ -106,34 +106,73 @@ const world::Object* Occupant(const world::World& world, const std::string& comp
   return nullptr;
 }
 
-// Generalized literals in(?o, ?c) [with type(?o, T)] of one disjunct: enough distinct objects of
-// each type for the object variables, and enough compartments for the container variables that
-// are empty or hold an object the goal could take as one of its variables (a cube already in a
-// slot is part of a filled pallet). False with `why` set otherwise.
+// The goal variables of one disjunct that stand for objects, and those that stand for
+// compartments: an object variable is the first argument of in, on, position or type, or the
+// second of on (a tower's lower block); a container variable is the second argument of in.
+// Counted: enough distinct objects for the distinct object variables, per type (type(?o, T); a
+// variable without a type takes any movable object not counted for another), each constant
+// container or support named present, enough compartments for the container variables that are
+// empty or hold an object the goal could take as one of its variables (a cube already in a slot is
+// part of a filled pallet), and the place p of position(?o, p) free of objects other than those
+// that could be ?o and the movable blockers. False with `why` set otherwise.
 bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction& d,
                                    const std::vector<std::string>& movable_blockers,
                                    const world::RelationOptions& options, std::string* why) {
   std::map<std::string, std::string> type_of;  // object variable -> required type
   std::set<std::string> object_vars, container_vars;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> positions;  // position(?o, p)
   for (const Literal& l : d) {
     if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_variable()) continue;
-    if (l.atom.predicate == "type" && l.atom.args[1].is_symbol()) {
-      type_of[l.atom.args[0].name()] = l.atom.args[1].name();
+    const std::string& v = l.atom.args[0].name();
+    const Term& t = l.atom.args[1];
+    const std::string& p = l.atom.predicate;
+    if (p != "type" && p != "in" && p != "on" && p != "position") continue;
+    object_vars.insert(v);
+    if (p == "type" && t.is_symbol()) type_of[v] = t.name();
+    if (p == "in" && t.is_variable()) container_vars.insert(t.name());
+    if (p == "on" && t.is_variable()) object_vars.insert(t.name());
+    if (p == "position" && t.kind() == Term::Kind::kPosition)
+      positions.emplace_back(v, t.position());
+    if (p == "in" && t.is_symbol() && !world.FindCompartment(t.name())) {
+      *why = fmt::format("no compartment {}", t.name());
+      return false;
     }
-    if (l.atom.predicate == "in" && l.atom.args[1].is_variable()) {
-      object_vars.insert(l.atom.args[0].name());
-      container_vars.insert(l.atom.args[1].name());
+    if (p == "on" && t.is_symbol() && world.FindObject(t.name()) == nullptr &&
+        !world.FindCompartment(t.name())) {
+      *why = fmt::format("no support {}", t.name());
+      return false;
     }
   }
   std::map<std::string, int> needed;  // type ("" any) -> distinct object variables
   for (const auto& v : object_vars) ++needed[type_of.count(v) ? type_of[v] : ""];
+  int movable = 0, committed = 0;
+  for (const world::Object& x : world.objects()) movable += x.movable() ? 1 : 0;
   for (const auto& [type, n] : needed) {
-    const auto have = std::count_if(
-        world.objects().begin(), world.objects().end(),
-        [&](const world::Object& x) { return x.movable() && (type.empty() || x.type == type); });
+    if (type.empty()) continue;
+    const auto have =
+        std::count_if(world.objects().begin(), world.objects().end(),
+                      [&](const world::Object& x) { return x.movable() && x.type == type; });
     if (have < n) {
-      *why = fmt::format("{} {} object(s) needed, {} present", n,
-                         type.empty() ? std::string("movable") : type, have);
+      *why = fmt::format("{} {} object(s) needed, {} present", n, type, have);
+      return false;
+    }
+    committed += n;
+  }
+  if (needed.count("") && movable - committed < needed[""]) {
+    *why = fmt::format("{} movable object(s) needed, {} present", committed + needed[""], movable);
+    return false;
+  }
+  for (const auto& [v, p] : positions) {
+    // the objects that could be ?v do not block its place, nor do the movable blockers
+    std::vector<std::string> ignore = movable_blockers;
+    const std::string type = type_of.count(v) ? type_of[v] : "";
+    for (const world::Object& x : world.objects()) {
+      if (x.movable() && (type.empty() || x.type == type)) ignore.push_back(x.name);
+    }
+    // (an untyped variable: no shape to ask space for)
+    if (!type.empty() && world.TypeShape(type) &&
+        !world::HasSpace(world, type, p, options, ignore)) {
+      *why = fmt::format("{} mm is not free for ?{}", world::FormatPositionMm(p), v);
       return false;
     }
   }

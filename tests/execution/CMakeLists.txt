@@ -4,3 +4,4 @@ rpd_add_test(execution_plan_check_test SOURCES plan_check_test.cc DEPS rpd::exec
 rpd_add_test(execution_test_worlds_test SOURCES test_worlds_test.cc DEPS rpd::execution)
 rpd_add_test(execution_simulation_budget_test SOURCES simulation_budget_test.cc DEPS rpd::execution)
 rpd_add_test(execution_simulation_stress_test SOURCES simulation_stress_test.cc DEPS rpd::execution rpd::oracles)
+rpd_add_test(execution_grasp_yaw_test SOURCES grasp_yaw_test.cc DEPS rpd::execution rpd::oracles)
