@@ -3,7 +3,9 @@
 // (execution::DrawTestWorlds, world seed K), each executed symbolically (world model, IK checked)
 // and simulated (the emitted VAL II program on the Simbody PUMA, execution::RunValII). Prints per
 // scenario the share of worlds where both give the same outcome class with its Wilson 95 %
-// interval, then every disagreement with its category and both reasons.
+// interval, then every disagreement with its category and both reasons; on stderr, per scenario,
+// the outcome classes of both executions and the worlds labelled feasible (GoalFeasible) with the
+// successes among them.
 //
 //   bench_agreement [--worlds N (50)] [--seed K (5)] [SCENARIO ...]
 //   (default scenarios: paper_case sorting stacking pallet kitting clear_table)
@@ -120,7 +122,8 @@ int main(int argc, char** argv) {
         execution::DrawTestWorlds(s, goal, n_worlds, seed);
     int same = 0;
     double sim_time = 0, wall = 0;
-    std::map<std::string, int> classes;
+    std::map<std::string, int> classes, sim_classes;
+    int feasible = 0, sym_ok_feasible = 0, sim_ok_feasible = 0;
     for (const execution::LabelledWorld& w : worlds) {
       execution::ExecutionOptions o;
       o.robot = &robot;
@@ -133,6 +136,12 @@ int main(int argc, char** argv) {
       sim_time += sim.execution_time;
       wall += sim.wall_time;
       classes[std::string(execution::OutcomeClassName(sym.outcome))]++;
+      sim_classes[std::string(execution::OutcomeClassName(sim.outcome))]++;
+      if (w.feasible.value_or(false)) {
+        ++feasible;
+        sym_ok_feasible += sym.succeeded ? 1 : 0;
+        sim_ok_feasible += sim.succeeded ? 1 : 0;
+      }
       if (sym.outcome == sim.outcome) {
         ++same;
         continue;
@@ -149,9 +158,13 @@ int main(int argc, char** argv) {
     const Wilson ci = WilsonInterval(same, n);
     std::printf("| %s | %d | %d | %.3f | [%.3f, %.3f] | %.1f |\n", name.c_str(), n, same,
                 n ? double(same) / n : 0.0, ci.lo, ci.hi, wall > 0 ? sim_time / wall : 0.0);
-    std::string cls;
+    std::string cls, sim_cls;
     for (const auto& [c, k] : classes) cls += fmt::format(" {}={}", c, k);
+    for (const auto& [c, k] : sim_classes) sim_cls += fmt::format(" {}={}", c, k);
     std::fprintf(stderr, "%s symbolic classes:%s\n", name.c_str(), cls.c_str());
+    std::fprintf(stderr, "%s simulated classes:%s\n", name.c_str(), sim_cls.c_str());
+    std::fprintf(stderr, "%s labelled feasible: %d; succeeded in them: symbolic %d, simulated %d\n",
+                 name.c_str(), feasible, sym_ok_feasible, sim_ok_feasible);
     std::fflush(stdout);
   }
   std::printf("\ndisagreements by category:\n");

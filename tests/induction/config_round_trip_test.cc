@@ -26,6 +26,8 @@ KnowledgeGroup NonDefaultGroup() {
   g.grasp_offset = Eigen::Vector3d(0.001, -0.002, 0.02);
   g.place = Eigen::Vector3d(-0.068, 0.24, 1.0 / 3.0);
   g.place_support = "shelf9";
+  g.pick_yaw = 0.25;
+  g.place_yaw = -1.0 / 3.0;
   return g;
 }
 
@@ -58,6 +60,8 @@ TEST(InductionConfigRoundTripTest, KnowledgeGroup) {
   EXPECT_EQ(back.grasp_offset, g.grasp_offset);
   EXPECT_EQ(back.place, g.place);  // exactly: shortest round-trip form
   EXPECT_EQ(back.place_support, g.place_support);
+  EXPECT_EQ(back.pick_yaw, g.pick_yaw);
+  EXPECT_EQ(back.place_yaw, g.place_yaw);
 }
 
 TEST(InductionConfigRoundTripTest, KnowledgeEntry) {
