@@ -32,7 +32,7 @@ namespace rpd::execution {
 /// `planned`, scored for needless manipulations on the final world. The program name is the
 /// outcome's plan. Throws rpd::DataError "FILE:LINE:COL: ..." when a command cannot be run by
 /// this executor (a location whose tool does not point down: the executor and the simulated
-/// gripper move the tool pointing down, turned about the vertical by the IK's choice) before
+/// gripper move the tool pointing down, turned about the vertical by the location's T) before
 /// anything runs.
 ExecutionOutcome RunValII(const language::ValIIProgram& program, const world::World& world,
                           const language::Condition& goal, const ExecutionOptions& options,
