@@ -66,7 +66,12 @@ bool GoalHolds(const language::Condition& goal, const language::SymbolicState& s
 /// Whether the goal can be reached in a test world, decided on its geometry: every goal literal
 /// in(O, C) / position(O, p) needs O present and C's place (or p) free of objects other than O
 /// and those the scenario's demonstration moved out of the way (`movable_blockers`:
-/// world::Scenario::EnablingObjects).
+/// world::Scenario::EnablingObjects). Goal variables are counted: distinct object variables (first
+/// argument of in, on, position, type; second of on) need distinct objects of their type
+/// (type(?o, T)), a constant container or support must exist, position(?o, p) must be free of
+/// objects that could not be ?o, and container variables (in(?o, ?c)) need as many compartments
+/// that are empty or hold an object of a needed type. `reason` says what is missing ("3 cube
+/// object(s) needed, 2 present").
 bool GoalFeasible(const world::World& world, const language::Condition& goal,
                   const std::vector<std::string>& movable_blockers,
                   const world::RelationOptions& options = {}, std::string* reason = nullptr);
