@@ -10,6 +10,7 @@
 #include "framework/core/error.h"
 #include "framework/core/safe_path.h"
 #include "framework/language/text_format.h"
+#include "framework/world/shape.h"
 
 namespace rpd::induction {
 namespace {
@@ -176,6 +177,9 @@ StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
       kg.place_reference = plan.places[k].meaning.reference;
       kg.place_offset = plan.places[k].offset;
     }
+
+    kg.pick_yaw = world::YawOf(g.X_WO_start);
+    kg.place_yaw = world::YawOf(g.X_WO_end);
     e.groups.push_back(kg);
   }
   return out;

@@ -62,6 +62,12 @@ struct KnowledgeGroup {
   std::string place_meaning;
   std::string place_reference;
   Eigen::Vector3d place_offset = Eigen::Vector3d::Zero();
+
+  /// The demonstrated object's yaw about world z when it was gripped and after the ungrip
+  /// (radians; world::YawOf). Execution turns the tool to grasp a turned part as demonstrated
+  /// and to place it with the demonstrated yaw (framework/execution/instantiation.h, GraspYaw).
+  double pick_yaw = 0.0;
+  double place_yaw = 0.0;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("plan", &plan, core::Required{});
@@ -75,6 +81,10 @@ struct KnowledgeGroup {
     a->Visit("place_reference", &place_reference);
     a->Visit("place_offset", &place_offset,
              core::Doc{"on_top: release point minus the reference's top centre, metres"});
+
+    a->Visit("pick_yaw", &pick_yaw, core::Doc{"object yaw at the grip, radians (default 0)"});
+    a->Visit("place_yaw", &place_yaw,
+             core::Doc{"object yaw after the ungrip, radians (default 0)"});
   }
 };
 

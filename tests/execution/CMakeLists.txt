@@ -6,3 +6,5 @@ rpd_add_test(execution_simulation_budget_test SOURCES simulation_budget_test.cc 
 rpd_add_test(execution_simulation_stress_test SOURCES simulation_stress_test.cc DEPS rpd::execution rpd::oracles)
 # issue 16: place meanings, joint instantiation, per-iteration loop binding, the place question
 rpd_add_test(execution_places_test SOURCES places_test.cc DEPS rpd::execution rpd::oracles)
+
+rpd_add_test(execution_grasp_yaw_test SOURCES grasp_yaw_test.cc DEPS rpd::execution rpd::oracles)

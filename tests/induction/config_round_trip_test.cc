@@ -29,6 +29,9 @@ KnowledgeGroup NonDefaultGroup() {
   g.place_meaning = "on_top";
   g.place_reference = "previous";
   g.place_offset = Eigen::Vector3d(0.001, 0.0, 1.0 / 7.0);
+
+  g.pick_yaw = 0.25;
+  g.place_yaw = -1.0 / 3.0;
   return g;
 }
 
@@ -61,6 +64,8 @@ TEST(InductionConfigRoundTripTest, KnowledgeGroup) {
   EXPECT_EQ(back.grasp_offset, g.grasp_offset);
   EXPECT_EQ(back.place, g.place);  // exactly: shortest round-trip form
   EXPECT_EQ(back.place_support, g.place_support);
+  EXPECT_EQ(back.pick_yaw, g.pick_yaw);
+  EXPECT_EQ(back.place_yaw, g.place_yaw);
 }
 
 TEST(InductionConfigRoundTripTest, KnowledgeEntry) {
