@@ -152,11 +152,12 @@ constexpr double kPlaceInset = 0.002;
 constexpr double kPlaceClearance = 0.001;
 constexpr double kSupportClearance = 0.004;
 
-// The shape a free spot must have room for: the object as it will be released (the yaw it was
-// gripped with: not followed, README "Departures"), as an upright box around its footprint (a
-// cylinder stays one), grown by `clearance`; the type's shape when no object is named.
+// The shape a free spot must have room for: the object as it will be released (turned to `yaw`
+// about world z, the demonstrated place yaw the tool sets it down with: ChooseGroupYaws), as an
+// upright box around its footprint (a cylinder stays one), grown by `clearance`; the type's shape
+// when no object is named.
 std::optional<world::Shape> PlacingShape(const world::World& w, const std::string& object,
-                                         const std::string& type, double clearance) {
+                                         const std::string& type, double yaw, double clearance) {
   const world::Object* obj = object.empty() ? nullptr : w.FindObject(object);
   std::optional<world::Shape> shape = obj != nullptr ? obj->shape : w.TypeShape(type);
   if (!shape) return std::nullopt;
@@ -164,7 +165,7 @@ std::optional<world::Shape> PlacingShape(const world::World& w, const std::strin
     return world::Shape::Cylinder(shape->radius + clearance, shape->height);
   }
   const world::Pose X(Eigen::Vector3d::Zero(),
-                      obj != nullptr ? obj->X_WO.rotation : Eigen::Quaterniond::Identity());
+                      Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
   const world::Aabb box = world::ComputeAabb(*shape, X);
   return world::Shape::Box(box.max.x() - box.min.x() + 2 * clearance,
                            box.max.y() - box.min.y() + 2 * clearance, shape->Height());
@@ -224,14 +225,15 @@ std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string
 
 // the free spot in/on the compartment or fixed object `where`: a compartment that takes one such
 // part (a slot) gives its place point when free; a larger one (a bin) is packed from its floor's
-// corner nearest to `seed`; a support's top face gives the spot nearest to `seed`
+// corner nearest to `seed`; a support's top face gives the spot nearest to `seed`; the part turned
+// to `yaw` (PlacingShape)
 std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::string& where,
                                           const std::string& object, const std::string& type,
-                                          const Eigen::Vector3d& seed,
+                                          double yaw, const Eigen::Vector3d& seed,
                                           const world::RelationOptions& relations) {
   const bool compartment = w.FindCompartment(where).has_value();
   const std::optional<world::Shape> shape =
-      PlacingShape(w, object, type, compartment ? kPlaceClearance : kSupportClearance);
+      PlacingShape(w, object, type, yaw, compartment ? kPlaceClearance : kSupportClearance);
   if (!shape) return std::nullopt;
   const world::Aabb own = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
   const Eigen::Vector2d size = (own.max - own.min).head<2>();
@@ -258,6 +260,7 @@ std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::stri
                                box.max.z());
   return FreeSpot(w, object, *shape, world::Pose(centre), 0.5 * (box.max - box.min).head<2>(),
                   box.max.z(), seed, kCoarseStep, relations);
+}
 
 // x wrapped into (-pi, pi]
 double Wrap(double x) {
@@ -316,7 +319,9 @@ std::optional<Eigen::Vector3d> MeaningPlace(const world::World& w, const languag
     if (where.empty()) where.push_back(kg.place_reference);
     const world::Object* obj = w.FindObject(object);
     const std::string type = obj != nullptr ? obj->type : kg.type;
-    if (auto p = FreeSpotAt(w, where.front(), object, type, kg.place, relations)) return p;
+    if (auto p = FreeSpotAt(w, where.front(), object, type, kg.place_yaw, kg.place, relations)) {
+      return p;
+    }
     if (reason != nullptr) {
       *reason =
           fmt::format("{}: no free place for {} on / in {}", group.name, object, where.front());
@@ -365,7 +370,8 @@ Condition RestatePlaces(const Condition& pre, const std::vector<induction::Knowl
           if (l.atom.args[0].is_symbol() && l.atom.args[0].name() != kg.type) continue;
           if (kg.place_meaning == "on_top") {
             drop = true;
-          } else if (auto p = FreeSpotAt(w, kg.place_reference, "", kg.type, kg.place, relations)) {
+          } else if (auto p = FreeSpotAt(w, kg.place_reference, "", kg.type, kg.place_yaw, kg.place,
+                                         relations)) {
             l.atom.args[1] = Term::Position(*p);
           }
           break;
@@ -376,6 +382,7 @@ Condition RestatePlaces(const Condition& pre, const std::vector<induction::Knowl
     out.push_back(std::move(c));
   }
   return Condition::FromDisjuncts(std::move(out));
+}
 
 double YawPeriod(const world::Shape& shape) {
   if (shape.kind != world::Shape::Kind::kBox) return 0.0;
