@@ -20,6 +20,7 @@
 #include "framework/demo/generate.h"
 #include "framework/dialog/oracle.h"
 #include "framework/dialog/question.h"
+#include "framework/dialog/review.h"
 #include "framework/dialog/session.h"
 #include "framework/dialog/transcript.h"
 #include "framework/execution/execution.h"
@@ -224,15 +225,61 @@ void BindPipeline(py::module_& m) {
                                            "correct it.")
       .def_readonly("items", &dialog::SegmentationQuestion::items)
       .def_readonly("lines", &dialog::SegmentationQuestion::lines, "Figure 8 lines, one per item");
-  py::class_<dialog::SegmentationAnswer>(m, "SegmentationAnswer",
-                                         "Accept, or the corrected sequence (replaces the "
-                                         "proposal).")
-      .def(py::init([](bool accept, std::vector<dialog::ReviewItem> corrected) {
-             return dialog::SegmentationAnswer{accept, std::move(corrected)};
+  py::class_<dialog::SegmentationEdit>(
+      m, "SegmentationEdit",
+      "One correction of the proposal: relabel BO `index` as `bo`, delete BO `index`, insert a BO "
+      "`bo` spanning samples `first`..`last` before BO `index`, or move boundary `index` to "
+      "sample `first` (0-based indices).")
+      .def(py::init([](const std::string& kind, int index, const std::string& bo, int first,
+                       int last) {
+             dialog::SegmentationEdit e;
+             bool known = false;
+             for (dialog::EditKind k : {dialog::EditKind::kRelabel, dialog::EditKind::kInsert,
+                                        dialog::EditKind::kDelete, dialog::EditKind::kMove}) {
+               if (dialog::EditKindName(k) == kind) {
+                 e.kind = k;
+                 known = true;
+               }
+             }
+             if (!known) {
+               throw ConfigError(
+                   fmt::format("SegmentationEdit.kind: expected one of [relabel, insert, delete, "
+                               "move]; got '{}'",
+                               kind));
+             }
+             const auto b = trace::ParseBoKind(bo);
+             if (!b) {
+               throw ConfigError(fmt::format("SegmentationEdit.bo: expected one of [{}]; got '{}'",
+                                             fmt::join(trace::BoNames(), ", "), bo));
+             }
+             e.index = index;
+             e.bo = *b;
+             e.first = first;
+             e.last = last;
+             return e;
            }),
-           py::arg("accept") = true, py::arg("corrected") = std::vector<dialog::ReviewItem>{})
+           py::arg("kind"), py::arg("index"), py::arg("bo") = "transfer", py::arg("first") = -1,
+           py::arg("last") = -1)
+      .def_property_readonly("kind",
+                             [](const dialog::SegmentationEdit& e) {
+                               return std::string(dialog::EditKindName(e.kind));
+                             })
+      .def_readonly("index", &dialog::SegmentationEdit::index)
+      .def_property_readonly(
+          "bo", [](const dialog::SegmentationEdit& e) { return std::string(trace::BoName(e.bo)); })
+      .def_readonly("first", &dialog::SegmentationEdit::first)
+      .def_readonly("last", &dialog::SegmentationEdit::last)
+      .def(py::self == py::self);
+  py::class_<dialog::SegmentationAnswer>(m, "SegmentationAnswer",
+                                         "Accept, or the edits that correct the proposal "
+                                         "(dialog::ReviewEdits' kinds; each edit is one "
+                                         "correction).")
+      .def(py::init([](bool accept, std::vector<dialog::SegmentationEdit> edits) {
+             return dialog::SegmentationAnswer{accept, std::move(edits)};
+           }),
+           py::arg("accept") = true, py::arg("edits") = std::vector<dialog::SegmentationEdit>{})
       .def_readwrite("accept", &dialog::SegmentationAnswer::accept)
-      .def_readwrite("corrected", &dialog::SegmentationAnswer::corrected);
+      .def_readwrite("edits", &dialog::SegmentationAnswer::edits);
 
   py::class_<dialog::VariableChoice>(m, "VariableChoice", "A constant that becomes a variable.")
       .def(py::init([](int constant, std::string variable) {

@@ -218,8 +218,8 @@ TEST(SegmentationReviewTest, ACorrectionWithOtherSpansIsReinstantiatedFromTheTra
       Induce(s.world, wrong, session, options);
       FAIL() << "expected a DataError";
     } catch (const DataError& e) {
-      EXPECT_THAT(e.what(), HasSubstr("without the trace a correction may only change kinds; "
-                                      "expected 31 BOs; got 32"));
+      EXPECT_THAT(e.what(), HasSubstr("without the trace a correction may only relabel BOs; got "
+                                      "an insert, delete or move"));
     }
   }
 }
