@@ -39,6 +39,22 @@ YAML::Node ParseYaml(std::string_view text, std::string_view file_name) {
     throw ParseError(fmt::format("{}: expected YAML text; got a NUL byte",
                                  FormatLocation(file_name, line, column)));
   }
+  // a directive line ("%..."): yaml-cpp ignores an unknown one and the document after it without
+  // "---" (rpd's files never need directives other than %YAML and %TAG)
+  {
+    std::size_t start = 0;
+    for (int line = 1; start <= text.size(); ++line) {
+      const std::size_t end = std::min(text.find('\n', start), text.size());
+      const std::string_view l = text.substr(start, end - start);
+      if (!l.empty() && l[0] == '%' && l.substr(0, 6) != "%YAML " && l.substr(0, 5) != "%TAG ") {
+        throw ParseError(fmt::format("{}: expected a YAML setting; got the directive '{}'",
+                                     FormatLocation(file_name, line, 1),
+                                     l.substr(0, std::min<std::size_t>(l.size(), 40))));
+      }
+      if (end == text.size()) break;
+      start = end + 1;
+    }
+  }
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::ParserException& e) {

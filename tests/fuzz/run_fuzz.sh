@@ -62,6 +62,8 @@ seeds_of() {
 }
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+# leaks inside third-party libraries on malformed input (.ci/lsan.supp: urdfdom)
+export LSAN_OPTIONS="suppressions=${root}/.ci/lsan.supp"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # the experiment target resolves scenario and robot names like rpd run does
 export RPD_DATA_DIR="${root}"
