@@ -85,7 +85,14 @@ class Loader {
   }
 
   // the pre-check: everything urdfdom would reject (or silently default), with positions
-  void CheckXml(const std::string& xml) {
+  void CheckXml(const std::string& text) {
+    // XML reads a lone carriage return as a line end, which TinyXML counts as a line and rpd's
+    // positions do not: as a space (what XML makes of a line end in an attribute value) the rows
+    // and columns TinyXML names are rpd's
+    std::string xml = text;
+    for (std::size_t i = 0; i < xml.size(); ++i) {
+      if (xml[i] == '\r' && (i + 1 == xml.size() || xml[i + 1] != '\n')) xml[i] = ' ';
+    }
     TiXmlDocument doc;
     // byte columns, as every rpd message has them: tabs count one, and no UTF-8 decoding (a
     // malformed multi-byte sequence made TinyXML step over a line end and name a column past it)
