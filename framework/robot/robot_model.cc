@@ -101,20 +101,13 @@ class Loader {
     if (doc.Error()) {
       // TinyXML gives no position when the text ends inside a comment, a tag or an attribute
       // value (a truncated file): name the end of the file
-      // TinyXML also counts a lone carriage return as a line end: a row past the text's lines
-      // (as rpd counts them) is named as the end of the file
-      if (doc.ErrorRow() <= 0 || doc.ErrorRow() > core::LineColumnAt(xml, xml.size()).first) {
+      if (doc.ErrorRow() <= 0) {
         throw ParseError(fmt::format("{}: malformed XML: unexpected end of file (truncated?): {}",
                                      EndOfFile(xml), doc.ErrorDesc()));
       }
-      // a column past the end of its line (TinyXML's line ends include lone carriage returns):
-      // clamped to just past the line's last byte
-      std::size_t start = 0;
-      for (int l = 1; l < doc.ErrorRow(); ++l) start = xml.find('\n', start) + 1;
-      const std::size_t end = std::min(xml.find('\n', start), xml.size());
-      const int column = std::clamp(doc.ErrorCol(), 1, static_cast<int>(end - start) + 1);
       throw ParseError(fmt::format("{}: malformed XML: {}",
-                                   FormatLocation(file_, doc.ErrorRow(), column), doc.ErrorDesc()));
+                                   FormatLocation(file_, doc.ErrorRow(), doc.ErrorCol()),
+                                   doc.ErrorDesc()));
     }
     const TiXmlElement* robot = doc.RootElement();
     if (!robot) {
