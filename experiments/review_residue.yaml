@@ -10,7 +10,7 @@ demonstrations: {training: 10, test: 1, profile: novice}
 segmenter: {kind: tdnn_viterbi}
 oracle: {kind: noisy, error_rate: 0.1}
 review: {boundary_tolerance: 0.3}
-evaluation: {worlds: 4, simulate: false}
+evaluation: {worlds: 4, simulate: true}
 baselines: [full]
 sweep:
   segmenter.kind: [tdnn_viterbi, rules]
