@@ -117,7 +117,14 @@ std::vector<dialog::VariableChoice> ConsoleOracle::AskVariables(
   }
 }
 
+void ConsoleOracle::ShowReask(const dialog::Reask& reask) {
+  if (reask.attempt == 0) return;
+  out_ << fmt::format("your answer was not used: {}\nasked again (re-ask {}):\n", reask.reason,
+                      reask.attempt);
+}
+
 dialog::SegmentationAnswer ConsoleOracle::Answer(const dialog::SegmentationQuestion& q) {
+  ShowReask(q.reask);
   out_ << "segmentation review: the BO sequence found\n";
   for (size_t i = 0; i < q.lines.size(); ++i) {
     out_ << fmt::format("  {:>3}  {}  [{}, {}]\n", i + 1, q.lines[i], q.items[i].first,
@@ -152,6 +159,7 @@ dialog::SegmentationAnswer ConsoleOracle::Answer(const dialog::SegmentationQuest
 }
 
 dialog::IntentionAnswer ConsoleOracle::Answer(const dialog::IntentionQuestion& q) {
+  ShowReask(q.reask);
   out_ << fmt::format("intention, {} ({}): which postcondition atoms did you intend?\n",
                       q.group_name, q.object);
   for (size_t i = 0; i < q.atoms.size(); ++i) {
@@ -165,6 +173,7 @@ dialog::IntentionAnswer ConsoleOracle::Answer(const dialog::IntentionQuestion& q
 }
 
 dialog::CriterionAnswer ConsoleOracle::Answer(const dialog::CriterionQuestion& q) {
+  ShowReask(q.reask);
   out_ << fmt::format("object selection criterion, {} ({}): which literals must stay?\n",
                       q.group_name, q.object);
   for (size_t i = 0; i < q.literals.size(); ++i) {
@@ -178,6 +187,7 @@ dialog::CriterionAnswer ConsoleOracle::Answer(const dialog::CriterionQuestion& q
 }
 
 dialog::LoopAnswer ConsoleOracle::Answer(const dialog::LoopQuestion& q) {
+  ShowReask(q.reask);
   const std::string subject =
       q.group_names.empty() ? "" : q.group_names.front() + "-" + q.group_names.back();
   out_ << fmt::format("loop: {} look like repetitions of\n  {}\n", subject, q.body);

@@ -32,6 +32,8 @@ class ConsoleOracle : public dialog::Oracle {
   dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
 
  private:
+  /// A re-asked question (reask.attempt > 0): says why the previous answer was not used.
+  void ShowReask(const dialog::Reask& reask);
   std::string ReadLine(const std::string& waiting_for);
   std::vector<int> AskNumbers(const std::string& prompt, size_t n, bool allow_all,
                               const std::string& waiting_for);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include <fmt/format.h>
+
 namespace rpd::oracles {
 namespace {
 
@@ -28,7 +30,8 @@ std::vector<dialog::VariableChoice> FlipVariables(const std::vector<dialog::Vari
     });
     bool member = it != vars.end();
     if (core::Bernoulli(rng, p)) member = !member;
-    if (member) out.push_back(it != vars.end() ? *it : dialog::VariableChoice{static_cast<int>(i), names[i]});
+    if (member)
+      out.push_back(it != vars.end() ? *it : dialog::VariableChoice{static_cast<int>(i), names[i]});
   }
   return out;
 }
@@ -38,10 +41,15 @@ std::vector<dialog::VariableChoice> FlipVariables(const std::vector<dialog::Vari
 NoisyOracle::NoisyOracle(const world::Scenario& scenario,
                          std::vector<dialog::ReviewItem> ground_truth,
                          const NoisyOracleOptions& options)
-    : perfect_(scenario, std::move(ground_truth),
-               PerfectOracleOptions{options.position_tolerance}),
-      options_(options),
-      rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy")) {}
+    : perfect_(scenario, std::move(ground_truth), PerfectOracleOptions{options.position_tolerance}),
+      options_(options) {}
+
+core::RandomGenerator NoisyOracle::StreamOf(std::string_view kind, const std::string& subject,
+                                            int attempt) const {
+  return core::DeriveStream(options_.seed,
+                            fmt::format("{}/{}/{}/{}", options_.key, kind, subject, attempt),
+                            "oracle.noisy");
+}
 
 dialog::SegmentationAnswer NoisyOracle::Answer(const dialog::SegmentationQuestion& q) {
   return perfect_.Answer(q);
@@ -49,25 +57,29 @@ dialog::SegmentationAnswer NoisyOracle::Answer(const dialog::SegmentationQuestio
 
 dialog::IntentionAnswer NoisyOracle::Answer(const dialog::IntentionQuestion& q) {
   dialog::IntentionAnswer a = perfect_.Answer(q);
-  a.selected = FlipSet(a.selected, q.atoms.size(), options_.error_rate, rng_);
+  core::RandomGenerator rng = StreamOf("intention", q.group_name, q.reask.attempt);
+  a.selected = FlipSet(a.selected, q.atoms.size(), options_.error_rate, rng);
   if (options_.flip_variables) {
-    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng);
   }
   return a;
 }
 
 dialog::CriterionAnswer NoisyOracle::Answer(const dialog::CriterionQuestion& q) {
   dialog::CriterionAnswer a = perfect_.Answer(q);
-  a.keep = FlipSet(a.keep, q.literals.size(), options_.error_rate, rng_);
+  core::RandomGenerator rng = StreamOf("criterion", q.group_name, q.reask.attempt);
+  a.keep = FlipSet(a.keep, q.literals.size(), options_.error_rate, rng);
   if (options_.flip_variables) {
-    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng);
   }
   return a;
 }
 
 dialog::LoopAnswer NoisyOracle::Answer(const dialog::LoopQuestion& q) {
   dialog::LoopAnswer a = perfect_.Answer(q);
-  if (core::Bernoulli(rng_, options_.error_rate)) {
+  core::RandomGenerator rng =
+      StreamOf("loop", q.group_names.empty() ? "" : q.group_names.front(), q.reask.attempt);
+  if (core::Bernoulli(rng, options_.error_rate)) {
     if (a.accept) {
       a.accept = false;
     } else if (!q.proposal.empty()) {

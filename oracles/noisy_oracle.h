@@ -4,11 +4,15 @@
 // probability `error_rate`: each offered intention atom (selected <-> not), each criterion literal
 // (kept <-> dropped), each offered constant (variable <-> constant, with the suggested name), and
 // the loop's acceptance (a flipped rejection accepts `while <proposal>`; without a proposal it
-// stays rejected). The segmentation review is answered perfectly. The random stream is
-// core::DeriveStream(seed, key, "oracle.noisy"): the same seed and key give the same answers.
+// stays rejected). The segmentation review is answered perfectly. The errors are drawn per ask:
+// each ask has its own stream core::DeriveStream(seed, "KEY/KIND/GROUP/ATTEMPT", "oracle.noisy")
+// (KIND intention / criterion / loop, GROUP the question's (first) group, ATTEMPT its
+// Question::reask.attempt), so a re-asked question is answered anew, the same seed and key give
+// the same answers, and a re-ask does not change the answers to the other questions.
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "framework/core/random.h"
 #include "framework/core/yaml_archive.h"
@@ -47,9 +51,11 @@ class NoisyOracle : public dialog::Oracle {
   dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override;
 
  private:
+  core::RandomGenerator StreamOf(std::string_view kind, const std::string& subject,
+                                 int attempt) const;
+
   PerfectOracle perfect_;
   NoisyOracleOptions options_;
-  core::RandomGenerator rng_;
 };
 
 }  // namespace rpd::oracles

@@ -14,13 +14,13 @@ PerfectOracle::PerfectOracle(const world::Scenario& scenario,
     : scenario_name_(scenario.name()), ground_truth_(std::move(ground_truth)), options_(options) {
   const auto& in = scenario.intention();
   for (size_t i = 0; i < in.goal.size(); ++i) {
-    goal_.push_back(
-        ParseLiteral(in.goal[i], fmt::format("scenario {}: intention.goal[{}]", scenario_name_, i)));
+    goal_.push_back(ParseLiteral(
+        in.goal[i], fmt::format("scenario {}: intention.goal[{}]", scenario_name_, i)));
   }
   for (size_t i = 0; i < in.goal_variables.size(); ++i) {
-    goal_variables_.push_back(ParseTerm(
-        in.goal_variables[i],
-        fmt::format("scenario {}: intention.goal_variables[{}]", scenario_name_, i)));
+    goal_variables_.push_back(
+        ParseTerm(in.goal_variables[i],
+                  fmt::format("scenario {}: intention.goal_variables[{}]", scenario_name_, i)));
   }
   for (size_t i = 0; i < in.criteria.size(); ++i) {
     Criterion c;

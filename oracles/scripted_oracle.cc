@@ -156,20 +156,28 @@ std::vector<dialog::VariableChoice> Variables(const Locator& loc, const YAML::No
   return out;
 }
 
-// the one entry of `list` (under `key`) whose group is `group`; nullptr if none
+// the entry of `list` (under `key`) for `group` at ask `attempt` (1-based): the one with the
+// highest attempt not above it; nullptr if none
 template <typename T>
 const T* FindEntry(const Locator& loc, const YAML::Node& root, const char* key,
-                   const std::vector<T>& list, const std::string& group, size_t* index) {
+                   const std::vector<T>& list, const std::string& group, int attempt,
+                   size_t* index) {
   const T* found = nullptr;
   for (size_t i = 0; i < list.size(); ++i) {
     if (list[i].group != group) continue;
-    if (found) {
-      loc.Fail(root[key][i], fmt::format("{}[{}]", key, i),
-               fmt::format("contradictory answers: {} is answered twice (also by {}[{}])", group,
-                           key, *index));
+    for (size_t j = 0; j < i; ++j) {
+      if (list[j].group == group && list[j].attempt == list[i].attempt) {
+        loc.Fail(root[key][i], fmt::format("{}[{}]", key, i),
+                 fmt::format("contradictory answers: {} is answered twice for attempt {} (also "
+                             "by {}[{}])",
+                             group, list[i].attempt, key, j));
+      }
     }
-    found = &list[i];
-    *index = i;
+    if (list[i].attempt > attempt) continue;
+    if (!found || list[i].attempt > found->attempt) {
+      found = &list[i];
+      *index = i;
+    }
   }
   return found;
 }
@@ -200,8 +208,8 @@ dialog::SegmentationAnswer ScriptedOracle::Answer(const dialog::SegmentationQues
 dialog::IntentionAnswer ScriptedOracle::Answer(const dialog::IntentionQuestion& q) {
   const Locator loc(file_, root_);
   size_t index = 0;
-  const ScriptedIntention* e =
-      FindEntry(loc, root_, "intention", answers_.intention, q.group_name, &index);
+  const ScriptedIntention* e = FindEntry(loc, root_, "intention", answers_.intention, q.group_name,
+                                         q.reask.attempt + 1, &index);
   const std::string subject = fmt::format("{} ({})", q.group_name, q.object);
   if (!e) {
     throw ConfigError(
@@ -220,8 +228,8 @@ dialog::IntentionAnswer ScriptedOracle::Answer(const dialog::IntentionQuestion& 
 dialog::CriterionAnswer ScriptedOracle::Answer(const dialog::CriterionQuestion& q) {
   const Locator loc(file_, root_);
   size_t index = 0;
-  const ScriptedCriterion* e =
-      FindEntry(loc, root_, "criteria", answers_.criteria, q.group_name, &index);
+  const ScriptedCriterion* e = FindEntry(loc, root_, "criteria", answers_.criteria, q.group_name,
+                                         q.reask.attempt + 1, &index);
   const std::string subject = fmt::format("{} ({})", q.group_name, q.object);
   if (!e) {
     throw ConfigError(
@@ -240,9 +248,18 @@ dialog::CriterionAnswer ScriptedOracle::Answer(const dialog::CriterionQuestion& 
 dialog::LoopAnswer ScriptedOracle::Answer(const dialog::LoopQuestion& q) {
   const std::string subject =
       q.group_names.empty() ? std::string("?") : q.group_names.front() + "-" + q.group_names.back();
-  for (size_t i = 0; i < answers_.loops.size(); ++i) {
-    const auto& l = answers_.loops[i];
-    if (l.groups != q.group_names) continue;
+  const ScriptedLoop* best = nullptr;
+  size_t i = 0;
+  for (size_t j = 0; j < answers_.loops.size(); ++j) {
+    const auto& l = answers_.loops[j];
+    if (l.groups != q.group_names || l.attempt > q.reask.attempt + 1) continue;
+    if (!best || l.attempt > best->attempt) {
+      best = &l;
+      i = j;
+    }
+  }
+  if (best) {
+    const auto& l = *best;
     dialog::LoopAnswer a;
     a.accept = l.accept;
     a.kind = l.kind;

@@ -18,14 +18,19 @@
 //   loops:
 //     - {groups: [OG1, OG2, OG3], accept: true, kind: repeat, condition: "not on(?x,tray)"}
 //
+// Re-asks (an answer that failed its check, dialog::Session::AskChecked): an entry may carry
+// `attempt: N` (default 1): it answers the N-th ask of its question (2: the first re-ask). An ask
+// uses the entry of its group (loop: groups) with the highest attempt not above its own, so an
+// entry without later ones answers every re-ask the same way (a user who insists).
+//
 // Reading is strict (core archive): unknown keys, wrong types: `FILE:LINE:COL: key: ...`. When a
 // question is asked, its entry is checked against what the question offers; rpd::ConfigError
 // naming FILE:LINE:COL of the offending item for: an atom, literal or constant that was not
 // offered (the message lists what was); text that is not one literal / term of the planning
 // language; contradictory answers (an item both selected and rejected, kept and dropped, listed
 // twice, a constant given two names, two constants given one name, also across questions, a group
-// answered by two entries); and "FILE: no answer for the intention question about OG3 (cub2)"
-// when an asked question has no entry.
+// answered by two entries for the same attempt); and "FILE: no answer for the intention question
+// about OG3 (cub2)" when an asked question has no entry.
 
 #include <map>
 #include <optional>
@@ -55,9 +60,13 @@ struct ScriptedIntention {
   std::vector<std::string> select;
   std::vector<std::string> reject;
   std::vector<ScriptedVariable> variables;
+  int attempt = 1;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("group", &group, core::Required{}, core::Doc{"OG1, OG2, ..."});
+    a->Visit("attempt", &attempt, core::Range{1, 1e6},
+             core::Doc{"which ask this entry answers: 1 the first, 2 the first re-ask, ...; "
+                       "later asks reuse the entry of the highest attempt below them"});
     a->Visit("select", &select, core::Required{}, core::Doc{"intended atoms"});
     a->Visit("reject", &reject, core::Doc{"atoms explicitly not intended"});
     a->Visit("variables", &variables);
@@ -68,9 +77,13 @@ struct ScriptedCriterion {
   std::vector<std::string> keep;
   std::vector<std::string> drop;
   std::vector<ScriptedVariable> variables;
+  int attempt = 1;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("group", &group, core::Required{});
+    a->Visit("attempt", &attempt, core::Range{1, 1e6},
+             core::Doc{"which ask this entry answers: 1 the first, 2 the first re-ask, ...; "
+                       "later asks reuse the entry of the highest attempt below them"});
     a->Visit("keep", &keep, core::Required{}, core::Doc{"literals of the criterion that stay"});
     a->Visit("drop", &drop, core::Doc{"literals explicitly dropped"});
     a->Visit("variables", &variables);
@@ -81,9 +94,13 @@ struct ScriptedLoop {
   bool accept = true;
   std::string kind = "repeat";
   std::string condition;
+  int attempt = 1;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("groups", &groups, core::Required{});
+    a->Visit("attempt", &attempt, core::Range{1, 1e6},
+             core::Doc{"which ask this entry answers: 1 the first, 2 the first re-ask, ...; "
+                       "later asks reuse the entry of the highest attempt below them"});
     a->Visit("accept", &accept);
     a->Visit("kind", &kind, core::OneOf{{"while", "repeat"}});
     a->Visit("condition", &condition);

@@ -51,6 +51,8 @@ void AddInduceCommand(CLI::App& app) {
       oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
   static double error_rate = 0.1;
   static std::uint64_t seed = 0;
+  static int max_reasks = 2;
+  static bool no_checks = false;
   cmd->add_option("--scenario", scenario_path,
                   "scenario name or file (world, script, true intention)")
       ->required();
@@ -74,6 +76,13 @@ void AddInduceCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", seed, "noisy: seed of its random stream");
   cmd->add_option("--answers", answers, "scripted: the YAML answers file");
+  cmd->add_option("--max-reasks", max_reasks,
+                  "re-asks of one question whose answers fail their check before the induction "
+                  "refuses (default 2)")
+      ->check(CLI::Range(0, 100));
+  cmd->add_flag("--no-answer-checks", no_checks,
+                "use every answer unchecked (default: check each against the demonstration and "
+                "the earlier answers, and ask again with the reason)");
   cmd->add_option("--transcript", transcript_path, "write the dialog transcript (YAML)");
   cmd->add_option("-o,--output", output, "plan file to write (text format)")->required();
   cmd->add_option("--kb", kb_dir, "also store the plan in this knowledge base directory");
@@ -116,7 +125,10 @@ void AddInduceCommand(CLI::App& app) {
     auto oracle =
         oracles::MakeInductionOracle({oracle_kind, error_rate, seed, scenario.name(), answers},
                                      scenario, truth, std::cin, std::cerr);
-    dialog::Session session(*oracle);
+    dialog::SessionOptions session_options;
+    session_options.max_reasks = max_reasks;
+    dialog::Session session(*oracle, session_options);
+    options.check_answers = !no_checks;
     const induction::InductionResult r =
         induction::Induce(scenario.world, bos, session, options, segmented ? &*segmented : nullptr);
     if (!transcript_path.empty()) dialog::SaveTranscript(session.transcript(), transcript_path);
@@ -142,8 +154,9 @@ void AddInduceCommand(CLI::App& app) {
     std::printf("precondition (Figure 13), %zu disjunct%s:\n  %s\n", r.plan.precondition.size(),
                 r.plan.precondition.size() == 1 ? "" : "s",
                 language::FormatConditionMultiline(r.plan.precondition, "  ").c_str());
-    std::printf("dialog (%s): %d questions, %d items answered, %d corrections\n",
-                oracle->name().c_str(), cost.questions, cost.items_answered, cost.corrections);
+    std::printf("dialog (%s): %d questions, %d items answered, %d corrections, %d re-asks\n",
+                oracle->name().c_str(), cost.questions, cost.items_answered, cost.corrections,
+                cost.reasks);
     core::WriteFileAtomically(output, language::FormatPlanFile(r.plan.plans));
     if (!kb_dir.empty()) {
       induction::KnowledgeBase kb(kb_dir);

@@ -16,4 +16,13 @@ std::string_view QuestionKindName(QuestionKind kind) {
   return "?";
 }
 
+std::vector<std::string> QuestionKindNames() {
+  std::vector<std::string> out;
+  for (QuestionKind k : {QuestionKind::kSegmentation, QuestionKind::kIntention,
+                         QuestionKind::kCriterion, QuestionKind::kLoop}) {
+    out.emplace_back(QuestionKindName(k));
+  }
+  return out;
+}
+
 }  // namespace rpd::dialog

@@ -24,6 +24,17 @@ namespace rpd::dialog {
 /// The kinds of question, named "segmentation", "intention", "criterion", "loop" in files.
 enum class QuestionKind { kSegmentation, kIntention, kCriterion, kLoop };
 std::string_view QuestionKindName(QuestionKind kind);
+/// Every kind's name, in enum order (what a transcript's `kind` may be).
+std::vector<std::string> QuestionKindNames();
+
+/// How often a question has been asked: the Session sets it when it asks again because the
+/// previous answer failed its check (framework/dialog/session.h, Session::AskChecked). Oracles
+/// may use it: the noisy one draws a fresh answer per attempt, the console shows the reason, the
+/// scripted one reads the entry for that attempt.
+struct Reask {
+  int attempt = 0;     ///< 0: the first ask; n: the n-th re-ask
+  std::string reason;  ///< why the previous answer was not used (empty on the first ask)
+};
 
 /// One BO of a segmentation as the review shows it: its kind and its span of trace samples
 /// (inclusive; -1 when unknown).
@@ -39,6 +50,7 @@ struct SegmentationQuestion {
   std::vector<ReviewItem> items;
   /// One line per item in the seed's Figure 8 form (for display), same size as `items`.
   std::vector<std::string> lines;
+  Reask reask;
 };
 /// Accept, or give the corrected sequence (which replaces the proposal entirely).
 struct SegmentationAnswer {
@@ -56,6 +68,7 @@ struct IntentionQuestion {
   std::vector<language::Term> constants;
   /// A variable name proposed for each constant (same size as `constants`, without '?').
   std::vector<std::string> suggested_names;
+  Reask reask;
 };
 /// A constant that becomes a variable.
 struct VariableChoice {
@@ -78,6 +91,7 @@ struct CriterionQuestion {
   std::vector<language::Literal> literals;
   std::vector<language::Term> constants;     // constants that could become variables
   std::vector<std::string> suggested_names;  // one per constant, without '?'
+  Reask reask;
 };
 struct CriterionAnswer {
   std::vector<int> keep;  // indices into literals, increasing, unique
@@ -91,6 +105,7 @@ struct LoopQuestion {
   std::string body;                      // the generalized body, in the text format (for display)
   std::string proposal;                  // the proposed end condition (text format), may be empty
   std::string object_type;
+  Reask reask;
 };
 struct LoopAnswer {
   bool accept = false;

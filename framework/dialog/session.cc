@@ -117,84 +117,137 @@ void ValidateAnswer(const LoopQuestion& q, const LoopAnswer& a, const std::strin
   }
 }
 
-Session::Session(Oracle& oracle) : oracle_(oracle) { transcript_.oracle = oracle.name(); }
+namespace {
 
-SegmentationAnswer Session::Ask(const SegmentationQuestion& q) {
-  SegmentationAnswer a = oracle_.Answer(q);
-  ValidateAnswer(q, a, oracle_.name() + " oracle");
+// the transcript entry of an answer (also normalizes it: indices in increasing order)
+TranscriptEntry Record(const SegmentationQuestion& q, SegmentationAnswer* a) {
   TranscriptEntry e;
   e.kind = "segmentation";
   e.subject = "BO sequence";
   e.offered = q.lines;
   e.items_answered = static_cast<int>(q.items.size());
-  if (a.accept) {
+  if (a->accept) {
     e.answer = {"accept"};
   } else {
-    for (const auto& item : a.corrected) {
+    for (const auto& item : a->corrected) {
       e.answer.push_back(
           fmt::format("{} [{}, {}]", trace::BoName(item.kind), item.first, item.last));
     }
-    const size_t n = std::max(q.items.size(), a.corrected.size());
+    const size_t n = std::max(q.items.size(), a->corrected.size());
     for (size_t i = 0; i < n; ++i) {
-      if (i >= q.items.size() || i >= a.corrected.size() || !(q.items[i] == a.corrected[i])) {
+      if (i >= q.items.size() || i >= a->corrected.size() || !(q.items[i] == a->corrected[i])) {
         ++e.corrections;
       }
     }
   }
-  transcript_.Add(std::move(e));
-  return a;
+  return e;
 }
 
-IntentionAnswer Session::Ask(const IntentionQuestion& q) {
-  IntentionAnswer a = oracle_.Answer(q);
-  ValidateAnswer(q, a, oracle_.name() + " oracle");
-  std::sort(a.selected.begin(), a.selected.end());
+TranscriptEntry Record(const IntentionQuestion& q, IntentionAnswer* a) {
+  std::sort(a->selected.begin(), a->selected.end());
   TranscriptEntry e;
   e.kind = "intention";
   e.subject = fmt::format("{} ({})", q.group_name, q.object);
   e.offered = LiteralTexts(q.atoms);
-  e.answer = {Numbers(a.selected)};
-  for (auto& v : VariableTexts(a.variables, q.constants)) e.answer.push_back(v);
-  e.items_answered = static_cast<int>(q.atoms.size() + a.variables.size());
-  e.corrections = static_cast<int>(q.atoms.size() - a.selected.size() + a.variables.size());
-  transcript_.Add(std::move(e));
-  return a;
+  e.answer = {Numbers(a->selected)};
+  for (auto& v : VariableTexts(a->variables, q.constants)) e.answer.push_back(v);
+  e.items_answered = static_cast<int>(q.atoms.size() + a->variables.size());
+  e.corrections = static_cast<int>(q.atoms.size() - a->selected.size() + a->variables.size());
+  return e;
 }
 
-CriterionAnswer Session::Ask(const CriterionQuestion& q) {
-  CriterionAnswer a = oracle_.Answer(q);
-  ValidateAnswer(q, a, oracle_.name() + " oracle");
-  std::sort(a.keep.begin(), a.keep.end());
+TranscriptEntry Record(const CriterionQuestion& q, CriterionAnswer* a) {
+  std::sort(a->keep.begin(), a->keep.end());
   TranscriptEntry e;
   e.kind = "criterion";
   e.subject = fmt::format("{} ({})", q.group_name, q.object);
   e.offered = LiteralTexts(q.literals);
-  e.answer = {Numbers(a.keep)};
-  for (auto& v : VariableTexts(a.variables, q.constants)) e.answer.push_back(v);
-  e.items_answered = static_cast<int>(q.literals.size() + a.variables.size());
-  e.corrections = static_cast<int>(q.literals.size() - a.keep.size() + a.variables.size());
-  transcript_.Add(std::move(e));
-  return a;
+  e.answer = {Numbers(a->keep)};
+  for (auto& v : VariableTexts(a->variables, q.constants)) e.answer.push_back(v);
+  e.items_answered = static_cast<int>(q.literals.size() + a->variables.size());
+  e.corrections = static_cast<int>(q.literals.size() - a->keep.size() + a->variables.size());
+  return e;
 }
 
-LoopAnswer Session::Ask(const LoopQuestion& q) {
-  LoopAnswer a = oracle_.Answer(q);
-  ValidateAnswer(q, a, oracle_.name() + " oracle");
+TranscriptEntry Record(const LoopQuestion& q, LoopAnswer* a) {
   TranscriptEntry e;
   e.kind = "loop";
   e.subject = q.group_names.empty() ? "" : q.group_names.front() + "-" + q.group_names.back();
   e.offered = {q.body, q.proposal};
-  if (a.accept) {
-    e.answer = {"accept", a.kind, a.condition};
+  if (a->accept) {
+    e.answer = {"accept", a->kind, a->condition};
     e.items_answered = 2;
-    e.corrections = a.condition == q.proposal ? 0 : 1;
+    e.corrections = a->condition == q.proposal ? 0 : 1;
   } else {
     e.answer = {"reject"};
     e.items_answered = 1;
     e.corrections = 1;
   }
-  transcript_.Add(std::move(e));
-  return a;
+  return e;
+}
+
+}  // namespace
+
+Session::Session(Oracle& oracle, SessionOptions options) : oracle_(oracle), options_(options) {
+  if (options_.max_reasks < 0) {
+    throw ConfigError(
+        fmt::format("dialog: max_reasks: expected 0 or more; got {}", options_.max_reasks));
+  }
+  transcript_.oracle = oracle.name();
+}
+
+template <class Q, class A>
+std::optional<A> Session::AskLoop(Q q, const AnswerCheck<Q, A>& check) {
+  const std::string who = oracle_.name() + " oracle";
+  for (int attempt = 0;; ++attempt) {
+    q.reask.attempt = attempt;
+    A a = oracle_.Answer(q);
+    ValidateAnswer(q, a, who);
+    TranscriptEntry e = Record(q, &a);
+    const std::string reason = check ? check(q, a) : std::string();
+    if (reason.empty()) {
+      transcript_.Add(std::move(e));
+      return a;
+    }
+    const std::string what = e.kind + " " + e.subject;
+    e.rejected = reason;
+    transcript_.Add(std::move(e));
+    if (attempt >= options_.max_reasks) {
+      transcript_.refused = fmt::format(
+          "{}: no answer passed its check in {} asks (at most {} re-asks); the last: {}", what,
+          attempt + 1, options_.max_reasks, reason);
+      return std::nullopt;
+    }
+    q.reask.reason = reason;
+  }
+}
+
+SegmentationAnswer Session::Ask(const SegmentationQuestion& q) {
+  return *AskLoop<SegmentationQuestion, SegmentationAnswer>(q, {});
+}
+IntentionAnswer Session::Ask(const IntentionQuestion& q) {
+  return *AskLoop<IntentionQuestion, IntentionAnswer>(q, {});
+}
+CriterionAnswer Session::Ask(const CriterionQuestion& q) {
+  return *AskLoop<CriterionQuestion, CriterionAnswer>(q, {});
+}
+LoopAnswer Session::Ask(const LoopQuestion& q) { return *AskLoop<LoopQuestion, LoopAnswer>(q, {}); }
+
+std::optional<SegmentationAnswer> Session::AskChecked(
+    SegmentationQuestion q, const AnswerCheck<SegmentationQuestion, SegmentationAnswer>& check) {
+  return AskLoop(std::move(q), check);
+}
+std::optional<IntentionAnswer> Session::AskChecked(
+    IntentionQuestion q, const AnswerCheck<IntentionQuestion, IntentionAnswer>& check) {
+  return AskLoop(std::move(q), check);
+}
+std::optional<CriterionAnswer> Session::AskChecked(
+    CriterionQuestion q, const AnswerCheck<CriterionQuestion, CriterionAnswer>& check) {
+  return AskLoop(std::move(q), check);
+}
+std::optional<LoopAnswer> Session::AskChecked(LoopQuestion q,
+                                              const AnswerCheck<LoopQuestion, LoopAnswer>& check) {
+  return AskLoop(std::move(q), check);
 }
 
 }  // namespace rpd::dialog

@@ -65,12 +65,19 @@ struct OracleSettings {
 struct DialogSettings {
   bool segmentation_review = true;
   bool loops = true;
+  bool check_answers = true;
+  int max_reasks = 2;
 
   template <class A>
   void Serialize(A* a) {
     a->Visit("segmentation_review", &segmentation_review,
              core::Doc{"ask the segmentation review first when the input came from a segmenter"});
     a->Visit("loops", &loops, core::Doc{"propose loops over repeated groups"});
+    a->Visit("check_answers", &check_answers,
+             core::Doc{"check each answer against the demonstration and the earlier answers; "
+                       "a failed check re-asks"});
+    a->Visit("max_reasks", &max_reasks, core::Range{0, 100},
+             core::Doc{"re-asks of one question before the induction refuses"});
   }
 };
 

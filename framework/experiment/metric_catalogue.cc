@@ -49,6 +49,19 @@ const std::vector<MetricInfo>& MetricCatalogue() {
       {"dialog_questions", K::kValue, "", "questions", "questions the dialog asked"},
       {"dialog_items", K::kValue, "", "items", "items the user answered"},
       {"dialog_corrections", K::kValue, "", "corrections", "corrections the user made"},
+      // one dialog_reasks_KIND per dialog::QuestionKindNames() entry (a new question kind adds
+      // its own)
+      {"dialog_reasks", K::kValue, "", "re-asks",
+       "questions asked again because the answer failed its check (also in questions)"},
+      {"dialog_reasks_segmentation", K::kValue, "", "re-asks (segm.)",
+       "re-asks of the segmentation review"},
+      {"dialog_reasks_intention", K::kValue, "", "re-asks (intention)",
+       "re-asks of intention questions"},
+      {"dialog_reasks_criterion", K::kValue, "", "re-asks (criterion)",
+       "re-asks of object selection criterion questions"},
+      {"dialog_reasks_loop", K::kValue, "", "re-asks (loop)", "re-asks of loop questions"},
+      {"dialog_refused", K::kRate, "", "dialog refused",
+       "the induction refused: an answer still failed its check after the last re-ask"},
   };
   return kCatalogue;
 }

@@ -115,6 +115,7 @@ struct Induced {
   std::string reason;
   induction::InducedPlan plan;
   DialogCost cost;
+  dialog::Transcript transcript;
 };
 
 Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& config,
@@ -128,10 +129,13 @@ Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& confi
       oracles::MakeInductionOracle({oracle_kind, config.oracle.error_rate,
                                     core::DeriveSeed(seed, "", "oracle"), "induction", answers},
                                    scenario, truth, no_input, std::cerr);
-  dialog::Session session(*o);
+  dialog::SessionOptions session_options;
+  session_options.max_reasks = config.dialog.max_reasks;
+  dialog::Session session(*o, session_options);
   induction::InductionOptions options;
   options.review_segmentation = segmented != nullptr && config.dialog.segmentation_review;
   options.detect_loops = config.dialog.loops;
+  options.check_answers = config.dialog.check_answers;
   const induction::InductionResult r =
       induction::Induce(scenario.world, bos, session, options, segmented);
   Induced out;
@@ -140,7 +144,17 @@ Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& confi
   out.plan = r.plan;
   const auto& c = session.transcript().cost;
   out.cost = {c.questions, c.items_answered, c.corrections};
+  out.transcript = session.transcript();
   return out;
+}
+
+// the dialog's re-asks (all, and per question kind) and whether it refused
+void AddDialogMetrics(const dialog::Transcript& transcript, SystemResult* result) {
+  result->metrics["dialog_reasks"] = transcript.cost.reasks;
+  for (const std::string& kind : dialog::QuestionKindNames()) {
+    result->metrics["dialog_reasks_" + kind] = transcript.ReasksOf(kind);
+  }
+  result->metrics["dialog_refused"] = transcript.refused ? 1.0 : 0.0;
 }
 
 // metrics of an induced plan that need no robot
@@ -314,8 +328,16 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     const std::string oracle_kind = s.system == "no_dialog" ? "accept_all" : config.oracle.kind;
     const Induced induced = InduceWith(oracle_kind, config, *scenario, bos, truth, segmented, seed);
     s.dialog_cost = induced.cost;
+    AddDialogMetrics(induced.transcript, &s);
     AddPlanMetrics(induced, scenario->world, &s);
-    if (!induced.ok) continue;
+    if (!induced.ok) {
+      // no plan (the dialog refused, ...): the system moves nothing, so it refuses every test
+      // world; feasible ones count as failures, infeasible ones as correct refusals
+      outcomes.resize(worlds.size());
+      for (auto& o : outcomes) o.reason = "no plan was induced: " + induced.reason;
+      AddExecutionMetrics(outcomes, worlds, &s);
+      continue;
+    }
     const std::vector<execution::ExecutablePlan> plans = {
         execution::FromStored(induction::MakeStoredPlan(induced.plan, scenario->world,
                                                         scenario->name(), scenario->name()))};

@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
-#include "framework/experiment/metric_catalogue.h"
 #include "framework/core/safe_path.h"
+#include "framework/experiment/metric_catalogue.h"
 
 #ifdef RPD_HAVE_PLPLOT
 #include <plplot/plstream.h>

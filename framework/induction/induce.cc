@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "framework/core/error.h"
+#include "framework/induction/answer_check.h"
 #include "framework/language/literal_index.h"
 #include "framework/language/text_format.h"
 
@@ -105,6 +106,11 @@ struct Replacements {
   Conjunction Apply(Conjunction c) const {
     for (const auto& [from, to] : pairs) c = language::ReplaceTerm(c, from, to);
     return c;
+  }
+  NamedConstants Named() const {
+    NamedConstants out;
+    for (const auto& [from, to] : pairs) out.emplace_back(from, to.name());
+    return out;
   }
   Term Apply(const Term& t) const {
     for (const auto& [from, to] : pairs) {
@@ -319,6 +325,12 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
   const int n = static_cast<int>(groups.size());
   Namer namer;
   Replacements replace;
+  std::optional<AnswerChecker> checker;
+  if (options.check_answers) checker.emplace(initial, bos, plan.forward, fo);
+  const auto refuse = [&]() {
+    result.reason = "the dialog refused: " + session.refusal();
+    return result;
+  };
 
   // 3. intention
   Conjunction intention;
@@ -335,7 +347,15 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
     }
     q.constants = Constants(q.atoms);
     for (const auto& c : q.constants) q.suggested_names.push_back(namer.Suggest(c));
-    const dialog::IntentionAnswer a = session.Ask(q);
+    dialog::AnswerCheck<dialog::IntentionQuestion, dialog::IntentionAnswer> check;
+    if (checker) {
+      check = [&](const dialog::IntentionQuestion& q, const dialog::IntentionAnswer& a) {
+        return checker->Intention(q, a, replace.Named());
+      };
+    }
+    const std::optional<dialog::IntentionAnswer> answer = session.AskChecked(q, check);
+    if (!answer) return refuse();
+    const dialog::IntentionAnswer& a = *answer;
     for (int i : a.selected) intention.push_back(q.atoms[i]);
     for (const auto& v : a.variables) replace.Add(q.constants[v.constant], v.variable);
   }
@@ -365,7 +385,15 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
       q.literals = groups[k].criterion;
       q.constants = Constants(q.literals);
       for (const auto& c : q.constants) q.suggested_names.push_back(namer.Suggest(c));
-      const dialog::CriterionAnswer a = session.Ask(q);
+      dialog::AnswerCheck<dialog::CriterionQuestion, dialog::CriterionAnswer> check;
+      if (checker) {
+        check = [&](const dialog::CriterionQuestion& q, const dialog::CriterionAnswer& a) {
+          return checker->Criterion(q, a, replace.Named());
+        };
+      }
+      const std::optional<dialog::CriterionAnswer> answer = session.AskChecked(q, check);
+      if (!answer) return refuse();
+      const dialog::CriterionAnswer& a = *answer;
       kept.clear();
       std::set<int> keep(a.keep.begin(), a.keep.end());
       for (size_t i = 0; i < q.literals.size(); ++i) {
@@ -506,7 +534,15 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
         q.body =
             fmt::format("{}: pre: {} post: {}", groups[k0].name,
                         language::FormatConjunction(*pre_g), language::FormatConjunction(*post_g));
-        const dialog::LoopAnswer a = session.Ask(q);
+        dialog::AnswerCheck<dialog::LoopQuestion, dialog::LoopAnswer> check;
+        if (checker) {
+          check = [&](const dialog::LoopQuestion& q, const dialog::LoopAnswer& a) {
+            return checker->Loop(q, a);
+          };
+        }
+        const std::optional<dialog::LoopAnswer> answer = session.AskChecked(q, check);
+        if (!answer) return refuse();
+        const dialog::LoopAnswer& a = *answer;
         if (a.accept) {
           InducedLoop loop;
           loop.groups = q.groups;

@@ -70,6 +70,10 @@ struct InductionOptions {
   bool ask_criteria = true;
   /// Look for loops (step 6).
   bool detect_loops = true;
+  /// Check each answer against the demonstration and the earlier answers before it is used
+  /// (framework/induction/answer_check.h); a failed check re-asks (dialog::SessionOptions::
+  /// max_reasks bounds the re-asks), and the induction refuses when the bound is reached.
+  bool check_answers = true;
   /// Shortest run of groups offered as a loop.
   int min_loop_groups = 2;
   /// Name of the induced plan.
@@ -104,7 +108,8 @@ struct InducedPlan {
   const language::Operator& main() const { return plans.plans.front(); }
 };
 
-/// An expected outcome: ok, or why no plan was induced (not segmentable, no object at a grip).
+/// An expected outcome: ok, or why no plan was induced (not segmentable, no object at a grip, the
+/// dialog refused: "the dialog refused: intention OG3 (cub2): no answer passed its check ...").
 struct InductionResult {
   bool ok = false;
   std::string reason;

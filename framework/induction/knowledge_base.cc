@@ -85,9 +85,10 @@ bool IsPlanName(const std::string& s) {
 StoredPlan MakeStoredPlan(const InducedPlan& plan, const world::World& world,
                           const std::string& name, const std::string& scenario) {
   if (!IsPlanName(name)) {
-    throw DataError(fmt::format("knowledge base: expected a plan name (a letter, then letters, "
-                                "digits or _); got '{}'",
-                                name));
+    throw DataError(
+        fmt::format("knowledge base: expected a plan name (a letter, then letters, "
+                    "digits or _); got '{}'",
+                    name));
   }
   Objectify obj;
   for (const auto& o : world.objects()) {
