@@ -9,6 +9,7 @@ namespace rpd::dialog {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // answers with whatever it is told to
 struct Canned : Oracle {
@@ -94,6 +95,97 @@ TEST(SessionTest, InvalidAnswersAreDataErrors) {
 TEST(TranscriptTest, MalformedFileIsAConfigError) {
   EXPECT_THAT([] { core::LoadYamlString<Transcript>("entries:\n  - kind: chat\n", "t.yaml"); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("t.yaml:2:11: entries[0].kind")));
+}
+
+// answers the n-th ask of a question with answers[n] (the last one for later asks) and records the
+// re-ask information it was given
+struct Sequence : Oracle {
+  std::vector<IntentionAnswer> answers;
+  std::vector<Reask> seen;
+  std::string name() const override { return "sequence"; }
+  SegmentationAnswer Answer(const SegmentationQuestion&) override { return {}; }
+  IntentionAnswer Answer(const IntentionQuestion& q) override {
+    seen.push_back(q.reask);
+    return answers[std::min<size_t>(static_cast<size_t>(q.reask.attempt), answers.size() - 1)];
+  }
+  CriterionAnswer Answer(const CriterionQuestion&) override { return {}; }
+  LoopAnswer Answer(const LoopQuestion&) override { return {}; }
+};
+
+// passes answers that select item 1 (index 0)
+std::string NeedsFirst(const IntentionQuestion&, const IntentionAnswer& a) {
+  return !a.selected.empty() && a.selected[0] == 0 ? "" : "item 1 must be chosen";
+}
+
+TEST(SessionTest, AFailedCheckReasksWithTheReasonAndCountsIt) {
+  Sequence oracle;
+  oracle.answers = {{{1}, {}}, {{2}, {}}, {{0, 1}, {}}};
+  Session session(oracle);
+  const std::optional<IntentionAnswer> a = session.AskChecked(Question(), NeedsFirst);
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(a->selected, (std::vector<int>{0, 1}));
+  ASSERT_EQ(oracle.seen.size(), 3u);
+  EXPECT_EQ(oracle.seen[0].attempt, 0);
+  EXPECT_EQ(oracle.seen[0].reason, "");
+  EXPECT_EQ(oracle.seen[1].attempt, 1);
+  EXPECT_EQ(oracle.seen[1].reason, "item 1 must be chosen");
+  EXPECT_EQ(oracle.seen[2].attempt, 2);
+  const Transcript& t = session.transcript();
+  ASSERT_EQ(t.entries.size(), 3u);  // every ask is recorded and costs a question
+  EXPECT_EQ(t.entries[0].rejected, "item 1 must be chosen");
+  EXPECT_EQ(t.entries[1].rejected, "item 1 must be chosen");
+  EXPECT_FALSE(t.entries[2].rejected.has_value());
+  EXPECT_EQ(t.cost.questions, 3);
+  EXPECT_EQ(t.cost.reasks, 2);
+  EXPECT_EQ(t.ReasksOf("intention"), 2);
+  EXPECT_EQ(t.ReasksOf("criterion"), 0);
+  EXPECT_FALSE(session.refused());
+  // the rejected answers and the re-ask count survive the YAML round trip
+  const std::string yaml = FormatTranscript(t);
+  EXPECT_THAT(yaml, HasSubstr("rejected: item 1 must be chosen"));
+  EXPECT_THAT(yaml, Not(HasSubstr("refused")));
+  const Transcript back = core::LoadYamlString<Transcript>(yaml, "t.yaml");
+  EXPECT_EQ(back.cost, t.cost);
+  EXPECT_EQ(back.entries[1].rejected, t.entries[1].rejected);
+  EXPECT_FALSE(back.entries[2].rejected.has_value());
+}
+
+TEST(SessionTest, TheReaskBoundRefusesWithTheReason) {
+  Sequence oracle;
+  oracle.answers = {{{1}, {}}};  // insists
+  Session session(oracle, SessionOptions{1});
+  EXPECT_FALSE(session.AskChecked(Question(), NeedsFirst).has_value());
+  EXPECT_EQ(oracle.seen.size(), 2u);  // the first ask and one re-ask
+  EXPECT_TRUE(session.refused());
+  EXPECT_EQ(session.refusal(),
+            "intention OG1 (cyl1): no answer passed its check in 2 asks (at most 1 re-asks); the "
+            "last: item 1 must be chosen");
+  const Transcript& t = session.transcript();
+  EXPECT_EQ(t.cost.questions, 2);
+  EXPECT_EQ(t.cost.reasks, 1);
+  EXPECT_EQ(t.ReasksOf("intention"), 1);
+  EXPECT_THAT(FormatTranscript(t), HasSubstr("refused: "));
+  // no re-asks at all: the first failed answer refuses
+  Sequence once;
+  once.answers = {{{1}, {}}};
+  Session strict(once, SessionOptions{0});
+  EXPECT_FALSE(strict.AskChecked(Question(), NeedsFirst).has_value());
+  EXPECT_EQ(once.seen.size(), 1u);
+  EXPECT_EQ(strict.transcript().cost.reasks, 0);
+  // the default bound is 2 re-asks
+  EXPECT_EQ(SessionOptions{}.max_reasks, 2);
+  EXPECT_THROW(Session(once, SessionOptions{-1}), ConfigError);
+}
+
+TEST(SessionTest, WithoutACheckEveryValidAnswerIsUsed) {
+  Sequence oracle;
+  oracle.answers = {{{1}, {}}};
+  Session session(oracle);
+  EXPECT_TRUE(session.AskChecked(Question(), {}).has_value());
+  EXPECT_EQ(session.transcript().cost.reasks, 0);
+  // an invalid answer is still an error, not a re-ask
+  oracle.answers = {{{7}, {}}};
+  EXPECT_THROW(session.AskChecked(Question(), NeedsFirst), DataError);
 }
 
 }  // namespace

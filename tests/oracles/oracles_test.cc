@@ -28,10 +28,14 @@ world::Scenario PaperCase() {
   return world::LoadScenario(std::string(RPD_SOURCE_DIR) + "/datasets/scenarios/paper_case.yaml");
 }
 
+// the answers are used unchecked: these tests are about reading them (the checks are tested in
+// tests/induction/answer_check_test.cc)
 void Induce(dialog::Oracle& oracle) {
   const world::Scenario s = PaperCase();
   dialog::Session session(oracle);
-  induction::Induce(s.world, induction::GroundTruthFromScenario(s), session);
+  induction::InductionOptions options;
+  options.check_answers = false;
+  induction::Induce(s.world, induction::GroundTruthFromScenario(s), session, options);
 }
 
 std::string ErrorOf(const std::string& answers) {
@@ -82,6 +86,47 @@ TEST(ScriptedOracleTest, ContradictoryAnswersAreErrors) {
                       "    select: [\"in(cyl1,shelf9)\", \"in(cyl1, shelf9)\"]\n"),
               HasSubstr("intention[0].select[1]: contradictory answers: 'in(cyl1, shelf9)' is "
                         "listed twice"));
+}
+
+// `attempt: N` answers the N-th ask of a question; later asks reuse the highest attempt below
+TEST(ScriptedOracleTest, AttemptsAnswerTheReasks) {
+  ScriptedOracle oracle(
+      "intention:\n"
+      "  - {group: OG1, select: [\"in(cyl1,shelf9)\"]}\n"
+      "  - {group: OG1, attempt: 3, select: []}\n"
+      "loops:\n"
+      "  - {groups: [OG1, OG2], accept: false}\n"
+      "  - {groups: [OG1, OG2], attempt: 2, accept: true, kind: while, condition: "
+      "\"on(?c,tray)\"}\n",
+      "answers.yaml");
+  dialog::IntentionQuestion q;
+  q.group_name = "OG1";
+  q.object = "cyl1";
+  q.atoms = {ParseLiteral("in(cyl1,shelf9)", "atom")};
+  const std::vector<std::vector<int>> expected = {{0}, {0}, {}, {}, {}};
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    q.reask.attempt = attempt;
+    EXPECT_EQ(oracle.Answer(q).selected, expected[attempt]) << "attempt " << attempt;
+  }
+  dialog::LoopQuestion lq;
+  lq.group_names = {"OG1", "OG2"};
+  EXPECT_FALSE(oracle.Answer(lq).accept);
+  lq.reask.attempt = 1;
+  EXPECT_TRUE(oracle.Answer(lq).accept);
+  lq.reask.attempt = 4;
+  EXPECT_EQ(oracle.Answer(lq).condition, "on(?c,tray)");
+  // only a later attempt: the first ask has no answer
+  ScriptedOracle late("intention:\n  - {group: OG1, attempt: 2, select: []}\n", "answers.yaml");
+  q.reask.attempt = 0;
+  EXPECT_THROW(late.Answer(q), ConfigError);
+  // two entries for one attempt contradict each other
+  EXPECT_THAT(ErrorOf("intention:\n"
+                      "  - {group: OG1, select: []}\n"
+                      "  - {group: OG1, attempt: 1, select: []}\n"),
+              HasSubstr("answers.yaml:3:5: intention[1]: contradictory answers: OG1 is answered "
+                        "twice for attempt 1 (also by intention[0])"));
+  EXPECT_THAT(ErrorOf("intention:\n  - {group: OG1, attempt: 0, select: []}\n"),
+              HasSubstr("answers.yaml:2:"));
 }
 
 TEST(ScriptedOracleTest, MissingAnswerIsAnError) {
@@ -182,7 +227,9 @@ TEST(ScriptedOracleTest, ALoopQuestionWithoutAnAnswerIsAnError) {
   try {
     ScriptedOracle oracle(answers, "answers.yaml");
     dialog::Session session(oracle);
-    induction::Induce(s.world, induction::GroundTruthFromScenario(s), session);
+    induction::InductionOptions options;
+    options.check_answers = false;  // the intention names no type: it would be asked again
+    induction::Induce(s.world, induction::GroundTruthFromScenario(s), session, options);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("answers.yaml: no answer for the loop question about OG1-OG3"));
@@ -333,6 +380,7 @@ TEST(NoisyOracleTest, ItemsFlipAtTheErrorRate) {
   lq.proposal = "on(?v1,tray)";
   ASSERT_FALSE(perfect.Answer(lq).accept);
   for (int i = 0; i < n; ++i) {
+    lq.reask.attempt = i;  // each ask draws anew (one loop question asked again and again)
     const dialog::LoopAnswer la = noisy.Answer(lq);
     if (la.accept) {
       ++loops_accepted;
@@ -355,6 +403,54 @@ TEST(NoisyOracleTest, ItemsFlipAtTheErrorRate) {
   NoisyOracle fixed(s, {}, o);
   EXPECT_TRUE(fixed.Answer(iq).variables.empty());
   EXPECT_NEAR(static_cast<double>(fixed.Answer(iq).selected.size()), mean, bound);
+}
+
+// the errors are drawn per ask: the same (seed, key, question, attempt) gives the same answer, in
+// any order and whatever else was asked; a re-ask (another attempt) is answered anew
+TEST(NoisyOracleTest, ReaskedQuestionsAreAnsweredAnewAndDeterministically) {
+  const world::Scenario s = PaperCase();
+  dialog::IntentionQuestion og1, og4;
+  og1.group_name = "OG1";
+  og1.object = "cyl1";
+  og4.group_name = "OG4";
+  og4.object = "cyl2";
+  for (int i = 0; i < 40; ++i) {
+    og1.atoms.push_back(ParseLiteral(fmt::format("type(o{},cube)", i), "atom"));
+    og1.constants.push_back(language::Term::Symbol(fmt::format("o{}", i)));
+    og1.suggested_names.push_back(fmt::format("o{}", i));
+  }
+  og4.atoms = og1.atoms;
+  og4.constants = og1.constants;
+  og4.suggested_names = og1.suggested_names;
+  NoisyOracleOptions o;
+  o.seed = 7;
+  o.error_rate = 0.3;
+  const auto answer = [](NoisyOracle& oracle, dialog::IntentionQuestion q, int attempt) {
+    q.reask.attempt = attempt;
+    q.reask.reason = attempt ? "some reason" : "";
+    const dialog::IntentionAnswer a = oracle.Answer(q);
+    std::string text;
+    for (int i : a.selected) text += fmt::format("{} ", i);
+    for (const auto& v : a.variables) text += fmt::format("?{} ", v.variable);
+    return text;
+  };
+  NoisyOracle a(s, {}, o), b(s, {}, o);
+  // a asks OG1 three times, then OG4; b asks OG4 first, then OG1's re-asks in reverse
+  const std::string a0 = answer(a, og1, 0), a1 = answer(a, og1, 1), a2 = answer(a, og1, 2);
+  const std::string a4 = answer(a, og4, 0);
+  EXPECT_EQ(answer(b, og4, 0), a4);
+  EXPECT_EQ(answer(b, og1, 2), a2);
+  EXPECT_EQ(answer(b, og1, 1), a1);
+  EXPECT_EQ(answer(b, og1, 0), a0);
+  // re-asks draw anew (80 items at p = 0.3: equal answers by chance have probability ~1e-22)
+  EXPECT_NE(a0, a1);
+  EXPECT_NE(a1, a2);
+  EXPECT_NE(a0, a4);  // another question, another stream
+  // the same attempt again: the same answer
+  EXPECT_EQ(answer(a, og1, 1), a1);
+  o.key = "other";
+  NoisyOracle c(s, {}, o);
+  EXPECT_NE(answer(c, og1, 0), a0);
 }
 
 TEST(PerfectOracleTest, ReviewCorrectsTowardTheGroundTruth) {
