@@ -21,6 +21,7 @@ InteractionCost NonDefaultCost() {
   c.questions = 9;
   c.items_answered = 41;
   c.corrections = 17;
+  c.reasks = 3;
   return c;
 }
 
@@ -32,6 +33,7 @@ TranscriptEntry NonDefaultEntry() {
   e.answer = {"1", "2", "#: a comment-like answer"};  // needs quoting
   e.items_answered = 4;
   e.corrections = 1;
+  e.rejected = "OG1 (cyl1): the demonstration does not reach what was chosen";
   return e;
 }
 
@@ -42,6 +44,7 @@ TEST(DialogConfigRoundTripTest, InteractionCost) {
   EXPECT_EQ(back.questions, 9);
   EXPECT_EQ(back.items_answered, 41);
   EXPECT_EQ(back.corrections, 17);
+  EXPECT_EQ(back.reasks, 3);
 }
 
 TEST(DialogConfigRoundTripTest, TranscriptEntry) {
@@ -53,6 +56,7 @@ TEST(DialogConfigRoundTripTest, TranscriptEntry) {
   EXPECT_EQ(back.answer, e.answer);
   EXPECT_EQ(back.items_answered, e.items_answered);
   EXPECT_EQ(back.corrections, e.corrections);
+  EXPECT_EQ(back.rejected, e.rejected);
 }
 
 TEST(DialogConfigRoundTripTest, TranscriptWithEveryEntryKind) {
@@ -60,6 +64,7 @@ TEST(DialogConfigRoundTripTest, TranscriptWithEveryEntryKind) {
   t.oracle = "scripted";
   t.cost = NonDefaultCost();
   t.entries.push_back(NonDefaultEntry());
+  t.refused = "intention OG1 (cyl1): no answer passed its check in 3 asks (at most 2 re-asks)";
   TranscriptEntry segmentation;
   segmentation.kind = "segmentation";
   segmentation.subject = "BO sequence";
@@ -83,6 +88,7 @@ TEST(DialogConfigRoundTripTest, TranscriptWithEveryEntryKind) {
   const Transcript back = core::LoadYamlString<Transcript>(text);
   EXPECT_EQ(back.oracle, "scripted");
   EXPECT_EQ(back.cost, t.cost);
+  EXPECT_EQ(back.refused, t.refused);
   ASSERT_EQ(back.entries.size(), 4u);
   EXPECT_EQ(back.entries[0].answer, t.entries[0].answer);
   EXPECT_EQ(back.entries[1].kind, "segmentation");
@@ -120,7 +126,7 @@ std::string LoadErrorOf(const std::string& text) {
 TEST(DialogConfigRoundTripTest, MalformedTranscriptsGiveLocatedMessages) {
   EXPECT_EQ(LoadErrorOf("oracle: perfect\ncost: {questions: 1, item_answered: 2}\n"),
             "FILE:2:22: cost.item_answered: unknown key; expected one of [questions, "
-            "items_answered, corrections]");
+            "items_answered, corrections, reasks]");
   EXPECT_EQ(LoadErrorOf("oracle: perfect\nentries:\n  - kind: loop\n    items_answered: many\n"),
             "FILE:4:21: entries[0].items_answered: expected an integer; got 'many'");
   EXPECT_EQ(LoadErrorOf("entries:\n  - kind: question\n"),

@@ -50,6 +50,7 @@ ScriptedVariable Variable(const std::string& constant, const std::string& name) 
 ScriptedIntention NonDefaultIntention() {
   ScriptedIntention i;
   i.group = "OG1";
+  i.attempt = 2;
   i.select = {"position(cyl1,(-68 240 530))", "in(cyl1,shelf9)"};
   i.reject = {"space(cylinder,(220 225 460))"};
   i.variables = {Variable("cyl1", "c")};
@@ -59,6 +60,7 @@ ScriptedIntention NonDefaultIntention() {
 ScriptedCriterion NonDefaultCriterion() {
   ScriptedCriterion c;
   c.group = "OG1";
+  c.attempt = 3;
   c.keep = {"on(cyl1,tray)", "type(cyl1,cylinder)"};
   c.drop = {"grip_counts(cyl1,2692)"};
   c.variables = {Variable("(220 225 460)", "p1"), Variable("cyl1", "c")};
@@ -67,6 +69,7 @@ ScriptedCriterion NonDefaultCriterion() {
 
 ScriptedLoop NonDefaultLoop() {
   ScriptedLoop l;
+  l.attempt = 2;
   l.groups = {"OG1", "OG2", "OG3"};
   l.accept = false;
   l.kind = "while";
