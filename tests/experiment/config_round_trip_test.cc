@@ -29,6 +29,8 @@ DialogSettings NonDefaultDialog() {
   DialogSettings d;
   d.segmentation_review = false;
   d.loops = false;
+  d.check_answers = false;
+  d.max_reasks = 5;
   return d;
 }
 
@@ -68,6 +70,8 @@ TEST(ExperimentConfigRoundTripTest, EachSettingsStruct) {
       core::LoadYamlString<DialogSettings>(test::ExpectFullRoundTrip(NonDefaultDialog()));
   EXPECT_FALSE(g.segmentation_review);
   EXPECT_FALSE(g.loops);
+  EXPECT_FALSE(g.check_answers);
+  EXPECT_EQ(g.max_reasks, 5);
 
   const auto e =
       core::LoadYamlString<EvaluationSettings>(test::ExpectFullRoundTrip(NonDefaultEvaluation()));
