@@ -51,7 +51,7 @@ void AddInduceCommand(CLI::App& app) {
       oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
   static double error_rate = 0.1;
   static std::uint64_t seed = 0;
-  static int max_reasks = 2;
+  static int max_reasks = 4;
   static bool no_checks = false;
   cmd->add_option("--scenario", scenario_path,
                   "scenario name or file (world, script, true intention)")
@@ -78,7 +78,7 @@ void AddInduceCommand(CLI::App& app) {
   cmd->add_option("--answers", answers, "scripted: the YAML answers file");
   cmd->add_option("--max-reasks", max_reasks,
                   "re-asks of one question whose answers fail their check before the induction "
-                  "refuses (default 2)")
+                  "refuses (default 4)")
       ->check(CLI::Range(0, 100));
   cmd->add_flag("--no-answer-checks", no_checks,
                 "use every answer unchecked (default: check each against the demonstration and "

@@ -34,8 +34,8 @@ using AnswerCheck = std::function<std::string(const Question&, const Answer&)>;
 
 struct SessionOptions {
   /// How often one question is asked again after its answer failed its check (0: never; the
-  /// first failed answer refuses). Default 2.
-  int max_reasks = 2;
+  /// first failed answer refuses). Default 4.
+  int max_reasks = 4;
 };
 
 class Session {

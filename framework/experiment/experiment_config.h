@@ -66,7 +66,7 @@ struct DialogSettings {
   bool segmentation_review = true;
   bool loops = true;
   bool check_answers = true;
-  int max_reasks = 2;
+  int max_reasks = 4;
 
   template <class A>
   void Serialize(A* a) {

@@ -172,8 +172,8 @@ TEST(SessionTest, TheReaskBoundRefusesWithTheReason) {
   EXPECT_FALSE(strict.AskChecked(Question(), NeedsFirst).has_value());
   EXPECT_EQ(once.seen.size(), 1u);
   EXPECT_EQ(strict.transcript().cost.reasks, 0);
-  // the default bound is 2 re-asks
-  EXPECT_EQ(SessionOptions{}.max_reasks, 2);
+  // the default bound is 4 re-asks
+  EXPECT_EQ(SessionOptions{}.max_reasks, 4);
   EXPECT_THROW(Session(once, SessionOptions{-1}), ConfigError);
 }
 

@@ -68,7 +68,7 @@ TEST(ExperimentConfigTest, BadConfigsArePositional) {
               ::testing::StartsWith("exp.yaml:2:35: report.headline[1]: expected one of "
                                     "[demonstrated, segmentation_frame_accuracy,"));
   EXPECT_THAT(ErrorOf("name: x\nreport: {headline: [success_rate, sucess]}\n"),
-              ::testing::EndsWith("dialog_corrections]; got 'sucess'"));
+              ::testing::EndsWith("dialog_refused]; got 'sucess'"));
   EXPECT_EQ(ErrorOf("name: x\nreport: {group_by: [oracle.eror_rate]}\n"),
             "exp.yaml:2:20: report.group_by: expected config paths (see `rpd list config`); got "
             "'oracle.eror_rate'");
