@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "framework/core/error.h"
 #include "framework/dialog/review.h"
 
@@ -45,8 +47,14 @@ NoisyOracle::NoisyOracle(const world::Scenario& scenario,
     : perfect_(scenario, std::move(ground_truth),
                PerfectOracleOptions{options.position_tolerance, options.boundary_tolerance}),
       options_(options),
-      rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy")),
       review_rng_(core::DeriveStream(options.seed, options.key, "oracle.noisy.review")) {}
+
+core::RandomGenerator NoisyOracle::StreamOf(std::string_view kind, const std::string& subject,
+                                            int attempt) const {
+  return core::DeriveStream(options_.seed,
+                            fmt::format("{}/{}/{}/{}", options_.key, kind, subject, attempt),
+                            "oracle.noisy");
+}
 
 dialog::SegmentationAnswer NoisyOracle::Answer(const dialog::SegmentationQuestion& q) {
   const dialog::SegmentationAnswer perfect = perfect_.Answer(q);
@@ -75,25 +83,29 @@ dialog::SegmentationAnswer NoisyOracle::Answer(const dialog::SegmentationQuestio
 
 dialog::IntentionAnswer NoisyOracle::Answer(const dialog::IntentionQuestion& q) {
   dialog::IntentionAnswer a = perfect_.Answer(q);
-  a.selected = FlipSet(a.selected, q.atoms.size(), options_.error_rate, rng_);
+  core::RandomGenerator rng = StreamOf("intention", q.group_name, q.reask.attempt);
+  a.selected = FlipSet(a.selected, q.atoms.size(), options_.error_rate, rng);
   if (options_.flip_variables) {
-    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng);
   }
   return a;
 }
 
 dialog::CriterionAnswer NoisyOracle::Answer(const dialog::CriterionQuestion& q) {
   dialog::CriterionAnswer a = perfect_.Answer(q);
-  a.keep = FlipSet(a.keep, q.literals.size(), options_.error_rate, rng_);
+  core::RandomGenerator rng = StreamOf("criterion", q.group_name, q.reask.attempt);
+  a.keep = FlipSet(a.keep, q.literals.size(), options_.error_rate, rng);
   if (options_.flip_variables) {
-    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng_);
+    a.variables = FlipVariables(a.variables, q.suggested_names, options_.error_rate, rng);
   }
   return a;
 }
 
 dialog::LoopAnswer NoisyOracle::Answer(const dialog::LoopQuestion& q) {
   dialog::LoopAnswer a = perfect_.Answer(q);
-  if (core::Bernoulli(rng_, options_.error_rate)) {
+  core::RandomGenerator rng =
+      StreamOf("loop", q.group_names.empty() ? "" : q.group_names.front(), q.reask.attempt);
+  if (core::Bernoulli(rng, options_.error_rate)) {
     if (a.accept) {
       a.accept = false;
     } else if (!q.proposal.empty()) {
@@ -108,8 +120,9 @@ dialog::LoopAnswer NoisyOracle::Answer(const dialog::LoopQuestion& q) {
 dialog::PlaceAnswer NoisyOracle::Answer(const dialog::PlaceQuestion& q) {
   dialog::PlaceAnswer a = perfect_.Answer(q);
   const int n = static_cast<int>(q.options.size());
-  if (n > 1 && core::Bernoulli(rng_, options_.error_rate)) {  // another option, uniformly
-    const int other = static_cast<int>(core::UniformInt(rng_, 0, n - 2));
+  core::RandomGenerator rng = StreamOf("place", q.group_name, q.reask.attempt);
+  if (n > 1 && core::Bernoulli(rng, options_.error_rate)) {  // another option, uniformly
+    const int other = static_cast<int>(core::UniformInt(rng, 0, n - 2));
     a.choice = other >= a.choice ? other + 1 : other;
   }
   return a;

@@ -258,6 +258,7 @@ std::optional<Eigen::Vector3d> FreeSpotAt(const world::World& w, const std::stri
                                box.max.z());
   return FreeSpot(w, object, *shape, world::Pose(centre), 0.5 * (box.max - box.min).head<2>(),
                   box.max.z(), seed, kCoarseStep, relations);
+}
 
 // x wrapped into (-pi, pi]
 double Wrap(double x) {
@@ -376,6 +377,7 @@ Condition RestatePlaces(const Condition& pre, const std::vector<induction::Knowl
     out.push_back(std::move(c));
   }
   return Condition::FromDisjuncts(std::move(out));
+}
 
 double YawPeriod(const world::Shape& shape) {
   if (shape.kind != world::Shape::Kind::kBox) return 0.0;

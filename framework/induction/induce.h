@@ -79,6 +79,10 @@ struct InductionOptions {
   /// Ask what each release place means (step 7); without it every place is the demonstrated
   /// point.
   bool ask_places = true;
+  /// Check each answer against the demonstration and the earlier answers before it is used
+  /// (framework/induction/answer_check.h); a failed check re-asks (dialog::SessionOptions::
+  /// max_reasks bounds the re-asks), and the induction refuses when the bound is reached.
+  bool check_answers = true;
   /// Shortest run of groups offered as a loop.
   int min_loop_groups = 2;
   /// Name of the induced plan.
@@ -127,7 +131,8 @@ struct InducedPlan {
   const language::Operator& main() const { return plans.plans.front(); }
 };
 
-/// An expected outcome: ok, or why no plan was induced (not segmentable, no object at a grip).
+/// An expected outcome: ok, or why no plan was induced (not segmentable, no object at a grip, the
+/// dialog refused: "the dialog refused: intention OG3 (cub2): no answer passed its check ...").
 struct InductionResult {
   bool ok = false;
   std::string reason;
