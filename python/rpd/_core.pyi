@@ -239,10 +239,19 @@ class SegmentationQuestion:
     @property
     def lines(self) -> list[str]: ...
 
+class SegmentationEdit:
+    kind: str
+    index: int
+    bo: str
+    first: int
+    last: int
+    def __init__(self, kind: str, index: int, bo: str = "transfer", first: int = -1,
+                 last: int = -1) -> None: ...
+
 class SegmentationAnswer:
     accept: bool
-    corrected: list[ReviewItem]
-    def __init__(self, accept: bool = True, corrected: Sequence[ReviewItem] = ...) -> None: ...
+    edits: list[SegmentationEdit]
+    def __init__(self, accept: bool = True, edits: Sequence[SegmentationEdit] = ...) -> None: ...
 
 class VariableChoice:
     constant: int

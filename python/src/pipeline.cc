@@ -20,6 +20,7 @@
 #include "framework/demo/generate.h"
 #include "framework/dialog/oracle.h"
 #include "framework/dialog/question.h"
+#include "framework/dialog/review.h"
 #include "framework/dialog/session.h"
 #include "framework/dialog/transcript.h"
 #include "framework/execution/execution.h"
@@ -110,6 +111,23 @@ std::string Str(const language::Term& t) {
 template <>
 std::string Str(const language::Literal& l) {
   return language::FormatLiteral(l);
+}
+
+// an edit kind by its name; ConfigError naming the expected ones otherwise
+dialog::EditKind ParseEditKindOrThrow(const std::string& name) {
+  std::vector<std::string> names;
+  for (int k = 0; k < dialog::kEditKinds; ++k) {
+    const auto kind = static_cast<dialog::EditKind>(k);
+    if (dialog::EditKindName(kind) == name) return kind;
+    names.emplace_back(dialog::EditKindName(kind));
+  }
+  throw ConfigError(fmt::format("SegmentationEdit.kind: expected one of [{}]; got '{}'",
+                                fmt::join(names, ", "), name));
+}
+
+trace::BoKind ParseBoKindOrThrow(const std::string& name, const std::string& what) {
+  if (auto k = trace::ParseBoKind(name)) return *k;
+  throw ConfigError(fmt::format("{}: expected a BO kind; got '{}'", what, name));
 }
 
 }  // namespace
@@ -224,15 +242,46 @@ void BindPipeline(py::module_& m) {
                                            "correct it.")
       .def_readonly("items", &dialog::SegmentationQuestion::items)
       .def_readonly("lines", &dialog::SegmentationQuestion::lines, "Figure 8 lines, one per item");
+  py::class_<dialog::SegmentationEdit>(m, "SegmentationEdit",
+                                       "One edit of a segmentation review (relabel, insert, "
+                                       "delete, move; framework/dialog/review.h).")
+      .def(py::init(
+               [](const std::string& kind, int index, const std::string& bo, int first, int last) {
+                 dialog::SegmentationEdit e;
+                 e.kind = ParseEditKindOrThrow(kind);
+                 e.index = index;
+                 e.bo = ParseBoKindOrThrow(bo, "SegmentationEdit.bo");
+                 e.first = first;
+                 e.last = last;
+                 return e;
+               }),
+           py::arg("kind"), py::arg("index"), py::arg("bo") = "transfer", py::arg("first") = -1,
+           py::arg("last") = -1)
+      .def_property(
+          "kind",
+          [](const dialog::SegmentationEdit& e) {
+            return std::string(dialog::EditKindName(e.kind));
+          },
+          [](dialog::SegmentationEdit& e, const std::string& k) {
+            e.kind = ParseEditKindOrThrow(k);
+          })
+      .def_readwrite("index", &dialog::SegmentationEdit::index)
+      .def_property(
+          "bo", [](const dialog::SegmentationEdit& e) { return std::string(trace::BoName(e.bo)); },
+          [](dialog::SegmentationEdit& e, const std::string& k) {
+            e.bo = ParseBoKindOrThrow(k, "SegmentationEdit.bo");
+          })
+      .def_readwrite("first", &dialog::SegmentationEdit::first)
+      .def_readwrite("last", &dialog::SegmentationEdit::last)
+      .def(py::self == py::self);
   py::class_<dialog::SegmentationAnswer>(m, "SegmentationAnswer",
-                                         "Accept, or the corrected sequence (replaces the "
-                                         "proposal).")
-      .def(py::init([](bool accept, std::vector<dialog::ReviewItem> corrected) {
-             return dialog::SegmentationAnswer{accept, std::move(corrected)};
+                                         "Accept, or the edits that correct the proposal.")
+      .def(py::init([](bool accept, std::vector<dialog::SegmentationEdit> edits) {
+             return dialog::SegmentationAnswer{accept, std::move(edits)};
            }),
-           py::arg("accept") = true, py::arg("corrected") = std::vector<dialog::ReviewItem>{})
+           py::arg("accept") = true, py::arg("edits") = std::vector<dialog::SegmentationEdit>{})
       .def_readwrite("accept", &dialog::SegmentationAnswer::accept)
-      .def_readwrite("corrected", &dialog::SegmentationAnswer::corrected);
+      .def_readwrite("edits", &dialog::SegmentationAnswer::edits);
 
   py::class_<dialog::VariableChoice>(m, "VariableChoice", "A constant that becomes a variable.")
       .def(py::init([](int constant, std::string variable) {

@@ -156,6 +156,10 @@ TEST(InductionPropertiesTest, NoisyOracleFlippingVariablesGivesValidPlansOrClear
         EXPECT_FALSE(std::string(e.what()).empty());
         continue;
       }
+      if (!r.ok && r.reason.rfind("the dialog refused: ", 0) == 0) {
+        ++refusals;  // an answer still failed its check after the last re-ask: a clear refusal
+        continue;
+      }
       ASSERT_TRUE(r.ok) << r.reason;  // ground-truth BOs always group and trace
       ++plans;
       EXPECT_TRUE(language::Validate(r.plan.plans).empty())

@@ -149,7 +149,7 @@ TEST(AnswerCheckTest, EveryCheckReasksWithItsReasonAndTheRightAnswerGivesFigure1
     EXPECT_EQ((rejected + 1)->subject, rejected->subject);
     EXPECT_FALSE((rejected + 1)->rejected.has_value());
     EXPECT_EQ(run.transcript.cost.reasks, 1);
-    EXPECT_EQ(run.transcript.cost.questions, 8);  // 7 and the re-ask
+    EXPECT_EQ(run.transcript.cost.questions, 11);  // 7, the re-ask and 3 place questions
     const std::string kind = std::string(c.section) == "criteria" ? "criterion" : "intention";
     EXPECT_EQ(run.transcript.ReasksOf(kind), 1);
   }
