@@ -5,14 +5,19 @@
 // (kept <-> dropped), each offered constant (variable <-> constant, with the suggested name), and
 // the loop's acceptance (a flipped rejection accepts `while <proposal>`; without a proposal it
 // stays rejected), and the place's meaning (a flipped one is another offered option, uniformly).
-// In the segmentation review it overlooks each wrong item (each edit the perfect
-// oracle makes) with probability `error_rate`; an overlooked edit that the remaining ones cannot
-// do without (the result would be out of order) is made after all. The random streams are
-// core::DeriveStream(seed, key, "oracle.noisy") and, for the review, (seed, key,
-// "oracle.noisy.review"): the same seed and key give the same answers.
+// The errors in these are drawn per ask: each ask has its own stream
+// core::DeriveStream(seed, "KEY/KIND/GROUP/ATTEMPT", "oracle.noisy") (KIND intention / criterion /
+// loop / place, GROUP the question's (first) group, ATTEMPT its Question::reask.attempt), so a
+// re-asked question is answered anew, the same seed and key give the same answers, and a re-ask
+// does not change the answers to the other questions.
+// In the segmentation review it overlooks each wrong item (each edit the perfect oracle makes)
+// with probability `error_rate`; an overlooked edit that the remaining ones cannot do without (the
+// result would be out of order) is made after all. The review (asked once, first, unchecked) draws
+// from its own stream core::DeriveStream(seed, key, "oracle.noisy.review").
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "framework/core/random.h"
 #include "framework/core/yaml_archive.h"
@@ -55,9 +60,11 @@ class NoisyOracle : public dialog::Oracle {
   dialog::PlaceAnswer Answer(const dialog::PlaceQuestion& q) override;
 
  private:
+  core::RandomGenerator StreamOf(std::string_view kind, const std::string& subject,
+                                 int attempt) const;
+
   PerfectOracle perfect_;
   NoisyOracleOptions options_;
-  core::RandomGenerator rng_;
   core::RandomGenerator review_rng_;
 };
 

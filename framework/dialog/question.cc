@@ -24,4 +24,13 @@ std::string FormatPlaceMeaning(const PlaceMeaning& m) {
   return m.kind;
 }
 
+std::vector<std::string> QuestionKindNames() {
+  std::vector<std::string> out;
+  for (QuestionKind k : {QuestionKind::kSegmentation, QuestionKind::kIntention,
+                         QuestionKind::kCriterion, QuestionKind::kLoop, QuestionKind::kPlace}) {
+    out.emplace_back(QuestionKindName(k));
+  }
+  return out;
+}
+
 }  // namespace rpd::dialog

@@ -245,7 +245,8 @@ class SegmentationEdit:
     bo: str
     first: int
     last: int
-    def __init__(self, kind: str, index: int, bo: str = ..., first: int = ..., last: int = ...) -> None: ...
+    def __init__(self, kind: str, index: int, bo: str = "transfer", first: int = -1,
+                 last: int = -1) -> None: ...
 
 class SegmentationAnswer:
     accept: bool

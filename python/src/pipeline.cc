@@ -113,6 +113,23 @@ std::string Str(const language::Literal& l) {
   return language::FormatLiteral(l);
 }
 
+// an edit kind by its name; ConfigError naming the expected ones otherwise
+dialog::EditKind ParseEditKindOrThrow(const std::string& name) {
+  std::vector<std::string> names;
+  for (int k = 0; k < dialog::kEditKinds; ++k) {
+    const auto kind = static_cast<dialog::EditKind>(k);
+    if (dialog::EditKindName(kind) == name) return kind;
+    names.emplace_back(dialog::EditKindName(kind));
+  }
+  throw ConfigError(fmt::format("SegmentationEdit.kind: expected one of [{}]; got '{}'",
+                                fmt::join(names, ", "), name));
+}
+
+trace::BoKind ParseBoKindOrThrow(const std::string& name, const std::string& what) {
+  if (auto k = trace::ParseBoKind(name)) return *k;
+  throw ConfigError(fmt::format("{}: expected a BO kind; got '{}'", what, name));
+}
+
 }  // namespace
 
 void BindPipeline(py::module_& m) {
@@ -225,55 +242,40 @@ void BindPipeline(py::module_& m) {
                                            "correct it.")
       .def_readonly("items", &dialog::SegmentationQuestion::items)
       .def_readonly("lines", &dialog::SegmentationQuestion::lines, "Figure 8 lines, one per item");
-  py::class_<dialog::SegmentationEdit>(
-      m, "SegmentationEdit",
-      "One correction of the proposal: relabel BO `index` as `bo`, delete BO `index`, insert a BO "
-      "`bo` spanning samples `first`..`last` before BO `index`, or move boundary `index` to "
-      "sample `first` (0-based indices).")
-      .def(py::init([](const std::string& kind, int index, const std::string& bo, int first,
-                       int last) {
-             dialog::SegmentationEdit e;
-             bool known = false;
-             for (dialog::EditKind k : {dialog::EditKind::kRelabel, dialog::EditKind::kInsert,
-                                        dialog::EditKind::kDelete, dialog::EditKind::kMove}) {
-               if (dialog::EditKindName(k) == kind) {
-                 e.kind = k;
-                 known = true;
-               }
-             }
-             if (!known) {
-               throw ConfigError(
-                   fmt::format("SegmentationEdit.kind: expected one of [relabel, insert, delete, "
-                               "move]; got '{}'",
-                               kind));
-             }
-             const auto b = trace::ParseBoKind(bo);
-             if (!b) {
-               throw ConfigError(fmt::format("SegmentationEdit.bo: expected one of [{}]; got '{}'",
-                                             fmt::join(trace::BoNames(), ", "), bo));
-             }
-             e.index = index;
-             e.bo = *b;
-             e.first = first;
-             e.last = last;
-             return e;
-           }),
+  py::class_<dialog::SegmentationEdit>(m, "SegmentationEdit",
+                                       "One edit of a segmentation review (relabel, insert, "
+                                       "delete, move; framework/dialog/review.h).")
+      .def(py::init(
+               [](const std::string& kind, int index, const std::string& bo, int first, int last) {
+                 dialog::SegmentationEdit e;
+                 e.kind = ParseEditKindOrThrow(kind);
+                 e.index = index;
+                 e.bo = ParseBoKindOrThrow(bo, "SegmentationEdit.bo");
+                 e.first = first;
+                 e.last = last;
+                 return e;
+               }),
            py::arg("kind"), py::arg("index"), py::arg("bo") = "transfer", py::arg("first") = -1,
            py::arg("last") = -1)
-      .def_property_readonly("kind",
-                             [](const dialog::SegmentationEdit& e) {
-                               return std::string(dialog::EditKindName(e.kind));
-                             })
-      .def_readonly("index", &dialog::SegmentationEdit::index)
-      .def_property_readonly(
-          "bo", [](const dialog::SegmentationEdit& e) { return std::string(trace::BoName(e.bo)); })
-      .def_readonly("first", &dialog::SegmentationEdit::first)
-      .def_readonly("last", &dialog::SegmentationEdit::last)
+      .def_property(
+          "kind",
+          [](const dialog::SegmentationEdit& e) {
+            return std::string(dialog::EditKindName(e.kind));
+          },
+          [](dialog::SegmentationEdit& e, const std::string& k) {
+            e.kind = ParseEditKindOrThrow(k);
+          })
+      .def_readwrite("index", &dialog::SegmentationEdit::index)
+      .def_property(
+          "bo", [](const dialog::SegmentationEdit& e) { return std::string(trace::BoName(e.bo)); },
+          [](dialog::SegmentationEdit& e, const std::string& k) {
+            e.bo = ParseBoKindOrThrow(k, "SegmentationEdit.bo");
+          })
+      .def_readwrite("first", &dialog::SegmentationEdit::first)
+      .def_readwrite("last", &dialog::SegmentationEdit::last)
       .def(py::self == py::self);
   py::class_<dialog::SegmentationAnswer>(m, "SegmentationAnswer",
-                                         "Accept, or the edits that correct the proposal "
-                                         "(dialog::ReviewEdits' kinds; each edit is one "
-                                         "correction).")
+                                         "Accept, or the edits that correct the proposal.")
       .def(py::init([](bool accept, std::vector<dialog::SegmentationEdit> edits) {
              return dialog::SegmentationAnswer{accept, std::move(edits)};
            }),
