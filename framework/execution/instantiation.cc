@@ -432,7 +432,10 @@ Eigen::Vector3d TargetPlace(const world::World& w, const language::Operator& gro
                             const induction::KnowledgeGroup& kg, const Binding& gb,
                             const world::RelationOptions& relations) {
   const Condition post = language::Substitute(group.post, gb);
-  const std::string object = gb.at(kg.object).name();
+  // the group's object: its binding, or the object itself when the plan names it as a constant
+  // (a group whose object was not generalised to a variable)
+  const auto bound = gb.find(kg.object);
+  const std::string object = bound == gb.end() ? kg.object : bound->second.name();
   std::optional<Eigen::Vector3d> place;
   for (const Literal& l : AllLiterals(post)) {
     if (l.negated || l.atom.args.size() != 2) continue;

@@ -222,6 +222,8 @@ void AddExecutionMetrics(const std::vector<execution::ExecutionOutcome>& outcome
     }
   }
   result->metrics["worlds"] = m.worlds;
+  result->metrics["worlds_feasible"] = feasible;
+  result->metrics["worlds_infeasible"] = infeasible;
   result->metrics["applicable_rate"] = m.applicable / n;
   result->metrics["success_rate"] = m.succeeded / n;
   // successes among the worlds labelled feasible (a success in a world labelled infeasible would

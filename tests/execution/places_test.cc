@@ -3,6 +3,7 @@
 // counts, and the dialog's place question (offered options, the perfect oracle's answers, the
 // knowledge base's place fields).
 
+#include <cmath>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -110,6 +111,26 @@ TEST(PlaceMeaningTest, FreeOnSupportFindsTheNearestFreeSpot) {
   world::World after = w;
   MoveTo(&after, "c2", *p);
   EXPECT_TRUE(world::IsOn(after, "c2", "tray"));
+}
+
+TEST(PlaceMeaningTest, NoMeaningWithAConstantObjectTakesTheCompartmentsFreeSpot) {
+  // a plan stored before place meanings, whose group names its object as a constant (not a
+  // variable of the binding): TargetPlace reads the object from the postcondition, it does not
+  // require a binding for it
+  const world::World w = HandMade();
+  induction::KnowledgeGroup kg = Data("", "", Eigen::Vector3d(0.5, 0.5, 0.5));
+  kg.object = "c2";
+  std::string why;
+  const auto p = internal::MeaningPlace(w, Group("in(c2,bin_a)"), kg, {}, "", {}, &why);
+  ASSERT_TRUE(p) << why;
+  // inside bin_a's floor (box_a at 0.0, 0.30; the bin 0.09 x 0.05), not the demonstrated place
+  EXPECT_LT(std::abs(p->x() - 0.0), 0.045);
+  EXPECT_LT(std::abs(p->y() - 0.30), 0.025);
+  // unbound and not in the postcondition: the demonstrated place
+  kg.object = "c9";
+  const auto q = internal::MeaningPlace(w, Group("in(c2,bin_a)"), kg, {}, "", {}, &why);
+  ASSERT_TRUE(q);
+  EXPECT_LT((*q - Eigen::Vector3d(0.5, 0.5, 0.5)).norm(), 1e-12);
 }
 
 TEST(PlaceMeaningTest, FreeOnSupportNoneFound) {
