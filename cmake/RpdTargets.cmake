@@ -2,17 +2,16 @@
 
 set(RPD_WARNING_FLAGS -Wall -Wextra -Wpedantic)
 
-# The test executables' own code is compiled at -O1 whatever the build type (but Debug): most of a
-# test file's compile time is the optimizer working on GoogleTest's expanded macros, and the
-# framework code the tests call keeps the build type's flags. -O1 builds the tests with 22 % less
-# CPU time than -O3 (measured on 12 test files) and keeps their own loops fast. At -O1, GCC 12's
-# -Wmaybe-uninitialized reports Eigen's own copy constructors (DenseStorage::smart_copy) in test
-# bodies, a known false positive of that optimization level; the test sources go without that one
-# warning, the framework's sources (built at the build type's level) keep it.
+# The test executables' own code is compiled at -O0 whatever the build type: most of a test
+# file's compile time is the optimizer working on GoogleTest's expanded macros, and the framework
+# code the tests call keeps the build type's flags. Measured side by side on the whole suite
+# (2 cores, no ccache): the 88 test files build with less CPU time at -O0 than at -O1 (one file:
+# 9.2 s against 15.6 s), and `ctest` takes the same time (81.6 s against 85.5 s at -O1; the
+# slowest test bodies are the framework's code). RPD_TEST_OPTIMIZATION sets another level.
 set(RPD_TEST_OPTIMIZATION "" CACHE STRING
-    "Optimization flag for the test executables' own sources (empty: -O1 unless Debug)")
-if(RPD_TEST_OPTIMIZATION STREQUAL "" AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set(RPD_TEST_OPTIMIZATION -O1 -Wno-maybe-uninitialized)
+    "Optimization flag for the test executables' own sources (empty: -O0)")
+if(RPD_TEST_OPTIMIZATION STREQUAL "")
+  set(RPD_TEST_OPTIMIZATION -O0)
 endif()
 if(RPD_WERROR)
   list(APPEND RPD_WARNING_FLAGS -Werror)

@@ -256,7 +256,8 @@ std::string AnswerChecker::Criterion(const dialog::CriterionQuestion& q,
   return "";
 }
 
-std::string AnswerChecker::Loop(const dialog::LoopQuestion& q, const dialog::LoopAnswer& a) const {
+std::string AnswerChecker::Loop(const dialog::LoopQuestion& q, const dialog::LoopAnswer& a,
+                                const std::vector<int>& dropped) const {
   if (!a.accept) return "";
   const std::string subject = q.group_names.empty()
                                   ? std::string("loop")
@@ -284,6 +285,23 @@ std::string AnswerChecker::Loop(const dialog::LoopQuestion& q, const dialog::Loo
             "{}: repeat until {} does not cover the demonstrated iterations: it "
             "holds after iteration {} ({}), so the loop would stop there",
             subject, a.condition, i + 1, name);
+      }
+    }
+  }
+  if (a.kind == "while") {
+    // a needless group's object, left where that group found it, must not be taken by the loop
+    const std::set<std::string> variables = language::Variables(c);
+    for (int j : dropped) {
+      const std::string& object = forward_.groups.at(static_cast<size_t>(j)).object;
+      const language::SymbolicState state = language::StateOf(WorldBefore(j), relations_);
+      for (const std::string& v : variables) {
+        const language::Binding b = {{v, Term::Symbol(object)}};
+        if (language::Holds(language::Substitute(c, b), state)) {
+          return fmt::format(
+              "{}: while {} also holds for {}, whose manipulation an earlier answer made "
+              "needless: the plan leaves {} where it stands and the loop would move it",
+              subject, a.condition, object, object);
+        }
       }
     }
   }

@@ -30,7 +30,10 @@
 // variable; one variable, one constant (within the language's tolerance).
 // Loop (accepted): the condition parses, and it covers the demonstrated iterations: `while C`:
 // C holds in the world before each looped group; `repeat ... until C`: C does not hold after any
-// looped group but the last (else the loop would stop before the demonstration did).
+// looped group but the last (else the loop would stop before the demonstration did). And it
+// agrees with the earlier intention answers: `while C` must not hold for the object of a group
+// the answers made needless (dropped), standing where that group found it (the plan does not
+// run that group, so the object stays there and the loop would move it too).
 //
 // Adding a question type (e.g. a place meaning): add a method `std::string NAME(const Q&, const
 // A&) const` here, documented above, and pass it to Session::AskChecked where Induce asks the
@@ -65,7 +68,9 @@ class AnswerChecker {
                         const NamedConstants& earlier) const;
   std::string Criterion(const dialog::CriterionQuestion& q, const dialog::CriterionAnswer& a,
                         const NamedConstants& earlier) const;
-  std::string Loop(const dialog::LoopQuestion& q, const dialog::LoopAnswer& a) const;
+  /// `dropped`: the groups the earlier answers made needless (GroupRole::kSuperfluous).
+  std::string Loop(const dialog::LoopQuestion& q, const dialog::LoopAnswer& a,
+                   const std::vector<int>& dropped = {}) const;
 
   /// Accepts `constant` as a variable from now on (a question that generalizes it on purpose).
   void AllowVariable(const language::Term& constant);

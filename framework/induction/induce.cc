@@ -554,9 +554,13 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
             fmt::format("{}: pre: {} post: {}", groups[k0].name,
                         language::FormatConjunction(*pre_g), language::FormatConjunction(*post_g));
         dialog::AnswerCheck<dialog::LoopQuestion, dialog::LoopAnswer> check;
+        std::vector<int> dropped;
+        for (int j = 0; j < n; ++j) {
+          if (back.roles[j] == GroupRole::kSuperfluous) dropped.push_back(j);
+        }
         if (checker) {
           check = [&](const dialog::LoopQuestion& q, const dialog::LoopAnswer& a) {
-            return checker->Loop(q, a);
+            return checker->Loop(q, a, dropped);
           };
         }
         const std::optional<dialog::LoopAnswer> answer = session.AskChecked(q, check);

@@ -16,8 +16,8 @@
 #include "framework/core/error.h"
 #include "framework/core/random.h"
 #include "framework/dialog/session.h"
-#include "framework/induction/induce.h"
 #include "framework/execution/plan_check.h"
+#include "framework/induction/induce.h"
 #include "framework/language/text_format.h"
 #include "framework/world/relations.h"
 #include "oracles/accept_all_oracle.h"
@@ -27,12 +27,12 @@
 namespace rpd::execution {
 namespace {
 
-using trace::BoSequence;
 using induction::GroundTruthFromScenario;
 using induction::GroupRole;
 using induction::Induce;
 using induction::InducedLoop;
 using induction::InductionResult;
+using trace::BoSequence;
 
 std::vector<std::string> ScenarioFiles() {
   std::vector<std::string> out;
@@ -67,10 +67,17 @@ trace::BoSequence Jitter(trace::BoSequence sequence, core::RandomGenerator& rng)
 // fail, but only after iterations the demonstration lacks
 void ExpectProperties(const world::Scenario& s, const trace::BoSequence& bos,
                       dialog::Oracle& oracle, const std::string& label,
-                      bool loop_may_overrun = false, int* overruns = nullptr) {
+                      bool loop_may_overrun = false, int* overruns = nullptr,
+                      int* refusals = nullptr) {
   SCOPED_TRACE(label);
   dialog::Session session(oracle);
   const InductionResult r = Induce(s.world, bos, session);
+  // `refusals`: the oracle's answers may fail their checks (dialog.check_answers) past the last
+  // re-ask; the induction then refuses with a clear reason, which is counted, not a failure
+  if (refusals && !r.ok && r.reason.rfind("the dialog refused: ", 0) == 0) {
+    ++*refusals;
+    return;
+  }
   ASSERT_TRUE(r.ok) << r.reason;
   const PlanCheck check = CheckPlan(r.plan, s.world);
   EXPECT_TRUE(check.precondition_holds) << induction::FormatPrecondition(r.plan);
@@ -96,6 +103,7 @@ TEST(InductionPropertiesTest, EveryScenarioManySeeds) {
   const auto files = ScenarioFiles();
   ASSERT_GE(files.size(), 4u);
   std::map<std::string, int> overruns;
+  int noisy_runs = 0, noisy_refusals = 0;
   for (const auto& file : files) {
     const world::Scenario s = world::LoadScenario(file);
     const trace::BoSequence truth = GroundTruthFromScenario(s);
@@ -114,9 +122,14 @@ TEST(InductionPropertiesTest, EveryScenarioManySeeds) {
       no.error_rate = 0.2;
       no.flip_variables = false;  // variables may change what a branch condition means
       oracles::NoisyOracle noisy(s, {}, no);
-      ExpectProperties(s, bos, noisy, label + " noisy", true, &overruns[s.name()]);
+      ExpectProperties(s, bos, noisy, label + " noisy", true, &overruns[s.name()], &noisy_refusals);
+      ++noisy_runs;
     }
   }
+  std::cout << "noisy oracle (error rate 0.2): " << noisy_refusals << " of " << noisy_runs
+            << " dialogs refused after their re-asks\n";
+  // a refusal needs an answer to fail its check on every re-ask: rare at this error rate
+  EXPECT_LE(noisy_refusals * 4, noisy_runs);
   for (const auto& [name, n] : overruns) {
     std::cout << name << ": " << n << " plans whose loop ran past the demonstration and failed\n";
   }

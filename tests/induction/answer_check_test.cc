@@ -302,6 +302,32 @@ TEST(AnswerCheckTest, ALoopConditionMustCoverTheDemonstratedIterations) {
   EXPECT_EQ(checker.Loop(q, {false, "repeat", ""}), "");  // a rejected loop needs no check
 }
 
+TEST(AnswerCheckTest, AWhileLoopMustNotTakeTheObjectOfANeedlessGroup) {
+  // clear_table: three cubes from the table into the bin; an intention answer that made the first
+  // group (cub1) needless leaves cub1 on the table in the plan, so a loop over the other two
+  // groups "while a cube is on the table" would move it too
+  const world::Scenario s = Load("clear_table");
+  const trace::BoSequence bos = GroundTruthFromScenario(s);
+  const GroupingResult grouping = FormObjectGroups(bos.bos);
+  const ForwardTrace forward = TraceForward(s.world, bos.bos, grouping.groups);
+  ASSERT_TRUE(forward.ok);
+  const AnswerChecker checker(s.world, bos.bos, forward, {});
+  dialog::LoopQuestion q;
+  q.groups = {1, 2};
+  q.group_names = {"OG2", "OG3"};
+  const dialog::LoopAnswer a{true, "while", "on(?c,table) ^ type(?c,cube)"};
+  EXPECT_EQ(checker.Loop(q, a), "");  // nothing dropped: it covers OG2 and OG3
+  EXPECT_EQ(checker.Loop(q, a, {0}),
+            "OG2-OG3: while on(?c,table) ^ type(?c,cube) also holds for cub1, whose manipulation "
+            "an earlier answer made needless: the plan leaves cub1 where it stands and the loop "
+            "would move it");
+  // a condition the needless object does not meet where it stands passes
+  EXPECT_EQ(
+      checker.Loop(
+          q, {true, "while", "on(?c,table) ^ type(?c,cube) ^ not position(?c,(190 80 460))"}, {0}),
+      "");
+}
+
 // the perfect oracle's answers pass every check in every suite scenario, and checking them
 // changes nothing in the plan
 TEST(AnswerCheckTest, ThePerfectOracleIsNeverAskedAgain) {
