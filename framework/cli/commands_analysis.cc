@@ -2,8 +2,10 @@
 // (framework/analysis) from the command line; `rpd segment -o` writes the BO-sequence file
 // (framework/trace/bo_sequence_io.h).
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "framework/core/safe_path.h"
 #include "framework/core/yaml_archive.h"
 #include "framework/trace/bo_sequence_io.h"
+#include "framework/trace/reviewed.h"
 #include "framework/trace/trace_io.h"
 
 namespace rpd::cli {
@@ -99,12 +102,51 @@ void AddFilterCommand(CLI::App& app) {
   });
 }
 
+// the BO files of --reviewed PATH: a BO file, or every *.bos.yaml of a folder (sorted by name)
+std::vector<std::string> ReviewedFiles(const std::vector<std::string>& paths) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const std::string& p : paths) {
+    if (fs::is_directory(p)) {
+      std::vector<std::string> files;
+      for (const auto& e : fs::directory_iterator(p)) {
+        const std::string name = e.path().filename().string();
+        if (e.is_regular_file() && name.size() > 9 &&
+            name.compare(name.size() - 9, 9, ".bos.yaml") == 0) {
+          files.push_back(e.path().string());
+        }
+      }
+      if (files.empty()) {
+        throw IoError(fmt::format("--reviewed {}: expected BO files (*.bos.yaml); got none", p));
+      }
+      std::sort(files.begin(), files.end());
+      out.insert(out.end(), files.begin(), files.end());
+    } else if (fs::is_regular_file(p)) {
+      out.push_back(p);
+    } else {
+      throw IoError(fmt::format("--reviewed {}: expected a BO file or a folder; got nothing", p));
+    }
+  }
+  return out;
+}
+
+std::string CanonicalPath(const std::string& path) {
+  return std::filesystem::weakly_canonical(std::filesystem::absolute(path)).string();
+}
+
 void AddTrainCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("train", "train a segmenter on a folder of labelled traces");
+  auto* cmd = app.add_subcommand(
+      "train",
+      "train a segmenter on a folder of labelled traces and/or reviewed BO files (their traces "
+      "labelled by the review)");
   static std::string data, kind = "tdnn", output, config_file;
   static double epochs_scale = 0;
-  static std::vector<std::string> sets;
-  cmd->add_option("--data", data, "folder of traces (*.csv with ground-truth labels)")->required();
+  static std::vector<std::string> sets, reviewed;
+  cmd->add_option("--data", data, "folder of traces (*.csv with ground-truth labels)");
+  cmd->add_option("--reviewed", reviewed,
+                  "a BO file (rpd segment -o, rpd induce --bos-out) or a folder of *.bos.yaml: "
+                  "the trace each names trains with the file's BOs as its labels, in place of "
+                  "its own (also when it is in --data); repeatable");
   cmd->add_option("--segmenter", kind,
                   "tdnn, tdnn_viterbi, tdnn_multiclass, foa, rules or ground_truth")
       ->capture_default_str();
@@ -113,8 +155,45 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--config", config_file, "YAML file with segmenter options");
   cmd->add_option("--set", sets, "option KEY=VALUE (dotted keys: filter.zero_threshold_m=0.003)");
   cmd->callback([] {
+    if (data.empty() && reviewed.empty()) {
+      throw ConfigError("rpd train: expected --data DIR, --reviewed PATH or both; got neither");
+    }
     const SegmenterConfig config = MakeConfig(kind, config_file, sets, epochs_scale);
-    const std::vector<analysis::NamedTrace> traces = analysis::ReadTraceDirectory(data);
+    std::vector<analysis::NamedTrace> traces;
+    if (!data.empty()) traces = analysis::ReadTraceDirectory(data);
+    // reviewed labels replace a --data trace's own, else the trace joins the set
+    std::map<std::string, size_t> index;  // canonical trace path -> position in traces
+    for (size_t i = 0; i < traces.size(); ++i) index[CanonicalPath(traces[i].path)] = i;
+    std::map<std::string, std::string> reviewed_by;  // canonical trace path -> BO file
+    size_t replaced = 0;
+    for (const std::string& file : ReviewedFiles(reviewed)) {
+      trace::ReviewedTrace r = trace::ReadReviewedTrace(file);
+      const std::string key = CanonicalPath(r.trace_file);
+      if (const auto it = reviewed_by.find(key); it != reviewed_by.end()) {
+        throw DataError(
+            fmt::format("{}: trace: expected a trace no other BO file labels; {} is "
+                        "labelled by {} already",
+                        file, r.trace_file, it->second));
+      }
+      reviewed_by[key] = file;
+      if (const auto it = index.find(key); it != index.end()) {
+        traces[it->second].trace = std::move(r.trace);
+        ++replaced;
+      } else {
+        index[key] = traces.size();
+        traces.push_back({r.trace_file, std::move(r.trace)});
+      }
+    }
+    if (analysis::IsTrainedSegmenter(config.kind)) {
+      for (const auto& t : traces) {
+        if (!t.trace.HasLabels()) {
+          throw DataError(
+              fmt::format("{}: expected ground-truth labels in every sample (or a "
+                          "--reviewed BO file of the trace); got none",
+                          t.path));
+        }
+      }
+    }
     const std::vector<analysis::FilteredTrace> filtered =
         analysis::FilterAll(traces, config.filter);
     std::unique_ptr<core::Progress> bar;
@@ -127,8 +206,10 @@ void AddTrainCommand(CLI::App& app) {
         });
     if (bar) bar->Finish();
     analysis::SaveSegmenterModel(model, output);
-    std::fprintf(stderr, "rpd train: %s on %zu traces -> %s\n", config.kind.c_str(), traces.size(),
-                 output.c_str());
+    std::fprintf(stderr,
+                 "rpd train: %s on %zu traces (%zu with reviewed labels, %zu of them in "
+                 "place of --data labels) -> %s\n",
+                 config.kind.c_str(), traces.size(), reviewed_by.size(), replaced, output.c_str());
   });
 }
 

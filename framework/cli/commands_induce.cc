@@ -48,7 +48,7 @@ void AddInduceCommand(CLI::App& app) {
       "induce a plan from a demonstration (seed section 3.2): object groups, forward trace, "
       "intention dialog, branches, object selection criteria, loops");
   static std::string scenario_path, bos_path, trace_path, model_path, truth_path,
-      oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
+      oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name, bos_out;
   static double error_rate = 0.1, boundary_tolerance = 0.3;
   static std::uint64_t seed = 0;
   static int max_reasks = 4;
@@ -88,6 +88,11 @@ void AddInduceCommand(CLI::App& app) {
                 "use every answer unchecked (default: check each against the demonstration and "
                 "the earlier answers, and ask again with the reason)");
   cmd->add_option("--transcript", transcript_path, "write the dialog transcript (YAML)");
+  cmd->add_option(
+      "--bos-out", bos_out,
+      "write the BO sequence the induction used, after the segmentation review (source "
+      "review when it corrected it), as a BO file; rpd train --reviewed learns from it; "
+      "written also when no plan is induced");
   cmd->add_option("-o,--output", output, "plan file to write (text format)")->required();
   cmd->add_option("--kb", kb_dir, "also store the plan in this knowledge base directory");
   cmd->add_option("--kb-name", kb_name, "name in the knowledge base (default: the scenario's)");
@@ -136,6 +141,7 @@ void AddInduceCommand(CLI::App& app) {
     const induction::InductionResult r =
         induction::Induce(scenario.world, bos, session, options, segmented ? &*segmented : nullptr);
     if (!transcript_path.empty()) dialog::SaveTranscript(session.transcript(), transcript_path);
+    if (!bos_out.empty()) trace::WriteBoSequence(r.plan.sequence, bos_out);
     if (!r.ok) {
       std::fprintf(stderr, "rpd induce: no plan: %s\n", r.reason.c_str());
       throw ExitCode{1};
