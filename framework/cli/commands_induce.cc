@@ -4,6 +4,7 @@
 // from in the seed's Figure 8 form, the plan in Figure 12 form and its precondition in Figure 13
 // form, writes the plan file (text format), optionally the transcript and a knowledge-base entry.
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -141,7 +142,17 @@ void AddInduceCommand(CLI::App& app) {
     const induction::InductionResult r =
         induction::Induce(scenario.world, bos, session, options, segmented ? &*segmented : nullptr);
     if (!transcript_path.empty()) dialog::SaveTranscript(session.transcript(), transcript_path);
-    if (!bos_out.empty()) trace::WriteBoSequence(r.plan.sequence, bos_out);
+    if (!bos_out.empty()) {
+      // the BOs the review made have no filtered-vector span, those it kept have theirs; a BO
+      // file has spans in every BO or in none, so a mixed sequence keeps its sample spans only
+      trace::BoSequence out = r.plan.sequence;
+      const bool all = std::all_of(out.bos.begin(), out.bos.end(),
+                                   [](const trace::DemoBo& bo) { return bo.first_vector >= 0; });
+      if (!all) {
+        for (auto& bo : out.bos) bo.first_vector = bo.last_vector = -1;
+      }
+      trace::WriteBoSequence(out, bos_out);
+    }
     if (!r.ok) {
       std::fprintf(stderr, "rpd induce: no plan: %s\n", r.reason.c_str());
       throw ExitCode{1};

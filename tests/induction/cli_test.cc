@@ -14,6 +14,7 @@
 #include "framework/dialog/transcript.h"
 #include "framework/induction/knowledge_base.h"
 #include "framework/language/text_format.h"
+#include "framework/trace/bo_sequence_io.h"
 
 namespace rpd::induction {
 namespace {
@@ -191,6 +192,30 @@ TEST(InduceCliTest, SegmentedTraceIsReviewedFirstAndItsBoFileInducesTheSame) {
                 .status,
             2);
   EXPECT_FALSE(std::filesystem::exists(d + "/x.txt"));
+}
+
+// --bos-out writes the sequence the induction used after the review, with its trace: the BO file
+// `rpd train --reviewed` learns from
+TEST(InduceCliTest, BosOutWritesTheReviewedSequenceThatTrainReads) {
+  const std::string d = Dir() + "/bos_out";
+  std::filesystem::create_directories(d);
+  const RunResult r =
+      Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().model +
+          " --oracle perfect -o " + d + "/plan.txt --bos-out " + d + "/reviewed.bos.yaml");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const trace::BoSequence bos = trace::ReadBoSequence(d + "/reviewed.bos.yaml");
+  EXPECT_EQ(bos.scenario, "paper_case");
+  EXPECT_EQ(std::filesystem::weakly_canonical(bos.trace),
+            std::filesystem::weakly_canonical(Demo().trace));
+  EXPECT_EQ(bos.source, "review");  // the perfect oracle moved boundaries of the filtered spans
+  EXPECT_FALSE(bos.bos.empty());
+  for (const auto& bo : bos.bos) EXPECT_GE(bo.first_sample, 0);
+  const RunResult t = Rpd("train --reviewed " + d +
+                          "/reviewed.bos.yaml --segmenter tdnn "
+                          "--epochs-scale 0.005 -o " +
+                          d + "/model.json");
+  ASSERT_EQ(t.status, 0) << t.out;
+  EXPECT_THAT(t.out, HasSubstr("tdnn on 1 traces (1 with reviewed labels"));
 }
 
 TEST(InduceCliTest, MalformedBoFileExitsTwoWithItsPlaceAndWritesNoPlan) {
