@@ -99,6 +99,34 @@ struct EvaluationSettings {
   }
 };
 
+/// Learning from corrections (issue 15 item 4; experiments/README.md "Learning from
+/// corrections"): before its test demonstration, a trial reviews `reviewed` further demonstrations
+/// of its own stream, each segmented by the model of the moment and corrected by the configured
+/// oracle (the segmentation review), and retrains the trained segmenter after every
+/// `retrain_every` of them on the training demonstrations plus the reviewed ones, labelled by
+/// the review (trace::LabelTraceFromBos), not by their ground truth. The stream of trial T is the
+/// same in every cell (its seeds derive from the experiment seed, the scenario, the profile and
+/// T), so the cells of a sweep over `reviewed` share their models (through the model cache).
+struct CorrectionSettings {
+  int reviewed = 0;
+  int retrain_every = 0;  // 0: off
+
+  template <class A>
+  void Serialize(A* a) {
+    a->Visit("reviewed", &reviewed, core::Range{0, 1000},
+             core::Doc{"reviewed demonstrations that join the trained segmenter's training set "
+                       "before the trial's test demonstration (needs retrain_every)"});
+    a->Visit("retrain_every", &retrain_every, core::Range{0, 1000},
+             core::Doc{"retrain the segmenter after each batch of this many reviewed "
+                       "demonstrations; 0: off"});
+    if (a->reading() && reviewed > 0 && retrain_every == 0) {
+      a->Fail("retrain_every",
+              fmt::format("expected a batch size of at least 1 with reviewed: {}; got 0 (off)",
+                          reviewed));
+    }
+  }
+};
+
 struct ReportSettings {
   std::vector<std::string> headline;  // default: DefaultHeadline (metric_catalogue.h)
   std::vector<std::string> group_by;  // config paths; default: the sweep's paths
@@ -131,6 +159,7 @@ struct ExperimentConfig {
   OracleSettings oracle;
   DialogSettings dialog;
   dialog::ReviewOptions review;
+  CorrectionSettings corrections;
   EvaluationSettings evaluation;
   std::vector<std::string> baselines = {"full"};
   ReportSettings report;
@@ -156,6 +185,8 @@ struct ExperimentConfig {
     a->Visit("dialog", &dialog);
     a->Visit("review", &review,
              core::Doc{"the segmentation review: boundary tolerance and time cost per edit"});
+    a->Visit("corrections", &corrections,
+             core::Doc{"learning from corrections: reviewed demonstrations join the training set"});
     a->Visit("evaluation", &evaluation);
     a->Visit("baselines", &baselines, core::OneOf{{"full", "direct_repetition", "no_dialog"}},
              core::Doc{"systems compared in every trial"});

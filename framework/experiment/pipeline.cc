@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -25,18 +27,29 @@
 #include "framework/language/operator.h"
 #include "framework/language/text_format.h"
 #include "framework/robot/robot_model.h"
+#include "framework/trace/reviewed.h"
 #include "framework/world/scenario.h"
 #include "framework/world/test_world.h"
 #include "oracles/registry.h"
 
 namespace rpd::experiment {
 
+// a trained segmenter with the data it was trained on and, after corrections, what they cost
+struct TrainedModel {
+  std::shared_ptr<const analysis::SegmenterModel> model;
+  std::vector<trace::Trace> training;
+  int reviewed = 0;            // reviewed demonstrations among the training traces
+  int retrained = 0;           // batches of reviewed demonstrations trained on
+  int edits_spent = 0;         // edits the reviews of those demonstrations made
+  double review_time_s = 0.0;  // and their time (review.cost)
+};
+
 struct PipelineCache::Impl {
   std::mutex mutex;
   std::map<std::string, std::shared_ptr<const world::Scenario>> scenarios;
   std::map<std::string, std::shared_ptr<const robot::RobotModel>> robots;
   std::map<std::string, std::shared_ptr<const demo::OperatorProfile>> profiles;
-  std::map<std::string, std::shared_future<std::shared_ptr<const analysis::SegmenterModel>>> models;
+  std::map<std::string, std::shared_future<std::shared_ptr<const TrainedModel>>> models;
 
   template <typename T, typename Load>
   std::shared_ptr<const T> Get(std::map<std::string, std::shared_ptr<const T>>& map,
@@ -57,21 +70,13 @@ PipelineCache::~PipelineCache() = default;
 
 namespace {
 
-// trains (or, for the untrained kinds, just wraps) the cell's segmenter on its training
-// demonstrations; one model per (segmenter, scenario, demonstrations, experiment seed)
-std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& config,
-                                                      const world::Scenario& scenario,
-                                                      const robot::RobotModel& robot,
-                                                      const demo::OperatorProfile& profile,
-                                                      const std::string& models_dir,
-                                                      PipelineCache::Impl& cache) {
-  const bool trained = analysis::IsTrainedSegmenter(config.segmenter.kind);
-  const std::string key =
-      fmt::format("{}|{}|{}|{}|{}|{}", core::SaveYamlString(config.segmenter), config.scenario,
-                  config.demonstrations.profile, trained ? config.demonstrations.training : 0,
-                  config.demonstrations.rate_hz, config.seed);
-  std::promise<std::shared_ptr<const analysis::SegmenterModel>> promise;
-  std::shared_future<std::shared_ptr<const analysis::SegmenterModel>> future;
+// computes the value of `key` once: the first caller computes it, later callers (other threads
+// too) wait for it and share it; a failure is every caller's
+template <typename Compute>
+std::shared_ptr<const TrainedModel> Memo(PipelineCache::Impl& cache, const std::string& key,
+                                         Compute compute) {
+  std::promise<std::shared_ptr<const TrainedModel>> promise;
+  std::shared_future<std::shared_ptr<const TrainedModel>> future;
   bool owner = false;
   {
     std::lock_guard<std::mutex> lock(cache.mutex);
@@ -86,7 +91,35 @@ std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& co
   }
   if (!owner) return future.get();
   try {
-    std::vector<trace::Trace> training;
+    auto value = std::make_shared<const TrainedModel>(compute());
+    promise.set_value(value);
+    return value;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+}
+
+// the key of the cell's model before corrections: one model per (segmenter, scenario,
+// demonstrations, experiment seed)
+std::string BaseModelKey(const ExperimentConfig& config) {
+  const bool trained = analysis::IsTrainedSegmenter(config.segmenter.kind);
+  return fmt::format("{}|{}|{}|{}|{}|{}", core::SaveYamlString(config.segmenter), config.scenario,
+                     config.demonstrations.profile, trained ? config.demonstrations.training : 0,
+                     config.demonstrations.rate_hz, config.seed);
+}
+
+// trains (or, for the untrained kinds, just wraps) the cell's segmenter on its training
+// demonstrations
+std::shared_ptr<const TrainedModel> Model(const ExperimentConfig& config,
+                                          const world::Scenario& scenario,
+                                          const robot::RobotModel& robot,
+                                          const demo::OperatorProfile& profile,
+                                          const std::string& models_dir,
+                                          PipelineCache::Impl& cache) {
+  return Memo(cache, BaseModelKey(config), [&] {
+    const bool trained = analysis::IsTrainedSegmenter(config.segmenter.kind);
+    TrainedModel out;
     if (trained) {
       demo::DemonstratorConfig demo_config;
       demo_config.sample_rate_hz = config.demonstrations.rate_hz;
@@ -97,22 +130,126 @@ std::shared_ptr<const analysis::SegmenterModel> Model(const ExperimentConfig& co
             "demo");
         const demo::Demonstration d =
             demo::GenerateDemonstration(scenario, robot, profile, seed, demo_config);
-        if (d.ok) training.push_back(d.trace);
+        if (d.ok) out.training.push_back(d.trace);
       }
-      if (training.empty()) {
+      if (out.training.empty()) {
         throw DataError(fmt::format("no training demonstration of {} succeeded", config.scenario));
       }
     }
     // the untrained kinds need no file; the trained ones are cached by the hash of data and config
-    auto model = std::make_shared<const analysis::SegmenterModel>(
-        trained ? LoadOrTrainModel(models_dir, config.segmenter, training)
+    out.model = std::make_shared<const analysis::SegmenterModel>(
+        trained ? LoadOrTrainModel(models_dir, config.segmenter, out.training)
                 : analysis::TrainSegmenter(config.segmenter, {}));
-    promise.set_value(model);
-    return model;
-  } catch (...) {
-    promise.set_exception(std::current_exception());
-    throw;
+    return out;
+  });
+}
+
+// demonstration `index` of trial `trial`'s stream of reviewed demonstrations: the same in every
+// cell of the experiment with the same scenario and profile
+std::uint64_t ReviewedDemoSeed(const ExperimentConfig& config, int trial, int index) {
+  return core::DeriveSeed(config.seed,
+                          fmt::format("reviewed/{}/{}/{}/{}", config.scenario,
+                                      config.demonstrations.profile, trial, index),
+                          "demo");
+}
+
+// the segmentation review of `demonstration` by the cell's oracle, as the induction asks it
+// (its step 0): `model` proposes, the oracle answers with edits; the trace labelled by the
+// corrected sequence, its edits and time. nullopt when the model cannot segment the trace.
+struct ReviewedDemo {
+  trace::Trace trace;
+  int edits = 0;
+  double time_s = 0.0;
+};
+std::optional<ReviewedDemo> ReviewDemonstration(const ExperimentConfig& config,
+                                                const world::Scenario& scenario,
+                                                const analysis::SegmenterModel& model,
+                                                const trace::Trace& demonstration,
+                                                std::uint64_t seed) {
+  const analysis::FilteredTrace filtered =
+      analysis::FilterTrace(demonstration, model.config.filter);
+  const analysis::SegmentationResult seg =
+      analysis::Segment(model, filtered, analysis::ContextOf(demonstration));
+  if (!seg.ok) return std::nullopt;
+  const std::vector<dialog::ReviewItem> truth =
+      induction::ReviewItems(induction::GroundTruthFromTrace(demonstration).bos);
+  const std::string answers =
+      config.oracle.answers.empty() ? std::string() : demo::ResolveDataPath(config.oracle.answers);
+  std::istringstream no_input;
+  auto oracle = oracles::MakeInductionOracle(
+      {config.oracle.kind, config.oracle.error_rate, core::DeriveSeed(seed, "", "oracle"),
+       "induction", answers, config.review.boundary_tolerance},
+      scenario, truth, no_input, std::cerr);
+  dialog::Session session(*oracle);
+  dialog::SegmentationQuestion q;
+  q.items = induction::ReviewItems(seg.bos.bos);
+  for (const auto& bo : seg.bos.bos) q.lines.push_back(trace::FormatBo(bo));
+  q.sample_rate_hz = demonstration.metadata.sample_rate_hz > 0
+                         ? demonstration.metadata.sample_rate_hz
+                         : config.demonstrations.rate_hz;
+  const dialog::SegmentationAnswer a = session.Ask(q);
+  const std::vector<dialog::ReviewItem> corrected =
+      a.accept ? q.items : dialog::ApplyEdits(q.items, a.edits);
+  std::vector<trace::BoKind> kinds;
+  std::vector<std::pair<int, int>> spans;
+  for (const auto& item : corrected) {
+    kinds.push_back(item.kind);
+    spans.emplace_back(item.first, item.last);
   }
+  trace::BoSequence reviewed;
+  reviewed.source = trace::kReviewSource;
+  reviewed.bos = induction::SequenceFromSpans(demonstration, kinds, spans);
+  ReviewedDemo out;
+  out.trace = trace::LabelTraceFromBos(demonstration, reviewed);
+  const std::vector<dialog::SegmentationEdit> edits =
+      a.accept ? std::vector<dialog::SegmentationEdit>{} : a.edits;
+  out.edits = static_cast<int>(edits.size());
+  out.time_s = dialog::ReviewTimeSeconds(config.review.cost, static_cast<int>(q.items.size()),
+                                         dialog::CountEdits(edits));
+  return out;
+}
+
+// the cell's model after `batches` batches of corrections.retrain_every reviewed demonstrations
+// of trial `trial`'s stream: batch b's demonstrations are reviewed with the model after b - 1
+// batches, then the segmenter is retrained on everything so far (cached like the first model,
+// by the hash of its training data, reviewed labels included, and config). A demonstration that
+// fails, or that the model cannot segment, is left out of its batch.
+std::shared_ptr<const TrainedModel> CorrectedModel(const ExperimentConfig& config,
+                                                   const world::Scenario& scenario,
+                                                   const robot::RobotModel& robot,
+                                                   const demo::OperatorProfile& profile,
+                                                   const std::string& models_dir, int trial,
+                                                   int batches, PipelineCache::Impl& cache) {
+  if (batches == 0) return Model(config, scenario, robot, profile, models_dir, cache);
+  // everything the review stream depends on, except corrections.reviewed (cells share it)
+  const std::string key =
+      fmt::format("{}|corrections every {} trial {} batches {}|{}|{}", BaseModelKey(config),
+                  config.corrections.retrain_every, trial, batches,
+                  core::SaveYamlString(config.oracle), core::SaveYamlString(config.review));
+  return Memo(cache, key, [&] {
+    const auto before =
+        CorrectedModel(config, scenario, robot, profile, models_dir, trial, batches - 1, cache);
+    TrainedModel out = *before;
+    demo::DemonstratorConfig demo_config;
+    demo_config.sample_rate_hz = config.demonstrations.rate_hz;
+    const int n = config.corrections.retrain_every;
+    for (int i = (batches - 1) * n; i < batches * n; ++i) {
+      const std::uint64_t seed = ReviewedDemoSeed(config, trial, i);
+      const demo::Demonstration d =
+          demo::GenerateDemonstration(scenario, robot, profile, seed, demo_config);
+      if (!d.ok) continue;
+      const auto reviewed = ReviewDemonstration(config, scenario, *before->model, d.trace, seed);
+      if (!reviewed) continue;
+      out.training.push_back(reviewed->trace);
+      ++out.reviewed;
+      out.edits_spent += reviewed->edits;
+      out.review_time_s += reviewed->time_s;
+    }
+    out.retrained = batches;
+    out.model = std::make_shared<const analysis::SegmenterModel>(
+        LoadOrTrainModel(models_dir, config.segmenter, out.training));
+    return out;
+  });
 }
 
 struct Induced {
@@ -271,7 +408,13 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
   const auto profile = cache.Get(cache.profiles, config.demonstrations.profile, [&] {
     return demo::LoadOperatorProfile(config.demonstrations.profile);
   });
-  const auto model = Model(config, *scenario, *robot, *profile, options.models_dir, cache);
+  const bool corrections =
+      analysis::IsTrainedSegmenter(config.segmenter.kind) && config.corrections.retrain_every > 0;
+  const int batches =
+      corrections ? config.corrections.reviewed / config.corrections.retrain_every : 0;
+  const auto trained = CorrectedModel(config, *scenario, *robot, *profile, options.models_dir,
+                                      trial, batches, cache);
+  const auto& model = trained->model;
 
   TrialResult result;
   result.world_seed = TrialWorldSeed(seed);
@@ -318,6 +461,13 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     segmentation_metrics["segmentation_frame_accuracy"] = m.frame_accuracy;
     segmentation_metrics["segmentation_exact"] = m.exact_match;
     segmentation_metrics["segmentation_edit_score"] = m.edit_score;
+    if (corrections) {
+      segmentation_metrics["corrections_reviewed"] = trained->reviewed;
+      segmentation_metrics["corrections_retrained"] = trained->retrained;
+      segmentation_metrics["corrections_training"] = static_cast<double>(trained->training.size());
+      segmentation_metrics["corrections_edits_spent"] = trained->edits_spent;
+      segmentation_metrics["corrections_review_time_s"] = trained->review_time_s;
+    }
     bos = seg.bos;
     trace::SetTraceOrigin(demonstration.trace, "", &bos);
     // the review's tolerance is in seconds: the rate must be known

@@ -121,6 +121,8 @@ ExperimentConfig NonDefaultExperiment() {
   c.dialog = NonDefaultDialog();
   c.review.boundary_tolerance = 0.5;
   c.review.cost = {1.0, 2.0, 3.0, 4.0, 5.0};
+  c.corrections.reviewed = 7;
+  c.corrections.retrain_every = 3;
   c.evaluation = NonDefaultEvaluation();
   c.baselines = {"direct_repetition", "no_dialog", "full"};
   c.report = NonDefaultReport();
@@ -143,6 +145,8 @@ TEST(ExperimentConfigRoundTripTest, ExperimentConfigWithEveryField) {
   EXPECT_EQ(back.evaluation.instantiate, "cheapest");
   EXPECT_EQ(back.review.boundary_tolerance, 0.5);
   EXPECT_EQ(back.review.cost.move_s, 5.0);
+  EXPECT_EQ(back.corrections.reviewed, 7);
+  EXPECT_EQ(back.corrections.retrain_every, 3);
   EXPECT_EQ(back.segmenter.window, "causal");
   EXPECT_EQ(back.baselines, c.baselines);
   EXPECT_EQ(back.report.metrics, c.report.metrics);

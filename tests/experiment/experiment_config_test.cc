@@ -59,8 +59,8 @@ TEST(ExperimentConfigTest, BadConfigsArePositional) {
             "foa, rules, ground_truth]; got 'tdn'");
   EXPECT_EQ(ErrorOf("name: x\ntrails: 3\n"),
             "exp.yaml:2:1: trails: unknown key; expected one of [name, description, scenario, "
-            "robot, seed, trials, demonstrations, segmenter, oracle, dialog, review, evaluation, "
-            "baselines, report]");
+            "robot, seed, trials, demonstrations, segmenter, oracle, dialog, review, corrections, "
+            "evaluation, baselines, report]");
   EXPECT_EQ(ErrorOf("name: x\ntrials: three\n"),
             "exp.yaml:2:9: trials: expected an integer; got 'three'");
   EXPECT_EQ(ErrorOf("trials: 3\n"), "exp.yaml:1:1: name: required key is missing");
@@ -75,6 +75,21 @@ TEST(ExperimentConfigTest, BadConfigsArePositional) {
   EXPECT_EQ(ErrorOf("name: x\noracle: {kind: scripted}\n"),
             "exp.yaml:2:9: oracle.answers: expected an answers file for the scripted oracle; got "
             "none");
+}
+
+TEST(ExperimentConfigTest, CorrectionsNeedABatchSize) {
+  const Experiment e = ParseExperiment(
+      "name: x\ncorrections: {retrain_every: 2}\nsweep:\n  corrections.reviewed: [0, 4]\n",
+      "exp.yaml");
+  ASSERT_EQ(e.cells.size(), 2u);
+  EXPECT_EQ(e.cells[1].config.corrections.reviewed, 4);
+  EXPECT_EQ(e.cells[1].config.corrections.retrain_every, 2);
+  EXPECT_EQ(ParseExperiment("name: x\n", "exp.yaml").cells[0].config.corrections.retrain_every, 0);
+  EXPECT_THAT(ErrorOf("name: x\ncorrections: {reviewed: 3}\n"),
+              ::testing::MatchesRegex("exp.yaml:2:14: corrections.retrain_every: expected a batch "
+                                      "size of at least 1 with reviewed: 3; got 0 \\(off\\)"));
+  EXPECT_THAT(ErrorOf("name: x\ncorrections: {reviewed: -1, retrain_every: 1}\n"),
+              ::testing::HasSubstr("exp.yaml:2:25: corrections.reviewed:"));
 }
 
 TEST(ExperimentConfigTest, BadSweepsArePositional) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <tuple>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "framework/analysis/synthetic_traces.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
+#include "framework/trace/reviewed.h"
 
 namespace rpd::experiment {
 namespace {
@@ -61,6 +63,34 @@ TEST(ModelCacheTest, TheKeyFollowsDataAndConfig) {
   EXPECT_NE(ModelCacheKey(other, data), ModelCacheKey(config, data));
   EXPECT_THAT(ModelCachePath("m", config, 0xabc),
               ::testing::EndsWith("tdnn_multiclass-0000000000000abc.json"));
+}
+
+// a reviewed demonstration trains with the review's labels (trace::LabelTraceFromBos): the key
+// follows them, so models of different reviews are different files
+TEST(ModelCacheTest, TheKeyFollowsReviewedLabels) {
+  const auto data = Training(11);
+  const auto config = ShortTdnn();
+  trace::BoSequence review;
+  review.source = trace::kReviewSource;
+  const auto& samples = data[1].samples;
+  const int n = static_cast<int>(samples.size());
+  for (const auto& [kind, first, last] : {std::tuple{trace::BoKind::kTransfer, 0, n / 2},
+                                          std::tuple{trace::BoKind::kApproach, n / 2 + 1, n - 1}}) {
+    trace::DemoBo bo;
+    bo.kind = kind;
+    bo.first_sample = first;
+    bo.last_sample = last;
+    bo.p_end_W = samples[last].p_WT;
+    review.bos.push_back(bo);
+  }
+  const std::vector<trace::Trace> reviewed = {data[0], trace::LabelTraceFromBos(data[1], review)};
+  EXPECT_NE(ModelCacheKey(config, reviewed), ModelCacheKey(config, data));
+  EXPECT_EQ(ModelCacheKey(config, reviewed),
+            ModelCacheKey(config, {data[0], trace::LabelTraceFromBos(data[1], review)}));
+  auto other = review;
+  other.bos[1].kind = trace::BoKind::kDepart;  // another review of the same demonstration
+  EXPECT_NE(ModelCacheKey(config, {data[0], trace::LabelTraceFromBos(data[1], other)}),
+            ModelCacheKey(config, reviewed));
 }
 
 TEST(ModelCacheTest, SameDataSameModelChangedDataOrConfigRetrains) {

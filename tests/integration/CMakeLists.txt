@@ -33,6 +33,14 @@ add_test(NAME integration_rpd_run_review
 set_tests_properties(integration_rpd_run_review PROPERTIES TIMEOUT 600
                      ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
 
+# learning from corrections: the curve's points, shared models, the same results with 1 or 2 jobs
+add_test(NAME integration_rpd_run_corrections
+         COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_run_corrections
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_run_corrections_test.cmake)
+set_tests_properties(integration_rpd_run_corrections PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
 # 1 vs 2 jobs, 1 vs 2 shards merged, 1 vs 2 MPI ranks: identical metrics
 add_test(NAME integration_rpd_run_determinism
          COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
