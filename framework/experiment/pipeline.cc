@@ -37,7 +37,8 @@ namespace rpd::experiment {
 // a trained segmenter with the data it was trained on and, after corrections, what they cost
 struct TrainedModel {
   std::shared_ptr<const analysis::SegmenterModel> model;
-  std::vector<trace::Trace> training;
+  // shared between the models of a stream (each keeps the traces of the one before it)
+  std::vector<std::shared_ptr<const trace::Trace>> training;
   int reviewed = 0;            // reviewed demonstrations among the training traces
   int retrained = 0;           // batches of reviewed demonstrations trained on
   int edits_spent = 0;         // edits the reviews of those demonstrations made
@@ -100,6 +101,14 @@ std::shared_ptr<const TrainedModel> Memo(PipelineCache::Impl& cache, const std::
   }
 }
 
+// the traces themselves (a copy for the training call only)
+std::vector<trace::Trace> Traces(const std::vector<std::shared_ptr<const trace::Trace>>& traces) {
+  std::vector<trace::Trace> out;
+  out.reserve(traces.size());
+  for (const auto& t : traces) out.push_back(*t);
+  return out;
+}
+
 // the key of the cell's model before corrections: one model per (segmenter, scenario,
 // demonstrations, experiment seed)
 std::string BaseModelKey(const ExperimentConfig& config) {
@@ -130,7 +139,7 @@ std::shared_ptr<const TrainedModel> Model(const ExperimentConfig& config,
             "demo");
         const demo::Demonstration d =
             demo::GenerateDemonstration(scenario, robot, profile, seed, demo_config);
-        if (d.ok) out.training.push_back(d.trace);
+        if (d.ok) out.training.push_back(std::make_shared<const trace::Trace>(d.trace));
       }
       if (out.training.empty()) {
         throw DataError(fmt::format("no training demonstration of {} succeeded", config.scenario));
@@ -138,7 +147,7 @@ std::shared_ptr<const TrainedModel> Model(const ExperimentConfig& config,
     }
     // the untrained kinds need no file; the trained ones are cached by the hash of data and config
     out.model = std::make_shared<const analysis::SegmenterModel>(
-        trained ? LoadOrTrainModel(models_dir, config.segmenter, out.training)
+        trained ? LoadOrTrainModel(models_dir, config.segmenter, Traces(out.training))
                 : analysis::TrainSegmenter(config.segmenter, {}));
     return out;
   });
@@ -201,6 +210,14 @@ std::optional<ReviewedDemo> ReviewDemonstration(const ExperimentConfig& config,
   reviewed.bos = induction::SequenceFromSpans(demonstration, kinds, spans);
   ReviewedDemo out;
   out.trace = trace::LabelTraceFromBos(demonstration, reviewed);
+  // training reads no state columns (joints, object poses): a stream of reviewed traces is kept
+  // for every later model, so they are dropped to keep it small (the cache key hashes the rest)
+  out.trace.joint_names.clear();
+  out.trace.object_names.clear();
+  for (auto& sample : out.trace.samples) {
+    sample.joint_positions.clear();
+    sample.object_poses.clear();
+  }
   const std::vector<dialog::SegmentationEdit> edits =
       a.accept ? std::vector<dialog::SegmentationEdit>{} : a.edits;
   out.edits = static_cast<int>(edits.size());
@@ -240,14 +257,14 @@ std::shared_ptr<const TrainedModel> CorrectedModel(const ExperimentConfig& confi
       if (!d.ok) continue;
       const auto reviewed = ReviewDemonstration(config, scenario, *before->model, d.trace, seed);
       if (!reviewed) continue;
-      out.training.push_back(reviewed->trace);
+      out.training.push_back(std::make_shared<const trace::Trace>(std::move(reviewed->trace)));
       ++out.reviewed;
       out.edits_spent += reviewed->edits;
       out.review_time_s += reviewed->time_s;
     }
     out.retrained = batches;
     out.model = std::make_shared<const analysis::SegmenterModel>(
-        LoadOrTrainModel(models_dir, config.segmenter, out.training));
+        LoadOrTrainModel(models_dir, config.segmenter, Traces(out.training)));
     return out;
   });
 }

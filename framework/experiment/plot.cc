@@ -113,9 +113,13 @@ void Draw(const std::string& device, const std::string& file, const Figure& f) {
   if (!(ymax > ymin)) ymax = ymin + 1.0;
   ymax += (f.rate ? 0.05 : 0.08) * (ymax - ymin);
 
-  // the plot area leaves the right quarter to the legend
+  // the plot area leaves the right part to the legend: a quarter, more for long series names
+  // (about 0.8 % of the width per character at this text size, and the line sample)
+  std::size_t longest = 0;
+  for (const auto& s : f.series) longest = std::max(longest, s.name.size());
+  const double right = std::max(0.45, std::min(0.7, 0.95 - (0.06 + 0.0078 * longest)));
   pls.col0(1);
-  pls.vpor(0.1, legend ? 0.7 : 0.95, 0.15, 0.9);
+  pls.vpor(0.1, legend ? right : 0.95, 0.15, 0.9);
   pls.wind(xmin, xmax, ymin, ymax);
   pls.box(lines ? "bcnst" : "bc", 0, 0, "bcnstv", 0, 0);
   pls.lab(f.x_label.c_str(), f.y_label.c_str(), f.title.c_str());
@@ -233,7 +237,11 @@ std::vector<std::string> PlotTable(const Table& table, const std::string& out_di
       // other group-by paths
       std::string name = kind == FigureKind::kBarsPerSystem ? std::string("all") : row.system;
       for (std::size_t g = 1; g < row.group.size(); ++g) {
-        name += fmt::format(", {}={}", table.group_by[g], row.group[g]);
+        // the path's last component names the value (kind=tdnn, not segmenter.kind=tdnn)
+        const std::string& path = table.group_by[g];
+        const std::size_t dot = path.rfind('.');
+        name += fmt::format(", {}={}", dot == std::string::npos ? path : path.substr(dot + 1),
+                            row.group[g]);
       }
       auto it = std::find_if(f.series.begin(), f.series.end(),
                              [&](const Series& x) { return x.name == name; });
