@@ -4,6 +4,7 @@
 // from in the seed's Figure 8 form, the plan in Figure 12 form and its precondition in Figure 13
 // form, writes the plan file (text format), optionally the transcript and a knowledge-base entry.
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -48,7 +49,7 @@ void AddInduceCommand(CLI::App& app) {
       "induce a plan from a demonstration (seed section 3.2): object groups, forward trace, "
       "intention dialog, branches, object selection criteria, loops");
   static std::string scenario_path, bos_path, trace_path, model_path, truth_path,
-      oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name;
+      oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name, bos_out;
   static double error_rate = 0.1, boundary_tolerance = 0.3;
   static std::uint64_t seed = 0;
   static int max_reasks = 4;
@@ -88,6 +89,11 @@ void AddInduceCommand(CLI::App& app) {
                 "use every answer unchecked (default: check each against the demonstration and "
                 "the earlier answers, and ask again with the reason)");
   cmd->add_option("--transcript", transcript_path, "write the dialog transcript (YAML)");
+  cmd->add_option(
+      "--bos-out", bos_out,
+      "write the BO sequence the induction used, after the segmentation review (source "
+      "review when it corrected it), as a BO file; rpd train --reviewed learns from it; "
+      "written also when no plan is induced");
   cmd->add_option("-o,--output", output, "plan file to write (text format)")->required();
   cmd->add_option("--kb", kb_dir, "also store the plan in this knowledge base directory");
   cmd->add_option("--kb-name", kb_name, "name in the knowledge base (default: the scenario's)");
@@ -136,6 +142,17 @@ void AddInduceCommand(CLI::App& app) {
     const induction::InductionResult r =
         induction::Induce(scenario.world, bos, session, options, segmented ? &*segmented : nullptr);
     if (!transcript_path.empty()) dialog::SaveTranscript(session.transcript(), transcript_path);
+    if (!bos_out.empty()) {
+      // the BOs the review made have no filtered-vector span, those it kept have theirs; a BO
+      // file has spans in every BO or in none, so a mixed sequence keeps its sample spans only
+      trace::BoSequence out = r.plan.sequence;
+      const bool all = std::all_of(out.bos.begin(), out.bos.end(),
+                                   [](const trace::DemoBo& bo) { return bo.first_vector >= 0; });
+      if (!all) {
+        for (auto& bo : out.bos) bo.first_vector = bo.last_vector = -1;
+      }
+      trace::WriteBoSequence(out, bos_out);
+    }
     if (!r.ok) {
       std::fprintf(stderr, "rpd induce: no plan: %s\n", r.reason.c_str());
       throw ExitCode{1};
