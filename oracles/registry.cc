@@ -69,6 +69,7 @@ std::unique_ptr<dialog::Oracle> MakeInductionOracle(
   config.noisy.error_rate = options.error_rate;
   config.noisy.seed = options.seed;
   config.noisy.key = options.key;
+  config.noisy.reask = options.reask;
   config.scripted.answers = options.answers;
   config.perfect.boundary_tolerance = options.boundary_tolerance;
   config.noisy.boundary_tolerance = options.boundary_tolerance;

@@ -81,6 +81,8 @@ struct InductionOracleOptions {
   std::string answers;           ///< scripted: the answers file (required for scripted)
   /// perfect, noisy: seconds within which a proposed BO boundary is accepted in the review
   double boundary_tolerance = 0.3;
+  /// noisy: how a re-asked question is answered (NoisyOracleOptions::reask: revise / redraw)
+  std::string reask = "revise";
 };
 
 /// The oracle of an induction from a demonstration of `scenario`: the perfect and noisy oracles

@@ -49,7 +49,8 @@ void AddInduceCommand(CLI::App& app) {
       "induce a plan from a demonstration (seed section 3.2): object groups, forward trace, "
       "intention dialog, branches, object selection criteria, loops");
   static std::string scenario_path, bos_path, trace_path, model_path, truth_path,
-      oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name, bos_out;
+      oracle_kind = "perfect", answers, transcript_path, output, kb_dir, kb_name, bos_out,
+      reask = "revise";
   static double error_rate = 0.1, boundary_tolerance = 0.3;
   static std::uint64_t seed = 0;
   static int max_reasks = 4;
@@ -76,6 +77,10 @@ void AddInduceCommand(CLI::App& app) {
   cmd->add_option("--error-rate", error_rate, "noisy: probability of flipping an item")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", seed, "noisy: seed of its random stream");
+  cmd->add_option("--reask", reask,
+                  "noisy, a re-asked question: revise (the wrong items reconsidered, each "
+                  "corrected unless the user slips again; default) or redraw (answered anew)")
+      ->check(CLI::IsMember({"revise", "redraw"}));
   cmd->add_option("--boundary-tolerance", boundary_tolerance,
                   "perfect, noisy: seconds within which a proposed BO boundary is accepted in the "
                   "segmentation review (default 0.3)")
@@ -133,8 +138,8 @@ void AddInduceCommand(CLI::App& app) {
       throw ConfigError("rpd induce: --oracle scripted needs --answers FILE");
     }
     auto oracle = oracles::MakeInductionOracle(
-        {oracle_kind, error_rate, seed, scenario.name(), answers, boundary_tolerance}, scenario,
-        truth, std::cin, std::cerr);
+        {oracle_kind, error_rate, seed, scenario.name(), answers, boundary_tolerance, reask},
+        scenario, truth, std::cin, std::cerr);
     dialog::SessionOptions session_options;
     session_options.max_reasks = max_reasks;
     dialog::Session session(*oracle, session_options);

@@ -49,6 +49,7 @@ struct OracleSettings {
   std::string kind = "perfect";
   double error_rate = 0.0;
   std::string answers;  // scripted oracle: answers file
+  std::string reask = "revise";
 
   template <class A>
   void Serialize(A* a) {
@@ -56,6 +57,9 @@ struct OracleSettings {
              core::Doc{"simulated user answering the dialogs"});
     a->Visit("error_rate", &error_rate, core::Range{0.0, 1.0},
              core::Doc{"noisy oracle: probability of flipping each answered item"});
+    a->Visit("reask", &reask, core::OneOf{{"revise", "redraw"}},
+             core::Doc{"noisy oracle, a re-asked question: revise (the wrong items reconsidered, "
+                       "each corrected unless the user slips again) or redraw (answered anew)"});
     a->Visit("answers", &answers, core::Doc{"scripted oracle: answers file"});
     if (a->reading() && kind == "scripted" && answers.empty()) {
       a->Fail("answers", "expected an answers file for the scripted oracle; got none");

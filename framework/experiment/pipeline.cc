@@ -187,7 +187,7 @@ std::optional<ReviewedDemo> ReviewDemonstration(const ExperimentConfig& config,
   std::istringstream no_input;
   auto oracle = oracles::MakeInductionOracle(
       {config.oracle.kind, config.oracle.error_rate, core::DeriveSeed(seed, "", "oracle"),
-       "induction", answers, config.review.boundary_tolerance},
+       "induction", answers, config.review.boundary_tolerance, config.oracle.reask},
       scenario, truth, no_input, std::cerr);
   dialog::Session session(*oracle);
   dialog::SegmentationQuestion q;
@@ -286,7 +286,7 @@ Induced InduceWith(const std::string& oracle_kind, const ExperimentConfig& confi
   std::istringstream no_input;  // a console oracle in a batch run ends at once, with an error
   auto o = oracles::MakeInductionOracle(
       {oracle_kind, config.oracle.error_rate, core::DeriveSeed(seed, "", "oracle"), "induction",
-       answers, config.review.boundary_tolerance},
+       answers, config.review.boundary_tolerance, config.oracle.reask},
       scenario, truth, no_input, std::cerr);
   dialog::SessionOptions session_options;
   session_options.max_reasks = config.dialog.max_reasks;

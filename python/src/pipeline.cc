@@ -400,13 +400,18 @@ void BindPipeline(py::module_& m) {
       "make_oracle",
       [](const std::string& kind, const world::Scenario& scenario,
          const std::vector<dialog::ReviewItem>& ground_truth, double error_rate, std::uint64_t seed,
-         const std::string& key, const std::string& answers) {
-        return oracles::MakeInductionOracle({kind, error_rate, seed, key, answers}, scenario,
-                                            ground_truth, std::cin, std::cerr);
+         const std::string& key, const std::string& answers, const std::string& reask) {
+        if (reask != "revise" && reask != "redraw") {
+          throw ConfigError(
+              fmt::format("make_oracle: reask: expected one of [revise, redraw]; got '{}'", reask));
+        }
+        return oracles::MakeInductionOracle({kind, error_rate, seed, key, answers, 0.3, reask},
+                                            scenario, ground_truth, std::cin, std::cerr);
       },
       py::arg("kind"), py::arg("scenario"), py::kw_only(),
       py::arg("ground_truth") = std::vector<dialog::ReviewItem>{}, py::arg("error_rate") = 0.1,
       py::arg("seed") = 0, py::arg("key") = "", py::arg("answers") = "",
+      py::arg("reask") = "revise",
       "A registered oracle (`rpd list oracles`): perfect and noisy answer from the scenario's "
       "true intention and `ground_truth` (the true segmentation), noisy flips items with "
       "`error_rate` from stream (seed, key), scripted reads `answers`.");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <set>
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>
@@ -371,6 +372,7 @@ TEST(NoisyOracleTest, ItemsFlipAtTheErrorRate) {
   o.seed = seed;
   o.key = "statistics";
   o.error_rate = p;
+  o.reask = "redraw";  // the loop's flips below: one question asked again and again, drawn anew
   NoisyOracle noisy(s, {}, o);
   const dialog::IntentionAnswer ia = noisy.Answer(iq);
   const dialog::CriterionAnswer ca = noisy.Answer(cq);
@@ -407,7 +409,7 @@ TEST(NoisyOracleTest, ItemsFlipAtTheErrorRate) {
 }
 
 // the errors are drawn per ask: the same (seed, key, question, attempt) gives the same answer, in
-// any order and whatever else was asked; a re-ask (another attempt) is answered anew
+// any order and whatever else was asked; a re-ask (another attempt) is answered anew (redraw)
 TEST(NoisyOracleTest, ReaskedQuestionsAreAnsweredAnewAndDeterministically) {
   const world::Scenario s = PaperCase();
   dialog::IntentionQuestion og1, og4;
@@ -426,6 +428,7 @@ TEST(NoisyOracleTest, ReaskedQuestionsAreAnsweredAnewAndDeterministically) {
   NoisyOracleOptions o;
   o.seed = 7;
   o.error_rate = 0.3;
+  o.reask = "redraw";
   const auto answer = [](NoisyOracle& oracle, dialog::IntentionQuestion q, int attempt) {
     q.reask.attempt = attempt;
     q.reask.reason = attempt ? "some reason" : "";
@@ -461,6 +464,7 @@ TEST(NoisyOracleTest, PlaceFlipsAreDrawnPerAsk) {
   NoisyOracleOptions o;
   o.seed = 5;
   o.error_rate = 0.5;
+  o.reask = "redraw";
   const auto choices = [&](NoisyOracle& oracle, int attempt, bool reverse) {
     std::vector<int> out(60);
     for (int j = 0; j < 60; ++j) {
@@ -487,6 +491,73 @@ TEST(NoisyOracleTest, PlaceFlipsAreDrawnPerAsk) {
     if (c != 0) ++flipped;
   }
   EXPECT_NEAR(flipped, 30, 5 * std::sqrt(60 * 0.25));
+}
+
+// reask: revise (the default): the first ask is redraw's; each re-ask corrects every wrong item
+// unless the user slips again (p), and never makes a right item wrong: after k re-asks about
+// n p^(k+1) items are still wrong; a kept wrong place is the same wrong option
+TEST(NoisyOracleTest, RevisedReaskCorrectsTheWrongItemsOnly) {
+  const char* env = std::getenv("RPD_TEST_SEED");
+  const std::uint64_t seed = env ? std::strtoull(env, nullptr, 10) : 20240607;
+  std::cout << "RPD_TEST_SEED=" << seed << "\n";
+  const world::Scenario s = PaperCase();
+  const int n = 4000;
+  dialog::IntentionQuestion q;
+  q.group_name = "OG1";
+  q.object = "o1";
+  for (int i = 0; i < n; ++i) {
+    q.atoms.push_back(ParseLiteral(fmt::format("type(o{},cube)", i), "atom"));  // none intended
+  }
+  const double p = 0.3;
+  NoisyOracleOptions o;
+  o.seed = seed;
+  o.error_rate = p;
+  o.flip_variables = false;
+  ASSERT_EQ(o.reask, "revise");
+  NoisyOracle revise(s, {}, o);
+  o.reask = "redraw";
+  NoisyOracle redraw(s, {}, o);
+  const auto wrong = [&](NoisyOracle& oracle, int attempt) {
+    dialog::IntentionQuestion r = q;
+    r.reask.attempt = attempt;
+    r.reask.reason = attempt ? "a reason" : "";
+    const std::vector<int> v = oracle.Answer(r).selected;  // every selected atom is wrong
+    return std::set<int>(v.begin(), v.end());
+  };
+  EXPECT_EQ(wrong(revise, 0), wrong(redraw, 0));  // the first ask is the same
+  std::set<int> before = wrong(revise, 0);
+  for (int k = 1; k <= 3; ++k) {
+    const std::set<int> now = wrong(revise, k);
+    for (int i : now) {
+      EXPECT_TRUE(before.count(i)) << "item " << i << " made wrong at re-ask " << k;
+    }
+    const double mean = n * std::pow(p, k + 1);
+    EXPECT_NEAR(static_cast<double>(now.size()), mean, 5 * std::sqrt(mean)) << "re-ask " << k;
+    // redraw: as many wrong as on the first ask
+    EXPECT_NEAR(static_cast<double>(wrong(redraw, k).size()), n * p,
+                5 * std::sqrt(n * p * (1 - p)));
+    before = now;
+  }
+  // a place slip kept over a re-ask is the same wrong option
+  int kept = 0;
+  for (int g = 0; g < 200; ++g) {
+    dialog::PlaceQuestion pq;
+    pq.group = g;
+    pq.group_name = fmt::format("OG{}", g + 1);
+    pq.object = "nothing";  // the perfect answer is the point (option 0)
+    pq.options = {{"point", ""}, {"free", "tray"}, {"on_top", "previous"}};
+    const int first = revise.Answer(pq).choice;
+    pq.reask.attempt = 1;
+    const int again = revise.Answer(pq).choice;
+    if (first == 0) {
+      EXPECT_EQ(again, 0);
+    }
+    if (again != 0) {
+      EXPECT_EQ(again, first);
+      ++kept;
+    }
+  }
+  EXPECT_GT(kept, 0);
 }
 
 TEST(PerfectOracleTest, ReviewEditsTowardTheGroundTruthWithinTheTolerance) {
