@@ -3,6 +3,8 @@
 # and the earlier answers first (framework/induction/answer_check.h): a failed check asks again
 # with the reason, at most dialog.max_reasks (default 4) times, then the induction refuses, which
 # counts as a failure in every feasible world. check_answers: false is the dialog without checks.
+# A re-asked user revises the answer (oracle.reask: revise, the default: each wrong item corrected
+# unless the user slips again); oracle.reask: redraw answers every re-ask anew.
 name: oracle_noise
 scenario: paper_case
 seed: 3

@@ -21,6 +21,7 @@ OracleSettings NonDefaultOracle() {
   OracleSettings o;
   o.kind = "scripted";
   o.error_rate = 0.125;
+  o.reask = "redraw";
   o.answers = RPD_SOURCE_DIR "/tests/data/induction/paper_case_answers.yaml";
   return o;
 }

@@ -33,6 +33,7 @@ NoisyOracleOptions NonDefaultNoisy() {
   n.key = "trial: 3";              // needs quoting
   n.position_tolerance = 1.0 / 3.0 * 0.01;
   n.flip_variables = false;
+  n.reask = "redraw";
   n.boundary_tolerance = 0.125;
   return n;
 }
@@ -121,6 +122,7 @@ TEST(OraclesConfigRoundTripTest, NoisyOracleOptions) {
   EXPECT_EQ(back.key, n.key);
   EXPECT_EQ(back.position_tolerance, n.position_tolerance);
   EXPECT_FALSE(back.flip_variables);
+  EXPECT_EQ(back.reask, "redraw");
 }
 
 TEST(OraclesConfigRoundTripTest, ScriptedOracleOptions) {
@@ -250,7 +252,11 @@ std::string OracleConfigErrorOf(const std::string& text) {
 TEST(OraclesConfigRoundTripTest, MalformedOracleConfigsGiveLocatedMessages) {
   EXPECT_EQ(OracleConfigErrorOf("kind: noisy\nnoisy: {error_rate: 0.2, sed: 7}\n"),
             "oracle.yaml:2:26: noisy.sed: unknown key; expected one of [error_rate, seed, key, "
-            "position_tolerance, boundary_tolerance, flip_variables]");
+            "position_tolerance, boundary_tolerance, flip_variables, reask]");
+  EXPECT_THAT(
+      OracleConfigErrorOf("kind: noisy\nnoisy: {reask: maybe}\n"),
+      ::testing::AllOf(::testing::HasSubstr("oracle.yaml:2:"), ::testing::HasSubstr("noisy.reask"),
+                       ::testing::HasSubstr("revise"), ::testing::HasSubstr("'maybe'")));
   EXPECT_EQ(OracleConfigErrorOf("kind: noisy\nnoisy: {flip_variables: sometimes}\n"),
             "oracle.yaml:2:25: noisy.flip_variables: expected true or false; got 'sometimes'");
   EXPECT_EQ(OracleConfigErrorOf("kind: perfect\nperfect: {position_tolerance: 2}\n"),
