@@ -15,8 +15,50 @@ namespace rpd::execution::internal {
 
 using trace::BoKind;
 
-// rad a joint may turn over one 2 cm sample of a straight line (symbolic check)
-constexpr double kMaxJointStep = 1.0;
+namespace {
+
+// whether the straight lines to `lines` (in order, from X0) are followed from q0 in one arm
+// configuration (TransferIk)
+bool FollowsLines(const robot::RobotModel& model, const Eigen::VectorXd& q0,
+                  const Eigen::Isometry3d& X0, const std::vector<world::Pose>& lines) {
+  Eigen::VectorXd q = q0;
+  Eigen::Vector3d from = X0.translation();
+  Eigen::Quaterniond from_rotation(X0.linear());
+  for (const world::Pose& to : lines) {
+    const double length = (to.position - from).norm();
+    const int n = std::max(1, int(std::ceil(length / kLineSample)));
+    for (int i = 1; i <= n; ++i) {
+      const double s = double(i) / n;
+      const world::Pose X(from + (to.position - from) * s, from_rotation.slerp(s, to.rotation));
+      const robot::IkResult ik = robot::SolveIk(model, IsometryOf(X), q);
+      if (!ik.ok() || (ik.q - q).cwiseAbs().maxCoeff() > kMaxJointStep) return false;
+      q = ik.q;
+    }
+    from = to.position;
+    from_rotation = to.rotation;
+  }
+  return true;
+}
+
+}  // namespace
+
+robot::IkResult TransferIk(const robot::RobotModel& model, const Eigen::Isometry3d& X_WT,
+                           const Eigen::VectorXd& seed, const std::vector<world::Pose>& lines) {
+  const robot::IkResult nearest = robot::SolveIk(model, X_WT, seed);
+  if (!nearest.ok() || lines.empty() ||
+      model.ik_solver != robot::IkSolverKind::kClosedFormSphericalWrist) {
+    return nearest;
+  }
+  if (FollowsLines(model, nearest.q, X_WT, lines)) return nearest;
+  for (const Eigen::VectorXd& q : robot::SolveClosedFormIkAll(model.chain, X_WT, seed)) {
+    if (FollowsLines(model, q, X_WT, lines)) {
+      robot::IkResult other = nearest;
+      other.q = q;
+      return other;
+    }
+  }
+  return nearest;
+}
 
 Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -52,13 +94,13 @@ MoveReport SymbolicBackend::Move(BoKind kind, const world::Pose& from, const wor
   r.duration = length / o_.estimate_speed;
   if (!check_ik_) return r;
   const bool linear = kind != BoKind::kTransfer;
-  const int n = linear ? std::max(1, int(std::ceil(length / 0.02))) : 1;
+  const int n = linear ? std::max(1, int(std::ceil(length / kLineSample))) : 1;
   for (int i = 1; i <= n; ++i) {
     const double s = double(i) / n;
     const world::Pose X(from.position + (to.position - from.position) * s,
                         from.rotation.slerp(s, to.rotation));
     const Eigen::VectorXd q_before = q_;
-    MoveReport ik = Reach(X, fmt::format("{} target", trace::BoName(kind)));
+    MoveReport ik = Reach(X, fmt::format("{} target", trace::BoName(kind)), !linear);
     if (!ik.ok) return ik;
     // a straight line the arm cannot follow in one configuration: a joint that turns by more
     // than kMaxJointStep over one 2 cm sample (an elbow or wrist flip; the simulated robot
@@ -83,8 +125,9 @@ std::optional<std::string> SymbolicBackend::Grip(const world::World& w, double* 
   return world::FindObjectAtTool(w, o_.relations);
 }
 
-MoveReport SymbolicBackend::Reach(const world::Pose& X_WT, const std::string& what) {
-  const robot::IkResult ik = robot::SolveIk(*o_.robot, IsometryOf(X_WT), q_);
+MoveReport SymbolicBackend::Reach(const world::Pose& X_WT, const std::string& what, bool transfer) {
+  const robot::IkResult ik = transfer ? TransferIk(*o_.robot, IsometryOf(X_WT), q_, lookahead_)
+                                      : robot::SolveIk(*o_.robot, IsometryOf(X_WT), q_);
   if (!ik.ok()) {
     return {false, OutcomeClass::kIkUnreachable,
             fmt::format("{} {} mm: {}", what, world::FormatPositionMm(X_WT.position), ik.reason),

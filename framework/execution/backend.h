@@ -12,6 +12,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -19,9 +21,26 @@
 #include "framework/execution/execution_options.h"
 #include "framework/execution/outcome.h"
 #include "framework/language/operator.h"
+#include "framework/robot/inverse_kinematics.h"
 #include "framework/world/world.h"
 
 namespace rpd::execution::internal {
+
+/// rad a joint may turn over one 2 cm sample of a straight line before the line counts as
+/// leaving the arm's configuration (the symbolic check; the simulated robot bisects instead)
+inline constexpr double kMaxJointStep = 1.0;
+/// m between the samples of that check
+inline constexpr double kLineSample = 0.02;
+
+/// The arm configuration of a joint move (a transfer) to X_WT: the IK solution nearest `seed`,
+/// unless the straight lines that follow the move (`lines`, their targets in order, the VAL II
+/// MOVES up to the next MOVE: the approach, the depart) cannot be followed from it in one arm
+/// configuration (2 cm samples, each solved from the one before, no joint turning more than
+/// kMaxJointStep: a wrist at its limit); then the nearest closed-form solution from which they
+/// can (the configuration a VAL II programmer selects with ABOVE / BELOW, LEFTY / RIGHTY, FLIP /
+/// NOFLIP before the MOVE). The nearest when none can, or the solver is not closed-form.
+robot::IkResult TransferIk(const robot::RobotModel& model, const Eigen::Isometry3d& X_WT,
+                           const Eigen::VectorXd& seed, const std::vector<world::Pose>& lines);
 
 /// The tool pointing down (language::ToolDownOrientation) at p.
 Eigen::Isometry3d ToIsometry(const Eigen::Vector3d& p);
@@ -52,6 +71,11 @@ class Backend {
   virtual std::optional<world::Pose> ObjectPose(const world::World& w, const std::string& name) = 0;
   // A failure of the last Grip or Ungrip (the simulated robot stopped), once.
   virtual std::optional<MoveReport> TakeFailure() { return std::nullopt; }
+  // The straight-line targets that follow the next transfer (TransferIk), set before it.
+  void SetLookahead(std::vector<world::Pose> lines) { lookahead_ = std::move(lines); }
+
+ protected:
+  std::vector<world::Pose> lookahead_;
 };
 
 /// The world model only: durations from the symbolic time model (ExecutionOptions::
@@ -70,7 +94,7 @@ class SymbolicBackend final : public Backend {
   }
 
  private:
-  MoveReport Reach(const world::Pose& X_WT, const std::string& what);
+  MoveReport Reach(const world::Pose& X_WT, const std::string& what, bool transfer = false);
   const ExecutionOptions& o_;
   bool check_ik_;
   Eigen::VectorXd q_;

@@ -48,7 +48,7 @@ class SimulationBackend final : public Backend {
     const double t0 = robot_->time();
     robot::MotionResult r;
     if (kind == BoKind::kTransfer) {
-      const robot::IkResult ik = robot::SolveIk(*o_.robot, IsometryOf(to), robot_->q());
+      const robot::IkResult ik = TransferIk(*o_.robot, IsometryOf(to), robot_->q(), lookahead_);
       if (!ik.ok()) {
         return {false, OutcomeClass::kIkUnreachable,
                 fmt::format("transfer target {} mm: {}", world::FormatPositionMm(to.position),

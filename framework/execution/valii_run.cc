@@ -92,6 +92,18 @@ ExecutionOutcome RunValIIAfter(const language::ValIIProgram& program, const worl
         speed = c.speed;
         ScaleSpeed(options, speed, &o);
       }
+      if (c.kind == ValIICommand::Kind::kJoint) {
+        // the straight lines up to the next joint move: the transfer's arm configuration must
+        // let the arm follow them (TransferIk)
+        std::vector<world::Pose> lines;
+        for (size_t j = i + 1; j < commands.size(); ++j) {
+          if (commands[j].kind == ValIICommand::Kind::kJoint) break;
+          if (commands[j].kind != ValIICommand::Kind::kStraight) continue;
+          lines.emplace_back(commands[j].X_WT.translation(),
+                             Eigen::Quaterniond(commands[j].X_WT.linear()).normalized());
+        }
+        backend->SetLookahead(std::move(lines));
+      }
       const BasicOperation bo = ToBo(c, ex.world().manipulator().X_WT.position,
                                      planned != nullptr ? &(*planned)[i] : nullptr);
       if (!ex.Step(bo)) {
