@@ -8,3 +8,5 @@ rpd_add_test(execution_simulation_stress_test SOURCES simulation_stress_test.cc 
 rpd_add_test(execution_places_test SOURCES places_test.cc DEPS rpd::execution rpd::oracles)
 
 rpd_add_test(execution_grasp_yaw_test SOURCES grasp_yaw_test.cc DEPS rpd::execution rpd::oracles)
+# the transfer's arm configuration, chosen for the straight lines after it
+rpd_add_test(execution_transfer_ik_test SOURCES transfer_ik_test.cc DEPS rpd::execution)
