@@ -60,6 +60,11 @@ intention:
     - {object: cub1, keep: ["on(cub1,tray)", "type(cub1,cube)"], variables: ["cub1", "(180 100 460)"]}
     - {object: cyl1, keep: ["on(cyl1,tray)", "type(cyl1,cylinder)"], variables: ["cyl1", "(220 80 460)"]}
     - {object: bar1, keep: ["on(bar1,tray)", "type(bar1,bar)"], variables: ["bar1", "(180 180 460)"]}
+  # what the release places mean (issue 16): the wrong part only has to leave the cube slot, onto
+  # any free place on the tray (the point it was demonstrated at may hold a part in a test world);
+  # the parts go into their slots (free, the default for a goal's in(...))
+  places:
+    - {object: cylw, meaning: free}
 variations:
   compartments:
     # the wrong part is in the cube slot in half of the test worlds; otherwise cylw stands on
