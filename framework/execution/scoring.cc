@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <memory>
 #include <set>
 
 #include <fmt/format.h>
@@ -117,7 +118,8 @@ const world::Object* Occupant(const world::World& world, const std::string& comp
 // that could be ?o and the movable blockers. False with `why` set otherwise.
 bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction& d,
                                    const std::vector<std::string>& movable_blockers,
-                                   const world::RelationOptions& options, std::string* why) {
+                                   const world::RelationOptions& options,
+                                   const GoalEligibility& eligible, std::string* why) {
   std::map<std::string, std::string> type_of;  // object variable -> required type
   std::set<std::string> object_vars, container_vars;
   std::vector<std::pair<std::string, Eigen::Vector3d>> positions;  // position(?o, p)
@@ -149,9 +151,18 @@ bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction&
   for (const world::Object& x : world.objects()) movable += x.movable() ? 1 : 0;
   for (const auto& [type, n] : needed) {
     if (type.empty()) continue;
-    const auto have =
-        std::count_if(world.objects().begin(), world.objects().end(),
-                      [&](const world::Object& x) { return x.movable() && x.type == type; });
+    // an object counts when some variable of its type may stand for it
+    const auto may_be = [&](const world::Object& x) {
+      if (!eligible) return true;
+      for (const auto& v : object_vars) {
+        const auto t = type_of.find(v);
+        if (t != type_of.end() && t->second == type && eligible(v, x)) return true;
+      }
+      return false;
+    };
+    const auto have = std::count_if(
+        world.objects().begin(), world.objects().end(),
+        [&](const world::Object& x) { return x.movable() && x.type == type && may_be(x); });
     if (have < n) {
       *why = fmt::format("{} {} object(s) needed, {} present", n, type, have);
       return false;
@@ -193,10 +204,11 @@ bool GeneralizedPlacementsFeasible(const world::World& world, const Conjunction&
 
 bool GoalFeasible(const world::World& world, const Condition& goal,
                   const std::vector<std::string>& movable_blockers,
-                  const world::RelationOptions& options, std::string* reason) {
+                  const world::RelationOptions& options, std::string* reason,
+                  const GoalEligibility& eligible) {
   std::string why;
   for (const Conjunction& d : goal.disjuncts()) {
-    bool ok = GeneralizedPlacementsFeasible(world, d, movable_blockers, options, &why);
+    bool ok = GeneralizedPlacementsFeasible(world, d, movable_blockers, options, eligible, &why);
     for (const Literal& l : d) {
       if (!ok) break;
       if (l.negated || l.atom.args.size() != 2 || l.atom.args[0].is_variable()) continue;
@@ -236,6 +248,47 @@ bool GoalFeasible(const world::World& world, const Condition& goal,
   }
   if (reason != nullptr) *reason = why;
   return false;
+}
+
+GoalEligibility GoalObjectEligibility(const world::Scenario& scenario, const Condition& goal,
+                                      const world::World& world,
+                                      const world::RelationOptions& options) {
+  // per goal variable: the conditions of which one must hold with the variable bound to x
+  std::map<std::string, std::vector<Conjunction>> any_of;
+  for (const world::CriterionConfig& c : scenario.intention().criteria) {
+    if (!Listed(scenario.intention().goal_variables, c.object) || c.keep.empty()) continue;
+    Conjunction keep;
+    for (const std::string& text : c.keep) {
+      const Condition parsed = language::ParseCondition(text, "criteria.keep");
+      for (const Conjunction& d : parsed.disjuncts()) {
+        for (Literal l : d) {
+          for (Term& t : l.atom.args) {
+            if (t.is_symbol() && t.name() == c.object) t = Term::Variable(c.object);
+          }
+          keep.push_back(std::move(l));
+        }
+      }
+    }
+    any_of[c.object].push_back(std::move(keep));
+  }
+  if (any_of.empty()) return {};
+  for (const Conjunction& d : goal.disjuncts()) {
+    for (const Literal& l : d) {
+      if (l.negated || l.atom.args.size() != 2 || !l.atom.args[0].is_variable()) continue;
+      if (l.atom.predicate != "in" && l.atom.predicate != "on") continue;
+      const auto it = any_of.find(l.atom.args[0].name());
+      if (it != any_of.end()) it->second.push_back(Conjunction{l});
+    }
+  }
+  auto state = std::make_shared<language::SymbolicState>(language::StateOf(world, options));
+  return [state, any_of](const std::string& variable, const world::Object& x) {
+    const auto it = any_of.find(variable);
+    if (it == any_of.end()) return true;
+    const language::Binding bound{{variable, Term::Symbol(x.name)}};
+    return std::any_of(it->second.begin(), it->second.end(), [&](const Conjunction& c) {
+      return !language::Unify(c, *state, bound).empty();
+    });
+  };
 }
 
 namespace internal {

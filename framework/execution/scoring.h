@@ -8,6 +8,7 @@
 //        success test), AggregateMetrics (counts per outcome class, refusals, means).
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -72,9 +73,26 @@ bool GoalHolds(const language::Condition& goal, const language::SymbolicState& s
 /// objects that could not be ?o, and container variables (in(?o, ?c)) need as many compartments
 /// that are empty or hold an object of a needed type. `reason` says what is missing ("3 cube
 /// object(s) needed, 2 present").
+///
+/// `eligible` (optional) says which objects a goal variable may stand for (its name without `?`,
+/// an object of the world): only objects for which it holds for some object variable of their
+/// type are counted (DrawTestWorlds passes the scenario's: GoalObjectEligibility). Empty: every
+/// object of the type counts.
+using GoalEligibility =
+    std::function<bool(const std::string& variable, const world::Object& object)>;
 bool GoalFeasible(const world::World& world, const language::Condition& goal,
                   const std::vector<std::string>& movable_blockers,
-                  const world::RelationOptions& options = {}, std::string* reason = nullptr);
+                  const world::RelationOptions& options = {}, std::string* reason = nullptr,
+                  const GoalEligibility& eligible = {});
+
+/// The objects a scenario's task is about, in `world`: goal variable ?v (intention.goal_variables)
+/// may stand for object x when x satisfies the keep literals of v's selection criterion
+/// (intention.criteria, v replaced by x: "any cube on the tray", not a cube already standing in
+/// another bin) or already satisfies one of the goal's in / on literals of ?v (a part already in
+/// its slot needs no move). A variable without a criterion may stand for any object.
+GoalEligibility GoalObjectEligibility(const world::Scenario& scenario,
+                                      const language::Condition& goal, const world::World& world,
+                                      const world::RelationOptions& options = {});
 
 namespace internal {
 

@@ -22,7 +22,9 @@ std::vector<LabelledWorld> DrawTestWorlds(const world::Scenario& scenario,
   for (int i = 0; i < count; ++i) {
     LabelledWorld w{world::TestWorldName(i), world::DrawTestWorld(scenario, world_seed, i),
                     std::nullopt, ""};
-    w.feasible = GoalFeasible(w.world, goal, blockers, {}, &w.reason);
+    // counted: the objects the task is about (the intention's selection criteria)
+    w.feasible = GoalFeasible(w.world, goal, blockers, {}, &w.reason,
+                              GoalObjectEligibility(scenario, goal, w.world));
     if (*w.feasible) w.reason.clear();
     worlds.push_back(std::move(w));
   }

@@ -27,7 +27,10 @@
 namespace rpd::execution {
 
 /// Worlds 0..count-1 of `world_seed` (world::DrawTestWorld), each labelled by GoalFeasible with the
-/// scenario's enabling objects (world::Scenario::EnablingObjects) as movable blockers. Throws
+/// scenario's enabling objects (world::Scenario::EnablingObjects) as movable blockers, counting
+/// for the goal's variables only the objects the intention's criteria select (or already in
+/// their goal place: GoalObjectEligibility; a stray cylinder standing in bin_a is not one of
+/// "the cylinders on the tray" that sorting's goal asks for in bin_b). Throws
 /// what world::SampleTestWorld throws.
 std::vector<LabelledWorld> DrawTestWorlds(const world::Scenario& scenario,
                                           const language::Condition& goal, int count,
