@@ -58,8 +58,14 @@ intention:
     - {manipulations: [3, 4], kind: while, condition: "on(?c,tray) ^ type(?c,cylinder)", over: "the cylinders on the tray"}
 variations:
   counts:
-    - {template_object: cub1, count: !Uniform {min: 1, max: 4.49}, region: {x: !Uniform {min: 0.13, max: 0.31}, y: !Uniform {min: 0.04, max: 0.28}, z: 0.46}}
-    - {template_object: cyl1, count: !Uniform {min: 1, max: 4.49}, region: {x: !Uniform {min: 0.13, max: 0.31}, y: !Uniform {min: 0.04, max: 0.28}, z: 0.46}}
+    # the parts stand on the part of the tray the PUMA 260 reaches with the tool down from their
+    # grasp up to 5 cm above them (transfer heights): x 0.13-0.27, y 0.04-0.20 (as in pallet.yaml
+    # and kitting.yaml; tests/execution/scenario_reach_test.cc checks the corners). The tray's far
+    # corner (toward (0.31, 0.28)) is beyond its reach (the wrist centre more
+    # than ~0.44 m from the shoulder): drawn there, worlds were labelled feasible that no plan
+    # could serve (ik_unreachable)
+    - {template_object: cub1, count: !Uniform {min: 1, max: 4.49}, region: {x: !Uniform {min: 0.13, max: 0.27}, y: !Uniform {min: 0.04, max: 0.20}, z: 0.46}}
+    - {template_object: cyl1, count: !Uniform {min: 1, max: 4.49}, region: {x: !Uniform {min: 0.13, max: 0.27}, y: !Uniform {min: 0.04, max: 0.20}, z: 0.46}}
   distractors:
     # cylinders standing in bin_a in a few worlds: a bin is never full with four parts, so the goal
     # stays reachable; the loops must not move them

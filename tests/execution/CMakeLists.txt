@@ -8,3 +8,4 @@ rpd_add_test(execution_simulation_stress_test SOURCES simulation_stress_test.cc 
 rpd_add_test(execution_places_test SOURCES places_test.cc DEPS rpd::execution rpd::oracles)
 
 rpd_add_test(execution_grasp_yaw_test SOURCES grasp_yaw_test.cc DEPS rpd::execution rpd::oracles)
+rpd_add_test(execution_scenario_reach_test SOURCES scenario_reach_test.cc DEPS rpd::execution)
