@@ -277,21 +277,53 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
   result.world_seed = TrialWorldSeed(seed);
   std::vector<SystemResult> systems;
   for (const auto& name : config.baselines) systems.push_back(SystemResult{name, {}, {}, {}});
+  // the varied test worlds (labelled feasible or not by their geometry; drawn from the world
+  // seed alone, so before the demonstration: a trial without one still has its worlds)
+  const language::Condition goal = execution::TaskGoal(*scenario);
+  const auto worlds =
+      execution::DrawTestWorlds(*scenario, goal, config.evaluation.worlds, result.world_seed);
+  if (!options.worlds_dir.empty()) {
+    execution::SaveLabelledWorlds(
+        worlds, scenario->name(), result.world_seed,
+        (std::filesystem::path(options.worlds_dir) / TrialWorldsFolder(cell.index, trial))
+            .string());
+  }
+  // no demonstration or segmentation: no system gets a plan, so each refuses every test world
+  // (feasible ones count as failures, infeasible ones as correct refusals), as when the dialog
+  // refuses; the trial stays in the table's denominators
   const auto fail_all = [&](const std::string& kind, const std::string& reason) {
     for (auto& s : systems) {
       s.metrics["demonstrated"] = kind == "demonstration_failed" ? 0.0 : 1.0;
       s.failures.push_back({"", kind, reason});
+      std::vector<execution::ExecutionOutcome> outcomes(worlds.size());
+      for (auto& o : outcomes) o.reason = kind + ": " + reason;
+      AddExecutionMetrics(outcomes, worlds, &s);
     }
     result.systems = systems;
     return result;
   };
 
-  // the test demonstration
+  // the test demonstration: a demonstration the simulated person fumbles (demo::Demonstration::ok
+  // false) is done again, as a person would, with the next derived seed, up to
+  // kDemonstrationAttempts times; `demonstration_attempts` records how many it took
   demo::DemonstratorConfig demo_config;
   demo_config.sample_rate_hz = config.demonstrations.rate_hz;
-  const demo::Demonstration demonstration = demo::GenerateDemonstration(
-      *scenario, *robot, *profile, core::DeriveSeed(seed, "", "demo"), demo_config);
-  if (!demonstration.ok) return fail_all("demonstration_failed", demonstration.reason);
+  demo::Demonstration demonstration;
+  int attempts = 0;
+  std::string fumbled;
+  while (attempts < kDemonstrationAttempts) {
+    const std::uint64_t demo_seed =
+        attempts == 0 ? core::DeriveSeed(seed, "", "demo")
+                      : core::DeriveSeed(seed, fmt::format("retry{}", attempts), "demo");
+    ++attempts;
+    demonstration =
+        demo::GenerateDemonstration(*scenario, *robot, *profile, demo_seed, demo_config);
+    if (demonstration.ok) break;
+    fumbled += fmt::format("{}attempt {}: {}", fumbled.empty() ? "" : "; ", attempts,
+                           demonstration.reason);
+  }
+  for (auto& s : systems) s.metrics["demonstration_attempts"] = attempts;
+  if (!demonstration.ok) return fail_all("demonstration_failed", fumbled);
   const trace::BoSequence truth_bos = induction::GroundTruthFromTrace(demonstration.trace);
   const std::vector<dialog::ReviewItem> truth = induction::ReviewItems(truth_bos.bos);
 
@@ -325,16 +357,7 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     segmented = &demonstration.trace;
   }
 
-  // the varied test worlds (labelled feasible or not by their geometry) and how plans run in them
-  const language::Condition goal = execution::TaskGoal(*scenario);
-  const auto worlds =
-      execution::DrawTestWorlds(*scenario, goal, config.evaluation.worlds, result.world_seed);
-  if (!options.worlds_dir.empty()) {
-    execution::SaveLabelledWorlds(
-        worlds, scenario->name(), result.world_seed,
-        (std::filesystem::path(options.worlds_dir) / TrialWorldsFolder(cell.index, trial))
-            .string());
-  }
+  // how plans run in the test worlds
   execution::ExecutionOptions exec;
   exec.selection = execution::ParseSelectionPolicy(config.evaluation.select);
   exec.instantiation = execution::ParseInstantiationPolicy(config.evaluation.instantiate);

@@ -44,6 +44,13 @@ class PipelineCache {
 /// in the trial's row of the results database (trials.world_seed, `rpd table --trials`).
 std::uint64_t TrialWorldSeed(std::uint64_t trial_seed);
 
+/// How many times a trial's test demonstration is generated before the trial counts as failed in
+/// every test world: a demonstration the simulated person fumbles (demo::Demonstration::ok false)
+/// is done again with the next seed, DeriveSeed(trial seed, "retry<k>", "demo") for attempt
+/// k + 1 >= 2 (the first attempt's seed is DeriveSeed(trial seed, "", "demo")). Recorded as the
+/// metric `demonstration_attempts`.
+inline constexpr int kDemonstrationAttempts = 3;
+
 /// "cell<C>/trial<T>": where PipelineOptions::worlds_dir keeps a trial's worlds.
 std::string TrialWorldsFolder(int cell, int trial);
 
