@@ -51,9 +51,14 @@ struct Phase {
   Eigen::Vector3d aim = Eigen::Vector3d::Zero();  // move: TCP aim point, m
   double speed = 0.0;                             // move: largest desired speed, m/s
   bool one_axis = false;                          // move: one axis at a time
-  int jaw_axis = -1;  // move to a grasp: the world axis the jaws close along
+  // move to a grasp: the direction the jaws close along (unit, world; zero: not a grasp). Where
+  // the arm nears a wrist limit the tool tilts (teleoperation's damped least squares at the
+  // clamp), so it need not be a world axis
+  Eigen::Vector3d jaw_axis = Eigen::Vector3d::Zero();
 };
 
+// a world axis whose share of the jaws' closing direction exceeds this is aligned finely
+constexpr double kJawAxisShare = 0.05;
 // after an overshoot the operator moves that axis this much slower
 constexpr double kCorrectionFactor = 0.6;
 // s: a motion that has not progressed for this long is given up (departs and transfers)
@@ -451,12 +456,12 @@ class Run {
         break;
       }
       case 1: {  // approach the object, centring the jaws on it (the operator sees both gaps)
-        const Eigen::Vector3d jaw = JawAxis();
-        Eigen::Index axis = 0;
-        jaw.cwiseAbs().maxCoeff(&axis);
-        p.jaw_axis = static_cast<int>(axis);
+        // the aim misses the grasp point, but not along the jaws' closing direction: the
+        // operator centres the jaws on the part along it (the check before the grip measures
+        // the same)
+        p.jaw_axis = JawAxis().normalized();
         p.aim = geometry_.pick_tcp + Eigen::Vector3d(AimNoise(), AimNoise(), AimNoise());
-        p.aim[axis] = geometry_.pick_tcp[axis];
+        p.aim -= p.jaw_axis * p.jaw_axis.dot(p.aim - geometry_.pick_tcp);
         p.speed = Jitter(v_vertical, 0.15);
         break;
       }
@@ -567,7 +572,7 @@ class Run {
       axis_scale_.fill(1.0);
       last_sign_.fill(0);
       axis_tolerance_.fill(params_.arrival_tolerance);
-      if (phase_.jaw_axis >= 0) axis_tolerance_[phase_.jaw_axis] = config_.jaw_alignment;
+      if (phase_.jaw_axis.squaredNorm() > 0.0) AlignWithJaws();
       if (phase_.gripper) button_ = phase_.bo == BoKind::kGrip;
       if (phase_.one_axis) {
         const Eigen::Vector3d e = (phase_.aim - PositionAt(t - tau)).cwiseAbs();
@@ -601,6 +606,7 @@ class Run {
     }
 
     // a motion: perceive, decide whether arrived, else drive toward the aim
+    if (phase_.jaw_axis.squaredNorm() > 0.0) AlignWithJaws();  // the jaws turn as the arm moves
     const double tol = params_.arrival_tolerance;
     const Eigen::Vector3d seen = PositionAt(t - tau);
     const Eigen::Vector3d seen_velocity = (seen - PositionAt(t - tau - 0.1)) / 0.1;
@@ -665,6 +671,23 @@ class Run {
           config_.teach_bowl, std::copysign(std::max(va, nudge), e[a]) * params_.gain_mismatch);
     }
     return true;
+  }
+
+  // A grasp approach follows the jaws as they are now: the aim moves onto the grasp point along
+  // their closing direction, and every world axis with a share of that direction gets a
+  // tolerance that keeps the offset along the jaws within jaw_alignment when each axis is within
+  // its own (a tilted jaw axis mixes y and z: aligning y alone left the z error in the offset
+  // the check before the grip measures, and the operator aligned again and again).
+  void AlignWithJaws() {
+    const Eigen::Vector3d jaw = JawAxis().normalized();
+    phase_.aim -= jaw * jaw.dot(phase_.aim - geometry_.pick_tcp);
+    phase_.jaw_axis = jaw;
+    const double l1 = jaw.cwiseAbs().sum();
+    for (int a = 0; a < 3; ++a) {
+      axis_tolerance_[a] = std::abs(jaw[a]) > kJawAxisShare
+                               ? std::min(params_.arrival_tolerance, config_.jaw_alignment / l1)
+                               : params_.arrival_tolerance;
+    }
   }
 
   bool NextPhase(double t) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "framework/demo/demonstrator.h"
@@ -245,6 +246,30 @@ TEST(DemonstratorTest, DemonstrationSeedsDependOnlyOnBatchSeedAndIndex) {
   EXPECT_NE(DemonstrationSeed(5, 3), DemonstrationSeed(5, 4));
   EXPECT_NE(DemonstrationSeed(5, 3), DemonstrationSeed(6, 3));
   EXPECT_EQ(DemonstrationSeed(5, 3), core::DeriveSeed(5, "demo/3", "seed"));
+}
+
+}  // namespace
+}  // namespace rpd::demo
+
+namespace rpd::demo {
+namespace {
+
+// Near a wrist limit (sorting's cylinders at y ~0.22, cub2 at (0.24, 0.20)) the teleoperated
+// tool tilts, so the jaws close along a direction with a large z share ((0, -0.77, 0.64) at cyl1).
+// The novice used to centre the jaws along the world axis nearest to it (y) while the check
+// before the grip measures the offset along the jaws themselves, so the approach's z error kept
+// the jaws "off centre" after every re-alignment: these four demonstrations (batch seed 1,
+// indices 2, 6, 8, 9 of `rpd generate --scenario sorting --profile novice`) failed with "the
+// jaws drifted off centre ... after 5 alignments". Centred along the jaws, they succeed.
+TEST(DemonstratorTest, TiltedJawsAreCentredAlongTheirClosingDirection) {
+  const world::Scenario sorting =
+      world::LoadScenario(RPD_SOURCE_DIR "/datasets/scenarios/sorting.yaml");
+  for (int index : {2, 6, 8, 9}) {
+    const std::uint64_t seed = DemonstrationSeed(1, index);
+    SCOPED_TRACE(fmt::format("seed {}", seed));
+    const Demonstration d = GenerateDemonstration(sorting, Puma(), BuiltinProfile("novice"), seed);
+    EXPECT_TRUE(d.ok) << d.reason;
+  }
 }
 
 }  // namespace
