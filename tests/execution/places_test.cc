@@ -3,8 +3,10 @@
 // counts, and the dialog's place question (offered options, the perfect oracle's answers, the
 // knowledge base's place fields).
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -428,6 +430,89 @@ TEST(LoopBindingTest, SortingPutsEveryPartIntoItsBinForEachCount) {
         EXPECT_TRUE(world::IsIn(r.final_world, ob.name, "bin_b")) << ob.name;
       }
     }
+  }
+}
+
+// a copy of `w` with `extra` added and the objects named in `remove` left out
+world::World With(const world::World& w, const std::vector<world::ObjectConfig>& extra,
+                  const std::vector<std::string>& remove = {}) {
+  world::WorldConfig c = world::DescribeWorld(w);
+  std::vector<world::ObjectConfig> keep;
+  for (const auto& o : c.objects) {
+    if (std::find(remove.begin(), remove.end(), o.name) == remove.end()) keep.push_back(o);
+  }
+  for (const auto& o : extra) keep.push_back(o);
+  c.objects = keep;
+  return world::LoadWorldString(core::SaveYamlString(c), "edited.yaml");
+}
+
+world::ObjectConfig Cylinder(const std::string& name, const Eigen::Vector3d& p) {
+  world::ObjectConfig o;
+  o.name = name;
+  o.type = "cylinder";
+  o.cylinder = world::CylinderConfig{0.009, 0.04};
+  o.position = p;
+  return o;
+}
+
+// kitting: the wrong part leaves the cube slot for any free place on the tray (intention.places);
+// a part standing where it was demonstrated to go no longer makes the plan refuse the world
+TEST(KittingPlaceTest, TheWrongPartIsClearedOntoAnyFreePlaceOfTheTray) {
+  const world::Scenario s = Load("kitting");
+  oracles::PerfectOracle perfect(s, {});
+  const Induced in = InduceWith(s, perfect);
+  ASSERT_TRUE(in.r.ok) << in.r.reason;
+  const induction::StoredPlan stored =
+      induction::MakeStoredPlan(in.r.plan, s.world, "kitting", "kitting");
+  ASSERT_FALSE(stored.entry.groups.empty());
+  EXPECT_EQ(stored.entry.groups[0].object, "cylw");
+  EXPECT_EQ(stored.entry.groups[0].place_meaning, "free");
+  EXPECT_EQ(stored.entry.groups[0].place_reference, "tray");
+  // another cylinder at the demonstrated clearing point (240 150 460)
+  const Eigen::Vector3d cleared(0.24, 0.15, 0.46);
+  const world::World w = With(s.world, {Cylinder("cyl9", cleared)});
+  ExecutionOptions o;
+  o.seed = 5;
+  const ExecutionOutcome r = ExecuteInWorld({FromStored(stored)}, w, TaskGoal(s), o);
+  ASSERT_EQ(r.outcome, OutcomeClass::kSucceeded) << r.reason;
+  const world::Object& cylw = r.final_world.GetObject("cylw");
+  EXPECT_TRUE(world::IsOn(r.final_world, "cylw", "tray"));
+  EXPECT_GT((cylw.X_WO.position - cleared).head<2>().norm(), 0.017);  // beside cyl9, not on it
+  EXPECT_TRUE(world::IsIn(r.final_world, "cub1", "kslot_cube"));
+}
+
+// sorting's labels: a stray cylinder standing in bin_a is not one of "the cylinders on the tray"
+// the goal asks for in bin_b (the intention's criterion on(cyl1,tray) ^ type(cyl1,cylinder));
+// a cylinder already in bin_b is
+TEST(GoalLabelTest, OnlyTheObjectsTheCriteriaSelectOrAlreadyInPlaceCount) {
+  const world::Scenario s = Load("sorting");
+  const language::Condition goal = TaskGoal(s);
+  std::string why;
+  // cyl2 gone, a stray cylinder in bin_a: by type alone there are still two cylinders
+  const world::World stray = With(s.world, {Cylinder("stray1", {0.0, 0.30, 0.44})}, {"cyl2"});
+  EXPECT_TRUE(GoalFeasible(stray, goal, s.EnablingObjects(), {}, &why)) << why;
+  EXPECT_FALSE(GoalFeasible(stray, goal, s.EnablingObjects(), {}, &why,
+                            GoalObjectEligibility(s, goal, stray)));
+  EXPECT_EQ(why, "2 cylinder object(s) needed, 1 present");
+  // cyl2 already in bin_b: it counts (nothing to move)
+  const world::World placed = With(s.world, {Cylinder("cyl2", {-0.12, 0.24, 0.44})}, {"cyl2"});
+  why.clear();
+  EXPECT_TRUE(GoalFeasible(placed, goal, s.EnablingObjects(), {}, &why,
+                           GoalObjectEligibility(s, goal, placed)))
+      << why;
+  // the test worlds are labelled so: every world labelled feasible has two tray-or-bin_b
+  // cylinders and two tray-or-bin_a cubes
+  for (const LabelledWorld& lw : DrawTestWorlds(s, goal, 40, 5)) {
+    if (!*lw.feasible) continue;
+    int cubes = 0, cylinders = 0;
+    for (const auto& ob : lw.world.objects()) {
+      if (!ob.movable()) continue;
+      const bool tray = world::IsOn(lw.world, ob.name, "tray");
+      if (ob.type == "cube" && (tray || world::IsIn(lw.world, ob.name, "bin_a"))) ++cubes;
+      if (ob.type == "cylinder" && (tray || world::IsIn(lw.world, ob.name, "bin_b"))) ++cylinders;
+    }
+    EXPECT_GE(cubes, 2) << lw.name;
+    EXPECT_GE(cylinders, 2) << lw.name;
   }
 }
 
