@@ -12,6 +12,8 @@ const std::vector<MetricInfo>& MetricCatalogue() {
   static const std::vector<MetricInfo> kCatalogue = {
       {"demonstrated", K::kRate, "", "demonstrated",
        "the trial's test demonstration completed on the simulated robot"},
+      {"demonstration_attempts", K::kValue, "", "demo attempts",
+       "demonstrations generated until one completed (at most kDemonstrationAttempts, 3)"},
       {"segmentation_frame_accuracy", K::kValue, "", "frame accuracy",
        "fraction of filtered samples the segmenter labelled right (trained segmenters)"},
       {"segmentation_exact", K::kRate, "", "exact segmentation",
