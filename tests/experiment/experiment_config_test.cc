@@ -64,9 +64,10 @@ TEST(ExperimentConfigTest, BadConfigsArePositional) {
   EXPECT_EQ(ErrorOf("name: x\ntrials: three\n"),
             "exp.yaml:2:9: trials: expected an integer; got 'three'");
   EXPECT_EQ(ErrorOf("trials: 3\n"), "exp.yaml:1:1: name: required key is missing");
-  EXPECT_THAT(ErrorOf("name: x\nreport: {headline: [success_rate, sucess]}\n"),
-              ::testing::StartsWith("exp.yaml:2:35: report.headline[1]: expected one of "
-                                    "[demonstrated, segmentation_frame_accuracy,"));
+  EXPECT_THAT(
+      ErrorOf("name: x\nreport: {headline: [success_rate, sucess]}\n"),
+      ::testing::StartsWith("exp.yaml:2:35: report.headline[1]: expected one of "
+                            "[demonstrated, demonstration_attempts, segmentation_frame_accuracy,"));
   EXPECT_THAT(ErrorOf("name: x\nreport: {headline: [success_rate, sucess]}\n"),
               ::testing::EndsWith("dialog_refused]; got 'sucess'"));
   EXPECT_EQ(ErrorOf("name: x\nreport: {group_by: [oracle.eror_rate]}\n"),
