@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <limits>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "framework/analysis/evaluation.h"
 #include "framework/analysis/filter.h"
@@ -318,7 +320,17 @@ TrialResult RunPipelineTrial(const Cell& cell, int trial, std::uint64_t seed,
     ++attempts;
     demonstration =
         demo::GenerateDemonstration(*scenario, *robot, *profile, demo_seed, demo_config);
-    if (demonstration.ok) break;
+    if (demonstration.ok) {
+      // a part left outside the compartment or off the support its script names (a cube set
+      // down beside its slot) is a fumbled demonstration too; positions are not compared
+      const std::vector<std::string> problems =
+          demo::CheckScriptOutcome(*scenario, demo::FinalWorld(*scenario, demonstration),
+                                   std::numeric_limits<double>::infinity());
+      if (problems.empty()) break;
+      demonstration.ok = false;
+      demonstration.reason = fmt::format("the demonstration did not do what its script says: {}",
+                                         fmt::join(problems, "; "));
+    }
     fumbled += fmt::format("{}attempt {}: {}", fumbled.empty() ? "" : "; ", attempts,
                            demonstration.reason);
   }
