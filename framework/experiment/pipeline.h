@@ -45,10 +45,11 @@ class PipelineCache {
 std::uint64_t TrialWorldSeed(std::uint64_t trial_seed);
 
 /// How many times a trial's test demonstration is generated before the trial counts as failed in
-/// every test world: a demonstration the simulated person fumbles (demo::Demonstration::ok false)
-/// is done again with the next seed, DeriveSeed(trial seed, "retry<k>", "demo") for attempt
-/// k + 1 >= 2 (the first attempt's seed is DeriveSeed(trial seed, "", "demo")). Recorded as the
-/// metric `demonstration_attempts`.
+/// every test world: a demonstration the simulated person fumbles (demo::Demonstration::ok false,
+/// or a part not in / on what its script names: demo::CheckScriptOutcome's relations) is done again
+/// with the next seed, DeriveSeed(trial seed, "retry<k>", "demo") for attempt k + 1 >= 2 (the first
+/// attempt's seed is DeriveSeed(trial seed, "", "demo")). Recorded as the metric
+/// `demonstration_attempts`.
 inline constexpr int kDemonstrationAttempts = 3;
 
 /// "cell<C>/trial<T>": where PipelineOptions::worlds_dir keeps a trial's worlds.
