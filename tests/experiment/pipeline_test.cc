@@ -55,5 +55,31 @@ baselines: [full, direct_repetition]
   }
 }
 
+// A demonstration that completes but leaves a part beside its slot is done again: kitting with
+// this trial seed (trial 10 of the novice kitting cell of `seed: 4`) left cub1 outside kslot_cube,
+// and the perfect oracle's intention answer then failed its check (the demonstration did not reach
+// in(cub1,kslot_cube)) and the dialog refused; the second attempt puts it in.
+TEST(PipelineTest, ADemonstrationThatMissesItsScriptedSlotIsDoneAgain) {
+  const std::string text = R"(
+name: kit_redo
+scenario: kitting
+seed: 4
+trials: 1
+demonstrations: {test: 1, profile: novice}
+segmenter: {kind: ground_truth}
+oracle: {kind: perfect}
+evaluation: {worlds: 1, simulate: false}
+baselines: [full]
+)";
+  const Experiment e = ParseExperiment(text, "kit_redo.yaml");
+  PipelineCache cache;
+  const TrialResult r = RunPipelineTrial(e.cells[0], 10, 14727891181187569358ull, cache);
+  ASSERT_EQ(r.systems.size(), 1u);
+  const SystemResult& s = r.systems[0];
+  EXPECT_EQ(s.metrics.at("demonstrated"), 1.0);
+  EXPECT_EQ(s.metrics.at("demonstration_attempts"), 2.0);
+  EXPECT_EQ(s.metrics.at("induced"), 1.0);
+}
+
 }  // namespace
 }  // namespace rpd::experiment
