@@ -13,7 +13,9 @@
 # at z = 0.44 m), the parts on the near part of the tray (x 0.13-0.25, y 0.04-0.22, as in
 # pallet.yaml). With the kit where sorting's bin_a is ((-0.01, 0.29)) 29 of 40 novice
 # demonstrations failed (the jaws drifted off centre of a part after 5 alignments, mostly of cylw
-# in its slot: a demonstrator effect); at (-0.05, 0.24) 5 of 80 did.
+# in its slot: a demonstrator effect); at (-0.05, 0.24) 5 of 80 did. The effect was the
+# demonstrator aligning the jaws along a world axis while they were tilted (framework/demo/README.md);
+# centred along the jaws, 1 of 40 fails with the kit at (-0.01, 0.29) (a grip that caught nothing).
 name: kitting
 description: >
   Parts of three types (cube, cylinder, bar) from the tray into a kit with a slot per type; the
