@@ -13,7 +13,9 @@
 # at z = 0.44 m), the parts on the near part of the tray (x 0.13-0.25, y 0.04-0.22, as in
 # pallet.yaml). With the kit where sorting's bin_a is ((-0.01, 0.29)) 29 of 40 novice
 # demonstrations failed (the jaws drifted off centre of a part after 5 alignments, mostly of cylw
-# in its slot: a demonstrator effect); at (-0.05, 0.24) 5 of 80 did.
+# in its slot: a demonstrator effect); at (-0.05, 0.24) 5 of 80 did. The effect was the
+# demonstrator aligning the jaws along a world axis while they were tilted (framework/demo/README.md);
+# centred along the jaws, 1 of 40 fails with the kit at (-0.01, 0.29) (a grip that caught nothing).
 name: kitting
 description: >
   Parts of three types (cube, cylinder, bar) from the tray into a kit with a slot per type; the
@@ -60,6 +62,11 @@ intention:
     - {object: cub1, keep: ["on(cub1,tray)", "type(cub1,cube)"], variables: ["cub1", "(180 100 460)"]}
     - {object: cyl1, keep: ["on(cyl1,tray)", "type(cyl1,cylinder)"], variables: ["cyl1", "(220 80 460)"]}
     - {object: bar1, keep: ["on(bar1,tray)", "type(bar1,bar)"], variables: ["bar1", "(180 180 460)"]}
+  # what the release places mean (issue 16): the wrong part only has to leave the cube slot, onto
+  # any free place on the tray (the point it was demonstrated at may hold a part in a test world);
+  # the parts go into their slots (free, the default for a goal's in(...))
+  places:
+    - {object: cylw, meaning: free}
 variations:
   compartments:
     # the wrong part is in the cube slot in half of the test worlds; otherwise cylw stands on
