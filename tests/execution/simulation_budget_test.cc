@@ -54,10 +54,10 @@ TEST(ExecutionSimulationBudgetTest, WorldsThatNeverEndedEndWithAClassifiedOutcom
     std::printf("%s: %s (%.3f s wall, %.2f s simulated): %s\n", c.worlds[i].name.c_str(),
                 std::string(OutcomeClassName(r.outcome)).c_str(), r.wall_time, r.execution_time,
                 r.reason.c_str());
-    EXPECT_EQ(r.outcome, OutcomeClass::kIkUnreachable) << r.reason;
-    EXPECT_THAT(r.reason, StartsWith("depart to ("));
-    EXPECT_THAT(r.reason, HasSubstr("the straight line leaves the arm's configuration"));
-    EXPECT_THAT(r.reason, HasSubstr("joint 'joint5' at its upper limit"));
+    // they ended ik_unreachable ("depart to (...): the straight line leaves the arm's
+    // configuration ... joint 'joint5' at its upper limit") until the transfer's configuration
+    // was chosen for the depart after it (TransferIk); now the depart is followed to its end
+    EXPECT_EQ(r.outcome, OutcomeClass::kSucceeded) << r.reason;
     EXPECT_LT(r.wall_time, 5.0);
   }
 }
@@ -79,7 +79,7 @@ TEST(ExecutionSimulationBudgetTest, ExhaustedBudgetIsSimulationFailedNamingTheMo
 TEST(ExecutionSimulationBudgetTest, BudgetEndingAnywhereStopsTheRunThere) {
   const Case c;
   std::set<std::string> where;
-  for (double budget = 0.5; budget <= 2.0; budget += 0.125) {
+  for (double budget = 0.5; budget <= 3.0; budget += 0.125) {
     ExecutionOptions o = Simulated();
     o.simulation.time_budget = budget;
     const ExecutionOutcome r = ExecuteInWorld(c.plans, c.worlds[0].world, c.goal, o);
