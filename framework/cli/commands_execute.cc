@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
 
 #include "framework/cli/command_registry.h"
 #include "framework/core/atomic_file.h"
@@ -33,6 +34,50 @@
 namespace rpd::cli {
 namespace {
 
+// `rpd execute --set simulation.KEY=VALUE`: the simulated robot's options (robot::SimulationConfig,
+// dotted keys for nested ones), read strictly: an unknown key or a bad value names the key
+struct SimulationSettings {
+  robot::SimulationConfig simulation;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("simulation", &simulation, core::Doc{"the simulated robot (robot::SimulationConfig)"});
+  }
+};
+
+robot::SimulationConfig SimulationFromSets(const std::vector<std::string>& sets) {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw ConfigError(fmt::format("--set '{}': expected KEY=VALUE", s));
+    }
+    const std::string key = s.substr(0, eq);
+    if (key.rfind("simulation.", 0) != 0 || key.size() == std::string("simulation.").size()) {
+      throw ConfigError(fmt::format(
+          "--set '{}': expected a key simulation.NAME (an option of the simulated robot, "
+          "robot::SimulationConfig); got '{}'",
+          s, key));
+    }
+    std::vector<std::string> path;
+    size_t from = 0;
+    while (true) {
+      const size_t dot = key.find('.', from);
+      path.push_back(key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
+      if (dot == std::string::npos) break;
+      from = dot + 1;
+    }
+    YAML::Node node = root;
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+      if (!node[path[k]]) node[path[k]] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[path[k]]);
+    }
+    node[path.back()] = YAML::Load(s.substr(eq + 1));
+  }
+  YAML::Emitter out;
+  out << root;
+  return core::LoadYamlString<SimulationSettings>(out.c_str(), "--set").simulation;
+}
+
 void AddExecuteCommands(CLI::App& app) {
   auto* cmd = app.add_subcommand("execute", "select, instantiate and execute plans in test worlds");
   static std::string plan_path, world_path, worlds_dir, goal_text, scenario_path, valii_path;
@@ -40,6 +85,7 @@ void AddExecuteCommands(CLI::App& app) {
   static std::string robot_path = "robots/puma260/puma260.urdf";
   static bool simulate = false;
   static std::uint64_t seed = 0;
+  static std::vector<std::string> sets;
   cmd->add_option("--plan", plan_path, "knowledge-base folder or one of its .plan files")
       ->required();
   auto* w1 = cmd->add_option("--world", world_path, "one world file");
@@ -56,6 +102,11 @@ void AddExecuteCommands(CLI::App& app) {
       ->check(CLI::IsMember(execution::InstantiationPolicyNames()));
   cmd->add_flag("--simulate", simulate, "run on the Simbody PUMA (default: world model only)");
   cmd->add_option("--seed", seed, "seed of the random instantiation");
+  cmd->add_option("--set", sets,
+                  "with --simulate: an option of the simulated robot, simulation.KEY=VALUE "
+                  "(robot::SimulationConfig: simulation.effort_limits=true, "
+                  "simulation.integrator=RungeKuttaMerson, simulation.time_budget=60, ...)")
+      ->needs("--simulate");
   cmd->add_option("--robot", robot_path, "robot URDF");
   cmd->add_option("--valii", valii_path, "write the VAL II program here");
   cmd->callback([] {
@@ -106,6 +157,7 @@ void AddExecuteCommands(CLI::App& app) {
     o.instantiation = execution::ParseInstantiationPolicy(instantiate);
     o.simulate = simulate;
     o.robot = &robot;
+    if (!sets.empty()) o.simulation = SimulationFromSets(sets);
     o.seed = seed;
     std::vector<execution::ExecutionOutcome> outcomes;
     const execution::AggregateMetrics m =

@@ -75,3 +75,25 @@ run_rpd(execute --plan kb --world bad_world.yaml --scenario paper_case)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "bad_world.yaml:[0-9]+:[0-9]+:")
   message(FATAL_ERROR "malformed world: exit ${rc}, message:\n${err}")
 endif()
+# --set simulation.KEY=VALUE sets the simulated robot's options: a budget of 0.5 s stops every
+# world in its first transfer; effort limits on still succeed; an unknown key or value exits 2
+run_rpd(execute --plan kb --worlds worlds --scenario paper_case --simulate
+        --set simulation.time_budget=0.5)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "simulation_failed .*budget_exceeded: transfer to"
+   OR out MATCHES "succeeded plan=")
+  message(FATAL_ERROR "--set simulation.time_budget=0.5: exit ${rc}:\n${out}\n${err}")
+endif()
+run_rpd(execute --plan kb/paper_case.plan --world worlds/world0.yaml --scenario paper_case
+        --simulate --set simulation.effort_limits=true --set simulation.servo_bandwidth_hz=6)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "world0: (succeeded|not_applicable)")
+  message(FATAL_ERROR "--set simulation.effort_limits=true: exit ${rc}:\n${out}\n${err}")
+endif()
+run_rpd(execute --plan kb --worlds worlds --scenario paper_case --simulate
+        --set simulation.integratr=Verlet)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--set:[0-9]+:[0-9]+: simulation.integratr: unknown key")
+  message(FATAL_ERROR "--set with an unknown key: exit ${rc}:\n${err}")
+endif()
+run_rpd(execute --plan kb --worlds worlds --scenario paper_case --simulate --set effort_limits=1)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "expected a key simulation.NAME")
+  message(FATAL_ERROR "--set without simulation.: exit ${rc}:\n${err}")
+endif()
