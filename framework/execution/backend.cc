@@ -15,6 +15,26 @@ namespace rpd::execution::internal {
 
 using trace::BoKind;
 
+std::optional<LineBreak> FollowLine(const robot::RobotModel& model, const world::Pose& from,
+                                    const world::Pose& to, Eigen::VectorXd* q) {
+  const double length = (to.position - from.position).norm();
+  const int n = std::max(1, int(std::ceil(length / kLineSample)));
+  for (int i = 1; i <= n; ++i) {
+    const double s = double(i) / n;
+    LineBreak b;
+    b.sample = i;
+    b.samples = n;
+    b.at = world::Pose(from.position + (to.position - from.position) * s,
+                       from.rotation.slerp(s, to.rotation));
+    b.ik = robot::SolveIk(model, IsometryOf(b.at), *q);
+    if (!b.ik.ok()) return b;
+    b.jump = (b.ik.q - *q).cwiseAbs().maxCoeff(&b.joint);
+    if (b.jump > kMaxJointStep) return b;
+    *q = b.ik.q;
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 // whether the straight lines to `lines` (in order, from X0) are followed from q0 in one arm
@@ -22,20 +42,10 @@ namespace {
 bool FollowsLines(const robot::RobotModel& model, const Eigen::VectorXd& q0,
                   const Eigen::Isometry3d& X0, const std::vector<world::Pose>& lines) {
   Eigen::VectorXd q = q0;
-  Eigen::Vector3d from = X0.translation();
-  Eigen::Quaterniond from_rotation(X0.linear());
+  world::Pose from(X0.translation(), Eigen::Quaterniond(X0.linear()));
   for (const world::Pose& to : lines) {
-    const double length = (to.position - from).norm();
-    const int n = std::max(1, int(std::ceil(length / kLineSample)));
-    for (int i = 1; i <= n; ++i) {
-      const double s = double(i) / n;
-      const world::Pose X(from + (to.position - from) * s, from_rotation.slerp(s, to.rotation));
-      const robot::IkResult ik = robot::SolveIk(model, IsometryOf(X), q);
-      if (!ik.ok() || (ik.q - q).cwiseAbs().maxCoeff() > kMaxJointStep) return false;
-      q = ik.q;
-    }
-    from = to.position;
-    from_rotation = to.rotation;
+    if (FollowLine(model, from, to, &q)) return false;
+    from = to;
   }
   return true;
 }
@@ -93,31 +103,29 @@ MoveReport SymbolicBackend::Move(BoKind kind, const world::Pose& from, const wor
   const double length = (to.position - from.position).norm();
   r.duration = length / o_.estimate_speed;
   if (!check_ik_) return r;
-  const bool linear = kind != BoKind::kTransfer;
-  const int n = linear ? std::max(1, int(std::ceil(length / kLineSample))) : 1;
-  for (int i = 1; i <= n; ++i) {
-    const double s = double(i) / n;
-    const world::Pose X(from.position + (to.position - from.position) * s,
-                        from.rotation.slerp(s, to.rotation));
-    const Eigen::VectorXd q_before = q_;
-    MoveReport ik = Reach(X, fmt::format("{} target", trace::BoName(kind)), !linear);
-    if (!ik.ok) return ik;
-    // a straight line the arm cannot follow in one configuration: a joint that turns by more
-    // than kMaxJointStep over one 2 cm sample (an elbow or wrist flip; the simulated robot
-    // refuses such a line too, robot::SimulatedRobot::MoveLinear)
-    Eigen::Index joint = 0;
-    const double jump = linear ? (q_ - q_before).cwiseAbs().maxCoeff(&joint) : 0.0;
-    if (jump > kMaxJointStep) {
-      return {false, OutcomeClass::kIkUnreachable,
-              fmt::format(
-                  "{} to {} mm: the straight line leaves the arm's configuration at {:.0f}% "
-                  "of its length: joint '{}' would jump {:.3g} rad there",
-                  trace::BoName(kind), world::FormatPositionMm(to.position), 100.0 * (i - 1) / n,
-                  o_.robot->chain.joint(static_cast<int>(joint)).name, jump),
-              0.0};
-    }
+  const std::string what = fmt::format("{} target", trace::BoName(kind));
+  if (kind == BoKind::kTransfer) {
+    const MoveReport ik = Reach(to, what, /*transfer=*/true);
+    return ik.ok ? r : ik;
   }
-  return r;
+  // a straight line the arm cannot follow in one configuration: a joint that turns by more than
+  // kMaxJointStep over one 2 cm sample (an elbow or wrist flip; the simulated robot refuses such
+  // a line too, robot::SimulatedRobot::MoveLinear)
+  const std::optional<LineBreak> b = FollowLine(*o_.robot, from, to, &q_);
+  if (!b) return r;
+  if (!b->ik.ok()) {
+    return {
+        false, OutcomeClass::kIkUnreachable,
+        fmt::format("{} {} mm: {}", what, world::FormatPositionMm(b->at.position), b->ik.reason),
+        0.0};
+  }
+  return {false, OutcomeClass::kIkUnreachable,
+          fmt::format("{} to {} mm: the straight line leaves the arm's configuration at {:.0f}% "
+                      "of its length: joint '{}' would jump {:.3g} rad there",
+                      trace::BoName(kind), world::FormatPositionMm(to.position),
+                      100.0 * (b->sample - 1) / b->samples,
+                      o_.robot->chain.joint(static_cast<int>(b->joint)).name, b->jump),
+          0.0};
 }
 
 std::optional<std::string> SymbolicBackend::Grip(const world::World& w, double* duration) {

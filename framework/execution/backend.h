@@ -32,6 +32,24 @@ inline constexpr double kMaxJointStep = 1.0;
 /// m between the samples of that check
 inline constexpr double kLineSample = 0.02;
 
+/// Where a straight line stops being followed in one arm configuration (FollowLine).
+struct LineBreak {
+  int sample = 0;  ///< 1-based, of `samples`
+  int samples = 0;
+  world::Pose at;          ///< the sample's tool pose
+  robot::IkResult ik;      ///< its IK (not ok: no solution there)
+  Eigen::Index joint = 0;  ///< with ik ok: the joint that would turn by `jump` rad
+  double jump = 0.0;
+};
+
+/// Follows the straight line from `from` to `to` (kLineSample samples, the orientation
+/// interpolated) from the configuration *q, each sample solved from the one before: the first
+/// sample without an IK solution or turning a joint by more than kMaxJointStep, or nullopt when
+/// the whole line is followed (*q is then the configuration at its end). The one line check of
+/// the symbolic backend and of TransferIk.
+std::optional<LineBreak> FollowLine(const robot::RobotModel& model, const world::Pose& from,
+                                    const world::Pose& to, Eigen::VectorXd* q);
+
 /// The arm configuration of a joint move (a transfer) to X_WT: the IK solution nearest `seed`,
 /// unless the straight lines that follow the move (`lines`, their targets in order, the VAL II
 /// MOVES up to the next MOVE: the approach, the depart) cannot be followed from it in one arm

@@ -289,6 +289,11 @@ double FirstReachable(const std::vector<double>& candidates,
 
 }  // namespace
 
+std::string GroupObject(const induction::KnowledgeGroup& kg, const Binding& gb) {
+  const auto bound = gb.find(kg.object);
+  return bound == gb.end() ? kg.object : bound->second.name();
+}
+
 std::optional<Eigen::Vector3d> MeaningPlace(const world::World& w, const language::Operator& group,
                                             const induction::KnowledgeGroup& kg, const Binding& gb,
                                             const std::string& previous,
@@ -296,8 +301,7 @@ std::optional<Eigen::Vector3d> MeaningPlace(const world::World& w, const languag
                                             std::string* reason) {
   if (kg.place_meaning.empty()) return TargetPlace(w, group, kg, gb, relations);
   if (kg.place_meaning == "point") return kg.place;
-  auto bound = gb.find(kg.object);
-  const std::string object = bound == gb.end() ? kg.object : bound->second.name();
+  const std::string object = GroupObject(kg, gb);
   if (kg.place_meaning == "free") {
     // the support / compartment of the postcondition (a loop's slot bound), the reference first
     std::vector<std::string> where;
@@ -432,10 +436,7 @@ Eigen::Vector3d TargetPlace(const world::World& w, const language::Operator& gro
                             const induction::KnowledgeGroup& kg, const Binding& gb,
                             const world::RelationOptions& relations) {
   const Condition post = language::Substitute(group.post, gb);
-  // the group's object: its binding, or the object itself when the plan names it as a constant
-  // (a group whose object was not generalised to a variable)
-  const auto bound = gb.find(kg.object);
-  const std::string object = bound == gb.end() ? kg.object : bound->second.name();
+  const std::string object = GroupObject(kg, gb);
   std::optional<Eigen::Vector3d> place;
   for (const Literal& l : AllLiterals(post)) {
     if (l.negated || l.atom.args.size() != 2) continue;

@@ -127,6 +127,11 @@ GroupYaws ChooseGroupYaws(const world::Object& part, const DemoYaws& demo, doubl
                           const std::function<bool(double)>& pick_reachable,
                           const std::function<bool(double)>& place_reachable);
 
+/// The name of the object a group manipulates under `binding`: the binding of the group's object
+/// variable (KnowledgeGroup::object), or the object itself when the plan names it as a constant
+/// (a group whose object the dialog did not make a variable).
+std::string GroupObject(const induction::KnowledgeGroup& data, const language::Binding& binding);
+
 /// The target place of a group: for a postcondition literal in(O, C) with C a compartment of the
 /// world, C's place point when that is free, else the free spot nearest to it on C's floor (a bin
 /// takes several parts), searched on a 5 mm grid with the object's footprint, turned to the

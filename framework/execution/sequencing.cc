@@ -228,10 +228,7 @@ bool Sequencer::RunGroup(const Operator& group, const induction::KnowledgeGroup&
     }
     MergeBinding(bs[inst_->Choose(bs)], gb);
   }
-  // the group's object: its binding, or the object itself when the plan names it as a constant
-  // (a group whose object the dialog did not make a variable)
-  const auto bound = gb->find(kg.object);
-  const Term object = bound != gb->end() ? bound->second : Term::Symbol(kg.object);
+  const Term object = Term::Symbol(GroupObject(kg, *gb));
   const world::Object* obj = ex_->world().FindObject(object.name());
   if (obj == nullptr) {
     return ex_->Abort(OutcomeClass::kGoalNotReached,
