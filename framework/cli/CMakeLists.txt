@@ -1,6 +1,6 @@
 # The rpd executable: main.cc plus every commands_*.cc (each registers its own subcommands).
 file(GLOB RPD_CLI_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands_*.cc)
-add_executable(rpd main.cc library_versions.cc ${RPD_CLI_COMMAND_SOURCES})
+add_executable(rpd main.cc library_versions.cc settings.cc ${RPD_CLI_COMMAND_SOURCES})
 target_compile_options(rpd PRIVATE ${RPD_WARNING_FLAGS})
 get_property(_rpd_libs GLOBAL PROPERTY RPD_LIBRARY_TARGETS)
 target_link_libraries(rpd PRIVATE ${_rpd_libs} CLI11::CLI11 NLopt::nlopt SQLite::SQLite3

@@ -19,6 +19,7 @@
 #include "framework/analysis/synthetic_traces.h"
 #include "framework/cli/command_registry.h"
 #include "framework/cli/segment_trace.h"
+#include "framework/cli/settings.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/progress.h"
@@ -41,19 +42,7 @@ SegmenterConfig MakeConfig(const std::string& kind, const std::string& config_fi
                                         : YAML::Load(core::ReadFile(config_file));
   if (!kind.empty()) root["kind"] = kind;
   if (epochs_scale > 0) root["epochs_scale"] = epochs_scale;
-  for (const std::string& s : sets) {
-    const size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw ConfigError(fmt::format("--set '{}': expected KEY=VALUE", s));
-    }
-    const std::string key = s.substr(0, eq);
-    const size_t dot = key.find('.');
-    if (dot == std::string::npos) {
-      root[key] = YAML::Load(s.substr(eq + 1));
-    } else {
-      root[key.substr(0, dot)][key.substr(dot + 1)] = YAML::Load(s.substr(eq + 1));
-    }
-  }
+  ApplySets(sets, root);
   YAML::Emitter out;
   out << root;
   return core::LoadYamlString<SegmenterConfig>(out.c_str(),

@@ -22,6 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "framework/cli/command_registry.h"
+#include "framework/cli/settings.h"
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/core/yaml_archive.h"
@@ -45,12 +46,9 @@ struct SimulationSettings {
 };
 
 robot::SimulationConfig SimulationFromSets(const std::vector<std::string>& sets) {
-  YAML::Node root(YAML::NodeType::Map);
   for (const std::string& s : sets) {
     const size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw ConfigError(fmt::format("--set '{}': expected KEY=VALUE", s));
-    }
+    if (eq == std::string::npos || eq == 0) continue;  // ApplySets names it: KEY=VALUE expected
     const std::string key = s.substr(0, eq);
     if (key.rfind("simulation.", 0) != 0 || key.size() == std::string("simulation.").size()) {
       throw ConfigError(fmt::format(
@@ -58,21 +56,9 @@ robot::SimulationConfig SimulationFromSets(const std::vector<std::string>& sets)
           "robot::SimulationConfig); got '{}'",
           s, key));
     }
-    std::vector<std::string> path;
-    size_t from = 0;
-    while (true) {
-      const size_t dot = key.find('.', from);
-      path.push_back(key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
-      if (dot == std::string::npos) break;
-      from = dot + 1;
-    }
-    YAML::Node node = root;
-    for (size_t k = 0; k + 1 < path.size(); ++k) {
-      if (!node[path[k]]) node[path[k]] = YAML::Node(YAML::NodeType::Map);
-      node.reset(node[path[k]]);
-    }
-    node[path.back()] = YAML::Load(s.substr(eq + 1));
   }
+  YAML::Node root(YAML::NodeType::Map);
+  ApplySets(sets, root);
   YAML::Emitter out;
   out << root;
   return core::LoadYamlString<SimulationSettings>(out.c_str(), "--set").simulation;
