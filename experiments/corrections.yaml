@@ -8,6 +8,8 @@
 # reviews the same stream in every cell, so the cells share their models (cached by the hash of
 # the training data, reviewed labels included): the 20-demonstration cell retrains nothing the
 # others trained. A fifth of Table 1's epochs keeps the 20 retrainings per stream affordable.
+# Plans run on the simulated PUMA like the rest of the suite (2 worlds per trial: the curve is
+# about segmentation; success is a cross-check).
 name: corrections
 scenario: paper_case
 seed: 5
@@ -17,7 +19,7 @@ segmenter: {kind: tdnn, epochs_scale: 0.2}
 oracle: {kind: perfect}
 review: {boundary_tolerance: 0.3}
 corrections: {retrain_every: 1}
-evaluation: {worlds: 2, simulate: false}
+evaluation: {worlds: 2, simulate: true}
 baselines: [full]
 sweep:
   corrections.reviewed: [0, 1, 2, 5, 10, 20]
