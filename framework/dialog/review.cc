@@ -173,6 +173,14 @@ namespace {
 
 constexpr int kInf = std::numeric_limits<int>::max() / 4;
 
+// the back pointers' memory, kept per thread between reviews: allocating, clearing and faulting
+// in a fresh table took a third of a 1,000-BO review (a table above 16 MB is released after use)
+std::vector<std::uint8_t>& BackBuffer() {
+  thread_local std::vector<std::uint8_t> buffer;
+  return buffer;
+}
+constexpr size_t kKeptBackBuffer = size_t{16} << 20;
+
 // the alignment of a proposal with the truth; states (i, j, f): i proposed and j true BOs
 // consumed; f, what the result's last BO is: 0 a proposed BO whose start was accepted (or none
 // yet), 1 an inserted BO, 2 a proposed BO whose start was moved. Cells are stored by row i and
@@ -223,13 +231,27 @@ class Aligner {
     return std::abs(x - t_.back().last) <= tol_ && x >= t_.back().first;
   }
 
-  // the cheapest path with at most `band` insertions and deletions; its cost (kInf: none)
-  int Run(int band) {
+  // the cheapest path with at most `band` insertions and deletions; its cost (kInf: none).
+  // With a `bound` no cheaper than the optimum, a cell whose cost plus the insertions or deletions
+  // still needed to reach the end (|remaining true - remaining proposed BOs|, a lower bound of
+  // the rest) exceeds it is dropped: no path of cost <= bound passes there, and a kept cell's
+  // cheapest predecessor is kept too (a match keeps that lower bound, an insertion or deletion
+  // costs one and changes it by one), so kept cells, their back pointers and the result are
+  // those of the unpruned run. Each row is computed only from the previous row's kept cells.
+  template <bool kPrune>
+  int Run(int band, int bound) {
     const int d0 = m_ - n_;
     const int half = (band - std::abs(d0)) / 2;
     dlo_ = std::min(0, d0) - half;
     width_ = std::max(0, d0) + half - dlo_ + 1;
-    back_.assign(static_cast<size_t>(n_ + 1) * width_ * kStates, 0);
+    // the back pointers of each row's computed cells, rows one after the other: row i holds
+    // cells row_k0_[i] .. row_k0_[i] + row_len_[i] - 1 from row_off_[i] on (no cell outside them
+    // is on a path; growing the buffer only when a row does not fit keeps it from being cleared
+    // for every run)
+    row_k0_.assign(n_ + 1, 0);
+    row_len_.assign(n_ + 1, 0);
+    row_off_.assign(n_ + 1, 0);
+    size_t used = 0;
     const size_t row = static_cast<size_t>(width_ + 2);
     std::vector<int> rows(2 * kStates * row, kInf);
     int* prev[kStates];
@@ -238,14 +260,27 @@ class Aligner {
       prev[f] = rows.data() + 1 + f * row;
       cur[f] = rows.data() + 1 + (kStates + f) * row;
     }
+    // the previous row's kept cells lie in [plo, phi]
+    int plo = 0, phi = -1;
     for (int i = 0; i <= n_; ++i) {
       for (int f = 0; f < kStates; ++f) std::fill(cur[f] - 1, cur[f] + width_ + 1, kInf);
       const int kmin = std::max(0, -i - dlo_), kmax = std::min(width_ - 1, m_ - i - dlo_);
-      std::uint8_t* back = back_.data() + static_cast<size_t>(i) * width_ * kStates;
-      for (int k = kmin; k <= kmax; ++k) {
+      // a cell takes a match from the cell above (same k), a deletion from the one above right
+      // (k + 1), an insertion from its left neighbour: left of plo - 1 nothing reaches
+      const int kstart = i == 0 ? kmin : std::max(kmin, plo - 1);
+      int lo = kmax + 1, hi = -1;
+      const size_t need = static_cast<size_t>(std::max(0, kmax - kstart + 1)) * kStates;
+      if (used + need > back_.size()) back_.resize(std::max(2 * back_.size(), used + need));
+      std::uint8_t* back = back_.data() + used;
+      row_k0_[i] = kstart;
+      row_off_[i] = used;
+      int klast = kstart - 1;
+      for (int k = kstart; k <= kmax; ++k) {
         const int j = i + dlo_ + k;
+        klast = k;
         if (i == 0 && j == 0) {
           cur[0][k] = 0;
+          lo = hi = k;
           continue;
         }
         int best0 = kInf, best1 = kInf, best2 = kInf;
@@ -288,15 +323,28 @@ class Aligner {
           if (prev[1][k + 1] + 1 < best1) best1 = prev[1][k + 1] + 1, how1 = 4;
           if (prev[2][k + 1] + 1 < best2) best2 = prev[2][k + 1] + 1, how2 = 4;
         }
-        const int best[kStates] = {best0, best1, best2};
+        // the lower bound of the rest: the insertions or deletions still needed
+        const int limit = kPrune ? bound - std::abs((m_ - j) - (n_ - i)) : kInf;
+        const int best[kStates] = {best0 <= limit ? best0 : kInf, best1 <= limit ? best1 : kInf,
+                                   best2 <= limit ? best2 : kInf};
         const std::uint8_t how[kStates] = {static_cast<std::uint8_t>(how0),
                                            static_cast<std::uint8_t>(how1),
                                            static_cast<std::uint8_t>(how2)};
         for (int f = 0; f < kStates; ++f) {
           cur[f][k] = std::min(best[f], kInf);
-          back[k * kStates + f] = how[f];
+          back[(k - kstart) * kStates + f] = how[f];
+        }
+        if (best[0] < kInf || best[1] < kInf || best[2] < kInf) {
+          lo = std::min(lo, k);
+          hi = k;
+        } else if (k > phi) {
+          break;  // right of the previous row's cells only insertions reach, from this cell on
         }
       }
+      row_len_[i] = klast - kstart + 1;
+      used += static_cast<size_t>(row_len_[i]) * kStates;
+      if (hi < lo) return kInf;  // every cell of the row exceeds the bound
+      plo = lo, phi = hi;
       for (int f = 0; f < kStates; ++f) std::swap(prev[f], cur[f]);
     }
     const int k = m_ - n_ - dlo_;
@@ -316,7 +364,10 @@ class Aligner {
     std::vector<Op> ops;
     int i = n_, j = m_, f = final_state_;
     while (i > 0 || j > 0) {
-      const int how = back_[(static_cast<size_t>(i) * width_ + (j - i - dlo_)) * kStates + f];
+      const int k = j - i - dlo_;
+      RPD_DEMAND(k >= row_k0_[i] && k < row_k0_[i] + row_len_[i],
+                 "ReviewEdits: alignment path off the computed cells");
+      const int how = back_[row_off_[i] + static_cast<size_t>(k - row_k0_[i]) * kStates + f];
       RPD_DEMAND(how != 0, "ReviewEdits: broken alignment");
       if (how == 4) {
         ops.push_back(kDeleteOp);
@@ -362,7 +413,9 @@ class Aligner {
   std::vector<int> earliest_;
   std::vector<char> after_insert_;
   bool first_ok_ = false;
-  std::vector<std::uint8_t> back_;
+  std::vector<std::uint8_t>& back_ = BackBuffer();
+  std::vector<int> row_k0_, row_len_;
+  std::vector<size_t> row_off_;
 };
 
 }  // namespace
@@ -375,10 +428,26 @@ std::vector<SegmentationEdit> ReviewEdits(const std::vector<ReviewItem>& proposa
   // when the best path in the band costs no more than the band, it is the best of all
   const int n = static_cast<int>(proposal.size()), m = static_cast<int>(truth.size());
   int band = std::abs(m - n) + 16;
-  int cost = aligner.Run(band);
-  if (cost > band) aligner.Run(cost);
-  return aligner.Edits();
+  int cost = aligner.Run<false>(band, kInf);
+  if (cost > band) aligner.Run<true>(cost, cost);
+  auto edits = aligner.Edits();
+  if (BackBuffer().size() > kKeptBackBuffer) std::vector<std::uint8_t>().swap(BackBuffer());
+  return edits;
 }
+
+namespace internal {
+std::vector<SegmentationEdit> ReviewEditsFullTable(const std::vector<ReviewItem>& proposal,
+                                                   const std::vector<ReviewItem>& truth,
+                                                   int tolerance) {
+  if (truth.empty()) return {};
+  Aligner aligner(proposal, truth, std::max(0, tolerance));
+  const int n = static_cast<int>(proposal.size()), m = static_cast<int>(truth.size());
+  aligner.Run<false>(2 * (n + m) + 2, kInf);  // every diagonal from -n to m
+  auto edits = aligner.Edits();
+  if (BackBuffer().size() > kKeptBackBuffer) std::vector<std::uint8_t>().swap(BackBuffer());
+  return edits;
+}
+}  // namespace internal
 
 EditCounts CountEdits(const std::vector<SegmentationEdit>& edits) {
   EditCounts c{};

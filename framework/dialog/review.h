@@ -54,9 +54,19 @@ int ToleranceSamples(double tolerance_s, double rate_hz);
 /// the result in order (strictly after the previous true BO's start, not after the true BO's
 /// last sample); inserts and moves put boundaries on the true samples. Exact (an alignment of the
 /// two sequences by dynamic programming in a diagonal band that is widened until it provably
-/// holds the optimum): O((n + m) * d) for d edits. An empty truth accepts anything.
+/// holds the optimum, the widened run keeping only cells whose cost plus a lower bound of the
+/// rest is within the first run's cost): O((n + m) * d) for d edits. An empty truth accepts
+/// anything.
 std::vector<SegmentationEdit> ReviewEdits(const std::vector<ReviewItem>& proposal,
                                           const std::vector<ReviewItem>& truth, int tolerance);
+
+namespace internal {
+/// ReviewEdits over the whole (n + 1) x (m + 1) table, without the band and without pruning:
+/// the reference its fast path must match edit for edit (tests only; O(n * m)).
+std::vector<SegmentationEdit> ReviewEditsFullTable(const std::vector<ReviewItem>& proposal,
+                                                   const std::vector<ReviewItem>& truth,
+                                                   int tolerance);
+}  // namespace internal
 
 /// Edits by kind, indexed by EditKind.
 using EditCounts = std::array<int, kEditKinds>;

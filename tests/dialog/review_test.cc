@@ -303,5 +303,73 @@ TEST(ReviewEditsTest, RandomSequencesAreRepairedWithinTheTrivialBound) {
   }
 }
 
+// the fast path (a band, then a widened band pruned by the first run's cost) gives edit for edit
+// what the whole unpruned table gives, on proposals with enough insertions and deletions to widen
+// the band (up to ~40 % of the BOs wrong)
+TEST(ReviewEditsTest, BandAndPruningGiveWhatTheWholeTableGives) {
+  std::uint64_t seed = 4242;
+  if (const char* s = std::getenv("RPD_TEST_SEED")) seed = std::strtoull(s, nullptr, 10);
+  std::cout << "seed " << seed << "\n";
+  std::mt19937_64 rng(seed);
+  const auto format = [](const std::vector<SegmentationEdit>& edits, int n) {
+    std::string out;
+    for (const auto& e : edits) out += FormatEdit(e, n) + "; ";
+    return out;
+  };
+  int widened = 0;
+  for (int round = 0; round < 200; ++round) {
+    const int n = 5 + static_cast<int>(rng() % 120);
+    const int wrong = static_cast<int>(rng() % 40);  // percent of BOs made wrong
+    std::vector<ReviewItem> truth, p;
+    int start = static_cast<int>(rng() % 3);
+    for (int i = 0; i < n; ++i) {
+      const int len = 3 + static_cast<int>(rng() % 15);
+      truth.push_back({static_cast<BoKind>(rng() % 5), start, start + len - 1});
+      start += len + (rng() % 4 == 0 ? 1 + static_cast<int>(rng() % 3) : 0);
+    }
+    for (int i = 0; i < n; ++i) {
+      ReviewItem item = truth[i];
+      if (static_cast<int>(rng() % 100) >= wrong) {
+        p.push_back(item);
+        continue;
+      }
+      switch (rng() % 4) {
+        case 0:  // relabel
+          item.kind = static_cast<BoKind>((static_cast<int>(item.kind) + 1 + rng() % 4) % 5);
+          break;
+        case 1:  // shifted start
+          if (!p.empty() && item.last - item.first > 6) {
+            item.first += 2 + static_cast<int>(rng() % 4);
+            p.back().last = std::min(p.back().last, item.first - 1);
+          }
+          break;
+        case 2:  // missing: merged into the one before
+          if (!p.empty()) {
+            p.back().last = item.last;
+            continue;
+          }
+          break;
+        default:  // extra: split off its end
+          if (item.last - item.first >= 3) {
+            const ReviewItem extra{static_cast<BoKind>(rng() % 5), item.last - 1, item.last};
+            item.last -= 2;
+            p.push_back(item);
+            p.push_back(extra);
+            continue;
+          }
+      }
+      p.push_back(item);
+    }
+    const int tol = static_cast<int>(rng() % 4);
+    const auto fast = ReviewEdits(p, truth, tol);
+    const auto full = internal::ReviewEditsFullTable(p, truth, tol);
+    const int np = static_cast<int>(p.size());
+    ASSERT_EQ(format(fast, np), format(full, np))
+        << "seed " << seed << " round " << round << " n " << n << " wrong " << wrong;
+    if (static_cast<int>(fast.size()) > std::abs(np - n) + 16) ++widened;
+  }
+  EXPECT_GT(widened, 20) << "seed " << seed << ": too few cases widened the band";
+}
+
 }  // namespace
 }  // namespace rpd::dialog
