@@ -226,9 +226,12 @@ class Aligner {
       *earliest = gap ? std::min(p_[i].first, p_[i - 1].last + 1) : p_[i].first;
     }
   }
+  // the sequence's end at x, seen anywhere from x to the end of the trace (samples after the last
+  // BO are standstills, as before the first): accepted unless it lies past the tolerance after
+  // the true end (the truth covers the trace to its end) or before the true last BO's start
   bool AcceptEnd() const {
     const int x = p_.back().last;
-    return std::abs(x - t_.back().last) <= tol_ && x >= t_.back().first;
+    return x <= t_.back().last + tol_ && x >= t_.back().first;
   }
 
   // the cheapest path with at most `band` insertions and deletions; its cost (kInf: none).

@@ -48,8 +48,9 @@ int ToleranceSamples(double tolerance_s, double rate_hz);
 /// order, every boundary within `tolerance` samples of the true one); empty when it already is.
 /// A person sees a boundary where the movement changes: a proposed BO may start anywhere in the
 /// gap after the previous proposed BO (samples no BO covers are the standstills the filter
-/// dropped), the first anywhere from sample 0; the boundary is accepted when any of those samples
-/// is within the tolerance, and stays where proposed.
+/// dropped), the first anywhere from sample 0, and the sequence's end anywhere from the last BO's
+/// last sample to the end of the trace (the truth's end); the boundary is accepted when any of
+/// those samples is within the tolerance, and stays where proposed.
 /// Each relabel, insert, delete and move costs one. Boundaries are accepted only where they keep
 /// the result in order (strictly after the previous true BO's start, not after the true BO's
 /// last sample); inserts and moves put boundaries on the true samples. Exact (an alignment of the

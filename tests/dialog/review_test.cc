@@ -84,8 +84,13 @@ TEST(ReviewEditsTest, TheSequencesEndCounts) {
   auto p = Truth();
   p[4].last = 52;
   EXPECT_TRUE(Review(p).empty());
-  p[4].last = 47;
+  p[4].last = 53;  // past the trace's end by more than the tolerance
   EXPECT_THAT(Review(p), ElementsAre(Move(5, 50)));
+  // samples after the last BO are standstills (the filter dropped them): an early end is not seen
+  p[4].last = 40;
+  EXPECT_TRUE(Review(p).empty());
+  p[4].last = 31;  // the last BO's first sample: still the right BO
+  EXPECT_TRUE(Review(p).empty());
   // samples before the first BO are standstills: a late first start is not seen
   p = Truth();
   p[0].first = 6;
@@ -247,7 +252,8 @@ TEST(ReviewEditsTest, RandomRelabelsAndShiftsCostExactlyTheirCount) {
     int expected = 0;
     for (int b = 0; b <= n && mode != 1; ++b) {
       // -4..4 (the first sample not before 0): beyond the tolerance of 3 counts, except at the
-      // start (the samples before the first BO are standstills: never a correction)
+      // start and an early end (the samples before the first BO and after the last are
+      // standstills: never a correction)
       const int shift = b == 0 ? static_cast<int>(rng() % 5) : static_cast<int>(rng() % 9) - 4;
       if (b < n) {
         p[b].first += shift;
@@ -255,7 +261,7 @@ TEST(ReviewEditsTest, RandomRelabelsAndShiftsCostExactlyTheirCount) {
       } else {
         p[n - 1].last += shift;
       }
-      expected += b > 0 && std::abs(shift) > tol;
+      expected += b > 0 && (b < n ? std::abs(shift) > tol : shift > tol);
     }
     for (auto& item : p) {
       if (mode != 0 && rng() % 4 == 0) {
