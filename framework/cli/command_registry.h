@@ -17,6 +17,20 @@ struct ExitCode {
   int code = 0;
 };
 
+/// An option check for numbers > 0 whose message says so ("expected a number > 0; got '0'");
+/// CLI::PositiveNumber's reads "not in range 0 to 1.79e308".
+inline CLI::Validator PositiveNumber() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        double number = 0.0;
+        if (!CLI::detail::lexical_cast(value, number) || !(number > 0.0)) {
+          return "expected a number > 0; got '" + value + "'";
+        }
+        return {};
+      },
+      "POSITIVE");
+}
+
 using CommandAdder = void (*)(CLI::App& app);
 
 /// Every registered adder, in registration order.

@@ -152,7 +152,7 @@ void AddExperimentCommands(CLI::App& app) {
   run->add_option("--max-trial-seconds", run_args->max_trial_seconds,
                   "stop a trial that runs longer (recorded crashed: timeout; the run goes on); "
                   "trials then run in child processes")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   run->add_option("--max-trial-memory", run_args->max_trial_memory,
                   "stop a trial whose process grows past this resident size, e.g. 4G (recorded "
                   "crashed: memory; the run goes on); trials then run in child processes");

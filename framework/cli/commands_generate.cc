@@ -49,6 +49,11 @@ void AddGenerateCommands(CLI::App& app) {
   cmd->add_option("--rate", args->rate_hz, "trace sample rate, Hz")->capture_default_str();
   cmd->add_option("--config", args->config, "demonstrator config (YAML, demo::DemonstratorConfig)");
   cmd->add_option("--robot", args->options.robot, "robot URDF")->capture_default_str();
+  cmd->add_option("--attempts", args->options.attempts,
+                  "demonstrations per index until one succeeds (a fumbled one is done again with "
+                  "a derived seed, as experiments do); 1: none redone")
+      ->capture_default_str()
+      ->check(PositiveNumber());
   cmd->callback([args] {
     demo::GenerateOptions o = args->options;
     if (!args->config.empty()) {
@@ -58,6 +63,7 @@ void AddGenerateCommands(CLI::App& app) {
     const demo::GenerateReport report = demo::GenerateTraces(o);
     std::printf("wrote %zu trace(s) to %s (%.1f s simulated)\n", report.written.size(),
                 o.out_dir.c_str(), report.simulated_time);
+    for (const std::string& r : report.redone) std::fprintf(stderr, "rpd: redone: %s\n", r.c_str());
     for (const std::string& f : report.failures)
       std::fprintf(stderr, "rpd: failed: %s\n", f.c_str());
     if (!report.failures.empty()) throw ExitCode{1};

@@ -10,6 +10,7 @@
 
 #include "framework/core/error.h"
 #include "framework/core/progress.h"
+#include "framework/core/random.h"
 #include "framework/core/safe_path.h"
 #include "framework/robot/robot_model.h"
 #include "framework/trace/trace_io.h"
@@ -54,6 +55,9 @@ GenerateReport GenerateTraces(const GenerateOptions& options) {
   if (options.count < 0) {
     throw ConfigError(fmt::format("count: expected a number >= 0; got {}", options.count));
   }
+  if (options.attempts < 1) {
+    throw ConfigError(fmt::format("attempts: expected a number >= 1; got {}", options.attempts));
+  }
   const world::Scenario scenario = world::LoadScenario(ResolveScenarioPath(options.scenario));
   const OperatorProfile profile = LoadOperatorProfile(options.profile);
   const robot::RobotModel model = robot::LoadRobotModel(ResolveDataPath(options.robot));
@@ -80,15 +84,32 @@ GenerateReport GenerateTraces(const GenerateOptions& options) {
       options.count, "generate " + scenario.name(),
       options.progress && options.count > 0 && core::Progress::IsTerminal(stderr), stderr);
   for (int i = 0; i < options.count; ++i) {
-    const std::uint64_t seed = DemonstrationSeed(options.seed, i);
-    Demonstration d = GenerateDemonstration(scenario, model, profile, seed, options.config);
+    const std::uint64_t first_seed = DemonstrationSeed(options.seed, i);
+    Demonstration d;
+    int attempt = 0;
+    std::string reasons;
+    while (attempt < options.attempts) {
+      const std::uint64_t seed =
+          attempt == 0 ? first_seed
+                       : core::DeriveSeed(first_seed, fmt::format("retry{}", attempt), "demo");
+      ++attempt;
+      d = GenerateDemonstration(scenario, model, profile, seed, options.config);
+      report.simulated_time += d.simulated_time;
+      if (d.ok) break;
+      reasons += fmt::format("{}attempt {} (seed {}): {}", reasons.empty() ? "" : "; ", attempt,
+                             seed, d.reason);
+      if (attempt < options.attempts) {
+        report.redone.push_back(
+            fmt::format("index {}: attempt {} (seed {}): {}", i, attempt, seed, d.reason));
+      }
+    }
     progress.Advance();
-    report.simulated_time += d.simulated_time;
     if (!d.ok) {
-      report.failures.push_back(fmt::format("index {} (seed {}): {}", i, seed, d.reason));
+      report.failures.push_back(fmt::format("index {}: {}", i, reasons));
       continue;
     }
     d.trace.metadata.extra["batch"] = {{"seed", options.seed}, {"index", i}};
+    if (attempt > 1) d.trace.metadata.extra["batch"]["attempt"] = attempt;
     const std::string& path = trace_paths[static_cast<std::size_t>(i)];
     trace::WriteTrace(d.trace, path);
     report.written.push_back(path);

@@ -31,18 +31,25 @@ struct GenerateOptions {
   std::string robot = "robots/puma260/puma260.urdf";
   DemonstratorConfig config;  ///< sample_rate_hz is the --rate
   bool progress = true;       ///< a progress bar on a terminal
+  /// demonstrations per index until one succeeds, as a person redoes a fumbled one (attempt k > 0
+  /// uses DeriveSeed(DemonstrationSeed(seed, i), "retry<k>", "demo"), as experiments do; 1: none
+  /// redone)
+  int attempts = 3;
 };
 
 struct GenerateReport {
   std::vector<std::string> written;   ///< CSV paths, in index order
   std::vector<std::string> failures;  ///< "index i (seed s): reason" of failed demonstrations
+  std::vector<std::string> redone;    ///< "index i: attempt k (seed s): reason" of fumbled ones
   double simulated_time = 0.0;        ///< s, summed
 };
 
 /// Writes trace i (i = 0 .. count - 1) as OUT/SCENARIO_iiii.csv + .json for every demonstration
 /// that succeeds, plus OUT/demonstrator.yaml (the resolved config) and OUT/profile.yaml. The
 /// sidecar's extra field "batch" holds {seed, index}. Throws ConfigError, IoError, ParseError for
-/// bad inputs; failed demonstrations are listed in the report (their traces are not written).
+/// bad inputs; a fumbled demonstration is done again (GenerateOptions::attempts), one that fails
+/// every attempt is listed in the report (its trace is not written). The sidecar's "batch" also
+/// holds "attempt" when the first attempt failed.
 GenerateReport GenerateTraces(const GenerateOptions& options);
 
 }  // namespace rpd::demo

@@ -8,6 +8,7 @@
 
 #include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
+#include "framework/core/random.h"
 #include "framework/demo/generate.h"
 #include "framework/demo/trace_plot.h"
 #include "framework/trace/trace_io.h"
@@ -109,6 +110,44 @@ TEST(TracePlotTest, RejectsAnUnknownExtension) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "out.jpg: expected an output file ending in .png or .svg");
+  }
+}
+
+// a fumbled demonstration is done again with a derived seed; one that fails every attempt names
+// each attempt's seed and reason and writes no trace
+TEST(GenerateTest, RedoesAFumbledDemonstrationAndReportsEveryAttempt) {
+  GenerateOptions o;
+  o.scenario = "paper_case";
+  o.count = 1;
+  o.seed = 77;
+  o.out_dir = Fresh("demo_generate_attempts");
+  o.profile = "expert";
+  o.config.sample_rate_hz = 5.0;
+  o.config.phase_timeout = 1.0;  // no phase of a paper_case demonstration takes under 1 s
+  o.progress = false;
+  o.attempts = 2;
+  const GenerateReport report = GenerateTraces(o);
+  EXPECT_TRUE(report.written.empty());
+  ASSERT_EQ(report.redone.size(), 1u);
+  EXPECT_NE(report.redone[0].find("index 0: attempt 1 (seed " +
+                                  std::to_string(DemonstrationSeed(77, 0)) + ")"),
+            std::string::npos)
+      << report.redone[0];
+  ASSERT_EQ(report.failures.size(), 1u);
+  const std::string retry_seed =
+      std::to_string(core::DeriveSeed(DemonstrationSeed(77, 0), "retry1", "demo"));
+  EXPECT_NE(report.failures[0].find("attempt 2 (seed " + retry_seed + ")"), std::string::npos)
+      << report.failures[0];
+  EXPECT_FALSE(fs::exists(o.out_dir + "/paper_case_0000.csv"));
+
+  o.attempts = 0;
+  try {
+    GenerateTraces(o);
+    FAIL() << "attempts 0 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("attempts: expected a number >= 1; got 0"),
+              std::string::npos)
+        << e.what();
   }
 }
 
