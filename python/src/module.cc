@@ -232,6 +232,14 @@ T Checked(const T& value, const char* what) {
   return core::LoadYamlString<T>(core::SaveYamlString(value), what);
 }
 
+// rpd's errors as their Python exceptions (set by BindErrors; also used outside pybind11's
+// dispatcher, by SegmentFast): sets the Python error for an rpd::Error, else leaves none set
+using Translator = void (*)(std::exception_ptr);
+Translator& ErrorTranslator() {
+  static Translator translator = nullptr;
+  return translator;
+}
+
 void BindErrors(py::module_& m) {
   static py::exception<Error> error(m, "Error");
   error.doc() =
@@ -246,7 +254,7 @@ void BindErrors(py::module_& m) {
   data.doc() = "Data that parse but make no sense (rpd::DataError).";
   io.doc() = "A file cannot be opened, read or written (rpd::IoError).";
   // the most derived class first
-  py::register_exception_translator([](std::exception_ptr p) {
+  ErrorTranslator() = [](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ConfigError& e) {
@@ -260,7 +268,90 @@ void BindErrors(py::module_& m) {
     } catch (const Error& e) {
       PyErr_SetString(error.ptr(), e.what());
     }
-  });
+  };
+  py::register_exception_translator(Translator{ErrorTranslator()});
+}
+
+// rpd.segment without pybind11's generic dispatcher (bench/python/segment_overhead.py: its
+// per-call argument vectors, overload loop and keyword handling were most of the binding's ~1.1
+// us). Arguments as def() would take them: model, filtered, trace=None, by position or keyword;
+// the same TypeErrors for missing, unexpected or wrongly typed ones, rpd's errors as their
+// Python exceptions.
+analysis::SegmentationResult SegmentCall(const analysis::SegmenterModel& model,
+                                         const analysis::FilteredTrace& filtered,
+                                         const trace::Trace* original) {
+  analysis::SegmentationResult r = analysis::Segment(
+      model, filtered, original ? analysis::ContextOf(*original) : analysis::SegmentContext{});
+  if (original) trace::SetTraceOrigin(*original, "", &r.bos);
+  return r;
+}
+
+template <class T>
+const T& ArgumentAs(PyObject* object, const char* name, const char* type) {
+  try {
+    return py::cast<const T&>(py::handle(object));
+  } catch (const py::cast_error&) {
+    throw py::type_error(fmt::format("segment(): argument '{}' must be rpd.{}, not {}", name, type,
+                                     Py_TYPE(object)->tp_name));
+  }
+}
+
+PyObject* SegmentFast(PyObject*, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  static constexpr const char* kNames[3] = {"model", "filtered", "trace"};
+  try {
+    PyObject* slot[3] = {nullptr, nullptr, nullptr};
+    if (nargs > 3) {
+      throw py::type_error(
+          fmt::format("segment() takes from 2 to 3 positional arguments but {} were given", nargs));
+    }
+    for (Py_ssize_t i = 0; i < nargs; ++i) slot[i] = args[i];
+    const Py_ssize_t nkw = kwnames ? PyTuple_GET_SIZE(kwnames) : 0;
+    for (Py_ssize_t k = 0; k < nkw; ++k) {
+      PyObject* name = PyTuple_GET_ITEM(kwnames, k);
+      int index = -1;
+      for (int i = 0; i < 3; ++i) {
+        if (PyUnicode_CompareWithASCIIString(name, kNames[i]) == 0) index = i;
+      }
+      if (index < 0) {
+        throw py::type_error(fmt::format("segment() got an unexpected keyword argument '{}'",
+                                         py::str(name).cast<std::string>()));
+      }
+      if (slot[index]) {
+        throw py::type_error(
+            fmt::format("segment() got multiple values for argument '{}'", kNames[index]));
+      }
+      slot[index] = args[nargs + k];
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (!slot[i]) {
+        throw py::type_error(
+            fmt::format("segment() missing required argument '{}' (pos {})", kNames[i], i + 1));
+      }
+    }
+    const auto& model = ArgumentAs<analysis::SegmenterModel>(slot[0], "model", "SegmenterModel");
+    const auto& filtered =
+        ArgumentAs<analysis::FilteredTrace>(slot[1], "filtered", "FilteredTrace");
+    const trace::Trace* original = slot[2] && slot[2] != Py_None
+                                       ? &ArgumentAs<trace::Trace>(slot[2], "trace", "Trace")
+                                       : nullptr;
+    return py::cast(SegmentCall(model, filtered, original)).release().ptr();
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (const py::builtin_exception& e) {
+    e.set_error();
+  } catch (...) {
+    if (ErrorTranslator()) ErrorTranslator()(std::current_exception());
+    if (!PyErr_Occurred()) {
+      try {
+        throw;
+      } catch (const std::exception& e) {
+        PyErr_SetString(PyExc_RuntimeError, e.what());
+      } catch (...) {
+        PyErr_SetString(PyExc_RuntimeError, "segment(): unknown C++ exception");
+      }
+    }
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -510,16 +601,17 @@ void BindData(py::module_& m) {
                     "otherwise.")
       .def_readonly("bos", &analysis::SegmentationResult::bos,
                     "The BO sequence the induction takes (source 'segmenter KIND').");
-  const auto segment = [](const analysis::SegmenterModel& model,
-                          const analysis::FilteredTrace& filtered, const trace::Trace* original) {
-    analysis::SegmentationResult r = analysis::Segment(
-        model, filtered, original ? analysis::ContextOf(*original) : analysis::SegmentContext{});
-    if (original) trace::SetTraceOrigin(*original, "", &r.bos);
-    return r;
-  };
-  m.def("segment", segment, py::arg("model"), py::arg("filtered"), py::arg("trace") = nullptr,
-        "Segments a filtered trace. `trace` (the raw trace it came from) gives the foa segmenter "
-        "its object positions and the sequence its scenario and rate.");
+  static PyMethodDef segment_def = {
+      "segment", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&SegmentFast)),
+      METH_FASTCALL | METH_KEYWORDS,
+      "segment(model, filtered, trace=None)\n--\n\n"
+      "Segments a filtered trace. `trace` (the raw trace it came from) gives the foa segmenter "
+      "its object positions and the sequence its scenario and rate."};
+  py::object module_name = m.attr("__name__");
+  PyObject* segment_function = PyCFunction_NewEx(&segment_def, nullptr, module_name.ptr());
+  if (!segment_function) throw py::error_already_set();
+  m.attr("segment") = py::reinterpret_steal<py::object>(segment_function);
+  const auto segment = &SegmentCall;
   m.def(
       "_time_segment_cpp",
       [segment](const analysis::SegmenterModel& model, const analysis::FilteredTrace& filtered,

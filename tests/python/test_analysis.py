@@ -62,6 +62,31 @@ def test_segmenters(demonstration, tmp_path):
     assert set(rpd.segmenter_kinds()) >= {"tdnn", "rules", "foa", "ground_truth"}
 
 
+def test_segment_takes_its_arguments_as_a_def_would(demonstration):
+    # rpd.segment bypasses pybind11's dispatcher (bench/python/segment_overhead.py): positional
+    # and keyword arguments, trace=None, and the TypeErrors of a Python function
+    import inspect
+    assert str(inspect.signature(rpd.segment)) == "(model, filtered, trace=None)"
+    f = rpd.filter_trace(demonstration)
+    truth = rpd.train_segmenter(rpd.SegmenterConfig("ground_truth"), [f])
+    by_keyword = rpd.segment(filtered=f, model=truth, trace=demonstration)
+    assert by_keyword.labels == rpd.segment(truth, f, demonstration).labels
+    assert by_keyword.bos.scenario == "paper_case"
+    assert rpd.segment(truth, f, None).labels == by_keyword.labels
+    cases = [
+        (lambda: rpd.segment(truth), r"missing required argument 'filtered' \(pos 2\)"),
+        (lambda: rpd.segment("x", f), r"argument 'model' must be rpd.SegmenterModel, not str"),
+        (lambda: rpd.segment(truth, truth), r"argument 'filtered' must be rpd.FilteredTrace"),
+        (lambda: rpd.segment(truth, f, 3), r"argument 'trace' must be rpd.Trace, not int"),
+        (lambda: rpd.segment(truth, f, None, 4), r"takes from 2 to 3 positional arguments but 4"),
+        (lambda: rpd.segment(truth, f, bogus=1), r"unexpected keyword argument 'bogus'"),
+        (lambda: rpd.segment(truth, filtered=f, model=truth), r"multiple values for argument 'model'"),
+    ]
+    for call, message in cases:
+        with pytest.raises(TypeError, match=message):
+            call()
+
+
 def test_segmenter_config_is_checked(demonstration):
     f = rpd.filter_trace(demonstration)
     with pytest.raises(rpd.ConfigError, match="unknown option 'epoch_scale'"):
