@@ -199,8 +199,28 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
       key_parts.push_back(path + "=" + values[index[p]]);
     }
     cell.key = key_parts.empty() ? "base" : fmt::format("{}", fmt::join(key_parts, " "));
-    // values keep their marks, so a bad value is reported where it was written
-    core::LoadYamlNode(node, file_name, "", &cell.config);
+    // values keep their marks, so a bad value is reported where it was written; a check that
+    // fails at a section the sweep created (no mark: `corrections.reviewed` swept without a
+    // `corrections:` section) is reported at the swept value that made the cell
+    try {
+      core::LoadYamlNode(node, file_name, "", &cell.config);
+    } catch (const ConfigError& e) {
+      const std::string message = e.what();
+      const std::string prefix = file_name + ": ";
+      if (swept.empty() || message.rfind(prefix, 0) != 0) throw;
+      const std::string rest = message.substr(prefix.size());
+      std::size_t blame = 0;
+      for (std::size_t p = 0; p < swept.size(); ++p) {
+        const std::string& path = swept[p].first;
+        const std::string section = path.substr(0, path.find('.'));
+        if (rest.rfind(section + ".", 0) == 0 || rest.rfind(path + ":", 0) == 0) {
+          blame = p;
+          break;
+        }
+      }
+      core::ThrowConfigErrorAt(file_name, swept[blame].second, "sweep." + swept[blame].first,
+                               fmt::format("in the cell {}: {}", cell.key, rest));
+    }
     CheckInputFiles(cell.config, base_node, swept, file_name, &checked_inputs);
     cell.resolved_yaml = core::SaveYamlString(cell.config);
     experiment.cells.push_back(std::move(cell));

@@ -91,6 +91,13 @@ TEST(ExperimentConfigTest, CorrectionsNeedABatchSize) {
                                       "size of at least 1 with reviewed: 3; got 0 \\(off\\)"));
   EXPECT_THAT(ErrorOf("name: x\ncorrections: {reviewed: -1, retrain_every: 1}\n"),
               ::testing::HasSubstr("exp.yaml:2:25: corrections.reviewed:"));
+  // swept without a corrections: section (fuzz finding): the section the sweep makes has no
+  // position, so the error names the swept value that made the cell
+  EXPECT_EQ(ErrorOf("name: x\nsweep:\n  oracle.error_rate: [0, 0.1]\n"
+                    "  corrections.reviewed: [0, 2]\n"),
+            "exp.yaml:4:29: sweep.corrections.reviewed: in the cell oracle.error_rate=0 "
+            "corrections.reviewed=2: corrections.retrain_every: expected a batch size of at least "
+            "1 with reviewed: 2; got 0 (off)");
 }
 
 TEST(ExperimentConfigTest, BadSweepsArePositional) {

@@ -52,4 +52,23 @@ string(FIND "${out}" "tool at zero ${position}" found)
 if(found EQUAL -1)
   message(FATAL_ERROR "the consumer's tool pose differs from rpd robot info ${position}:\n${out}")
 endif()
+# the installed Python package imports from its prefix alone (no RPD_DATA_DIR, outside the source
+# tree) and runs a stage; a sanitized extension needs the sanitizer runtime preloaded: not here
+file(GLOB python_inits "${WORK_DIR}/prefix/lib/python3*/dist-packages/rpd/__init__.py")
+if(python_inits AND NOT SANITIZE)
+  list(GET python_inits 0 python_init)
+  get_filename_component(python_package "${python_init}" DIRECTORY)
+  get_filename_component(python_path "${python_package}" DIRECTORY)
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -E env --unset=RPD_DATA_DIR "PYTHONPATH=${python_path}" /usr/bin/python3
+            -c "import rpd, rpd.results; d = rpd.demonstrate('paper_case', 3, profile='expert'); \
+print(rpd.__file__, d.ok, len(d.trace) > 100)"
+    WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE py ERROR_VARIABLE pyerr)
+  if(NOT rc EQUAL 0 OR NOT py MATCHES "^${python_package}/__init__.py True True")
+    message(FATAL_ERROR "the installed Python package failed (${rc}): ${py}${pyerr}")
+  endif()
+  message(STATUS "python: ${py}")
+elseif(NOT SANITIZE AND EXISTS "${BINARY_DIR}/python/rpd/__init__.py")
+  message(FATAL_ERROR "the Python package is built but was not installed")
+endif()
 message(STATUS "consumer: ${out}")
