@@ -1,0 +1,275 @@
+#!/usr/bin/env bash
+# Soak test of `rpd run`'s resume (issue 19): a sweep of TRIALS x 6 trials over every suite
+# scenario on the simulated PUMA, run once uninterrupted (the reference, --jobs REFJOBS), then again
+# into a fresh results folder with --jobs JOBS, killed with SIGKILL (kill -9 of the whole process
+# group: rpd, and its forked trial workers with --workers) at KILLS random moments and resumed each
+# time with the same command until it completes. Then it compares the two: the printed headline,
+# headline.md|tex, table.md|csv|tex, the figures' SVG files and `rpd table --trials` byte for byte,
+# and every stored row (trials without their wall time, metrics, dialog_cost, failures); the trials
+# table has exactly the expected (cell, trial) keys, each once, and no metric, dialog or failure row
+# belongs to a trial that is not stored. After each kill the database passes `PRAGMA
+# integrity_check` and no process of the killed group is left. It reports the peak resident memory
+# of every run (/usr/bin/time -v of the runs that complete; VmHWM of the group's processes read just
+# before each kill) and exits 1 if anything differs or a kill did not land, 2 for bad usage. Every
+# run is under `nice -n 5`.
+#
+#   bench/experiment/soak.sh [--rpd PATH] [--seed N] [--kills N] [--jobs N] [--reference-jobs N]
+#                            [--trials N] [--worlds N] [--workers] [--keep DIR]
+#   (defaults: build/release/framework/cli/rpd, seed 1, 5 kills, --jobs 2, reference --jobs 1,
+#    50 trials per scenario (300 in all), 3 test worlds per trial; run from the repository root)
+#
+# --seed N: the experiment's seed (the config's `seed`) and the seed of the kill moments.
+# --workers: the killed run also passes --max-trial-seconds 600 --max-trial-memory 4G (limits no
+# trial comes near), so its trials run in forked child processes that the kills take down too.
+# --keep DIR: keep the results and logs in DIR (default: a temporary folder, removed on success,
+# kept and named on failure).
+#
+# The moments. Kill k (of KILLS) waits until the database holds at least n_k trials, then a further
+# d_k seconds (it polls the database's trial count with sqlite3 every 0.1 s), then kills: n_k are
+# KILLS integers drawn uniformly from [0, 6 x TRIALS) and sorted, d_k uniform in [0, 2 x the
+# reference's wall time per trial; so d_k varies with the machine's speed, n_k do not), both from
+# a 64-bit LCG seeded with --seed, so kills land all over the run (a target already reached kills
+# d_k after the start: during start-up and resume), mid-trial and mid-commit alike. Targets and
+# delays are printed, and each kill's actual time and stored count.
+#
+# The config (generated into the results folder as soak.yaml): segmenter ground_truth, so every
+# trial is the real pipeline (a novice demonstration on the simulated PUMA, induction with the
+# perfect oracle's dialog, the plan's check, execution of the plan, of induction without dialog and
+# of direct repetition through VAL II on the simulated PUMA in the trial's test worlds) without the
+# TDNN training that would dominate the run and leave most kill moments in a single training; about
+# 0.6 s per trial with one job on the project's 2 shared cores, the whole soak about 6 minutes.
+set -euo pipefail
+
+usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
+rpd=build/release/framework/cli/rpd
+seed=1 kills=5 jobs=2 ref_jobs=1 trials=50 worlds=3 workers=0 keep=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rpd) rpd="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
+    --kills) kills="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    --reference-jobs) ref_jobs="$2"; shift 2 ;;
+    --trials) trials="$2"; shift 2 ;;
+    --worlds) worlds="$2"; shift 2 ;;
+    --workers) workers=1; shift ;;
+    --keep) keep="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "soak.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
+  esac
+done
+for v in seed:--seed kills:--kills jobs:--jobs ref_jobs:--reference-jobs trials:--trials worlds:--worlds; do
+  name=${v%%:*} value=${!name}
+  [[ "$value" =~ ^[0-9]+$ ]] || { echo "soak.sh: ${v#*:} expects a whole number; got '$value'" >&2; exit 2; }
+  [ "$name" = seed ] || [ "$name" = kills ] || [ "$value" -gt 0 ] ||
+    { echo "soak.sh: ${v#*:} expects at least 1; got '$value'" >&2; exit 2; }
+done
+[ -x "$rpd" ] || { echo "soak.sh: no rpd executable at '$rpd'" >&2; exit 2; }
+rpd="$(cd "$(dirname "$rpd")" && pwd)/$(basename "$rpd")"
+
+if [ -n "$keep" ]; then
+  mkdir -p "$keep"; scratch="$(cd "$keep" && pwd)"
+else
+  scratch="$(mktemp -d)"
+fi
+failed=0
+cleanup() {
+  if [ -z "$keep" ] && [ "$failed" -eq 0 ]; then rm -rf "$scratch"; else echo "soak: kept $scratch"; fi
+}
+trap cleanup EXIT
+fail() { echo "  FAIL: $*"; failed=1; }
+
+scenarios=(paper_case sorting stacking pallet kitting clear_table)
+expected=$((trials * ${#scenarios[@]}))
+config="$scratch/soak.yaml"
+cat > "$config" <<EOF
+# generated by bench/experiment/soak.sh
+name: soak
+description: resume soak, every suite scenario on the simulated PUMA with ground-truth segmentation
+seed: $seed
+trials: $trials
+demonstrations: {training: 10, test: 1, profile: novice}
+segmenter: {kind: ground_truth}
+oracle: {kind: perfect}
+evaluation: {worlds: $worlds, simulate: true}
+baselines: [full, no_dialog, direct_repetition]
+sweep:
+  scenario: [$(printf '%s, ' "${scenarios[@]}" | sed 's/, $//')]
+EOF
+limits=()
+[ "$workers" -eq 1 ] && limits=(--max-trial-seconds 600 --max-trial-memory 4G)
+
+# a 64-bit LCG (Knuth's MMIX constants; bash arithmetic wraps modulo 2^64): deterministic
+# whatever the bash or awk version
+lcg=$((seed * 2862933555777941757 + 3037000493))
+draw() {  # draw N: r = a number in [0, N) (no subshell: it advances the state)
+  lcg=$((lcg * 6364136223846793005 + 1442695040888963407))
+  r=$(( ((lcg >> 33) & 0x7fffffff) % $1 ))
+}
+now() { date +%s.%N; }
+mb() { awk -v k="$1" 'BEGIN {printf "%.0f", k / 1024}'; }
+max_rss_of_time() { awk -F': ' '/Maximum resident set size/ {print $2}' "$1"; }
+stored() { sqlite3 -readonly "$1" "select count(*) from trials" 2>/dev/null || echo 0; }
+
+echo "soak: rpd $rpd ($("$rpd" version | awk '/^git:/ {print $2}'))"
+echo "soak: $expected trials (${#scenarios[@]} scenarios x $trials), $worlds worlds each," \
+  "seed $seed; reference --jobs $ref_jobs, killed run --jobs $jobs${limits:+ ${limits[*]}}," \
+  "$kills kills"
+
+# --- the reference: one uninterrupted run
+ref="$scratch/reference"
+start=$(now)
+rc=0
+nice -n 5 /usr/bin/time -v -o "$scratch/ref.time" "$rpd" run "$config" --fresh --jobs "$ref_jobs" \
+  --results "$ref" > "$scratch/ref.out" 2> "$scratch/ref.err" || rc=$?
+ref_wall=$(echo "$(now) - $start" | bc -l)
+if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then
+  echo "soak: the reference run failed (exit $rc):"; tail -5 "$scratch/ref.err"; failed=1; exit 1
+fi
+ref_rss=$(max_rss_of_time "$scratch/ref.time")
+printf 'reference: exit %d, %.1f s wall, peak resident %s MB; %s\n' "$rc" "$ref_wall" \
+  "$(mb "$ref_rss")" "$(grep '^rpd run:' "$scratch/ref.err" | sed 's/: \/.*//')"
+
+# --- the killed run
+max_delay_ms=$(echo "2000 * $ref_wall / $expected" | bc)
+[ "$max_delay_ms" -gt 0 ] || max_delay_ms=1
+targets=(); delays=()
+for ((k = 0; k < kills; k++)); do draw "$expected"; targets+=("$r"); done
+mapfile -t targets < <(printf '%s\n' "${targets[@]}" | sort -n)
+for ((k = 0; k < kills; k++)); do draw "$max_delay_ms"; delays+=("$r"); done
+echo "kill moments (seed $seed): $(for ((k = 0; k < kills; k++)); do
+  printf '%s>=%d trials +%d.%03d s' "$([ "$k" -gt 0 ] && echo '; ')" "${targets[k]}" \
+    $((delays[k] / 1000)) $((delays[k] % 1000)); done)"
+
+run_dir="$scratch/killed"
+rm -rf "$run_dir"
+db="$run_dir/soak/results.sqlite"
+command=("$rpd" run "$config" --jobs "$jobs" --results "$run_dir" "${limits[@]}")
+peak_kb=0 landed=0 attempt=0 killed_start=$(now) completed=0
+while :; do
+  attempt=$((attempt + 1))
+  before=$(stored "$db")
+  start=$(now)
+  # its own process group (setsid execs: a background job of a script leads no group)
+  setsid nice -n 5 /usr/bin/time -v -o "$scratch/run$attempt.time" "${command[@]}" \
+    > "$scratch/run$attempt.out" 2> "$scratch/run$attempt.err" &
+  pid=$!
+  for ((i = 0; i < 100; i++)); do  # until setsid has made the group
+    [ "$(ps -o pgid= -p "$pid" | tr -d ' ')" = "$pid" ] && break
+    sleep 0.01
+  done
+  [ "$(ps -o pgid= -p "$pid" | tr -d ' ')" = "$pid" ] || { fail "attempt $attempt: no process group of its own"; break; }
+  if [ "$landed" -lt "$kills" ]; then
+    k=$landed
+    # wait for the target count (or the run's end), then the delay
+    while kill -0 "$pid" 2> /dev/null && [ "$(stored "$db")" -lt "${targets[k]}" ]; do sleep 0.1; done
+    sleep "$((delays[k] / 1000)).$(printf '%03d' $((delays[k] % 1000)))"
+    hwm=0 members=0
+    for p in $(pgrep -g "$pid" || true); do
+      members=$((members + 1))
+      h=$(awk '/^VmHWM:/ {print $2}' "/proc/$p/status" 2> /dev/null || true)
+      [ -n "$h" ] && [ "$h" -gt "$hwm" ] && hwm=$h
+    done
+    at=$(echo "$(now) - $start" | bc -l)
+    kill -9 -- "-$pid" 2> /dev/null || true
+    rc=0; wait "$pid" 2> /dev/null || rc=$?
+    if [ "$rc" -eq 137 ]; then
+      landed=$((landed + 1))
+      [ "$hwm" -gt "$peak_kb" ] && peak_kb=$hwm
+      # the group's other members are reparented and reaped by init: give it 5 s
+      for ((i = 0; i < 50; i++)); do pgrep -g "$pid" > /dev/null || break; sleep 0.1; done
+      left=$(ps -eo pid=,pgid=,stat=,comm= | awk -v g="$pid" '$2 == g {printf "%s(%s %s) ", $1, $4, $3}')
+      integrity=$(sqlite3 -readonly "$db" "pragma integrity_check" 2>&1 || true)
+      [ -f "$db" ] || integrity="no database yet"
+      after=$(stored "$db")
+      printf 'kill %d: at %.2f s of attempt %d (%d processes), %d -> %d trials stored, peak resident %s MB so far, integrity: %s\n' \
+        "$landed" "$at" "$attempt" "$members" "$before" "$after" "$(mb "$hwm")" "$(echo "$integrity" | head -1)"
+      [ -z "$left" ] || fail "processes of the killed group left: $left"
+      case "$integrity" in ok|"no database yet") ;; *) fail "database damaged after kill $landed: $integrity" ;; esac
+      # a kill between a file's temporary copy and its rename leaves the copy (harmless: the
+      # file itself is whole); counted, not a failure
+      stray=$(find "$run_dir" -name '*.tmp.*' 2> /dev/null | wc -l)
+      [ "$stray" -eq 0 ] || echo "  note: $stray temporary file(s) left: $(find "$run_dir" -name '*.tmp.*' | tr '\n' ' ')"
+      # tables only once every trial is stored (a kill may land while they are written)
+      [ "$after" -lt "$expected" ] && ls "$run_dir/soak"/table.* "$run_dir/soak"/headline.* \
+        > /dev/null 2>&1 && fail "tables written for a partial run"
+      continue
+    fi
+  else
+    rc=0; wait "$pid" || rc=$?
+  fi
+  # the run ended by itself
+  rss=$(max_rss_of_time "$scratch/run$attempt.time")
+  [ "$rss" -gt "$peak_kb" ] && peak_kb=$rss
+  printf 'attempt %d: completed, exit %d, %.1f s, peak resident %s MB; %s\n' "$attempt" "$rc" \
+    "$(echo "$(now) - $start" | bc -l)" "$(mb "$rss")" "$(grep '^rpd run:' "$scratch/run$attempt.err" | sed 's/: \/.*//')"
+  if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then
+    fail "the resumed run failed (exit $rc): $(tail -3 "$scratch/run$attempt.err")"; break
+  fi
+  completed=1; break
+done
+killed_wall=$(echo "$(now) - $killed_start" | bc -l)
+[ "$landed" -eq "$kills" ] || fail "only $landed of $kills kills landed before the run completed"
+
+# --- the comparison
+echo "comparison (reference vs killed and resumed):"
+a="$ref/soak" b="$run_dir/soak"
+if [ "$completed" -eq 1 ]; then
+  if cmp -s "$scratch/ref.out" "$scratch/run$attempt.out"; then
+    echo "  printed headline: identical ($(wc -l < "$scratch/ref.out") lines)"
+  else
+    fail "printed headline differs"; diff "$scratch/ref.out" "$scratch/run$attempt.out" | head -20 || true
+  fi
+  same=0 total=0
+  for f in headline.md headline.tex table.md table.csv table.tex $(cd "$a" && ls plots/*.svg); do
+    total=$((total + 1))
+    if cmp -s "$a/$f" "$b/$f"; then same=$((same + 1)); else fail "$f differs"; diff "$a/$f" "$b/$f" | head -10 || true; fi
+  done
+  echo "  table files: $same of $total identical (headline.md|tex, table.md|csv|tex, plots/*.svg)"
+  "$rpd" table "$a" --trials > "$scratch/ref.trials" 2>&1 || fail "rpd table --trials: $(tail -1 "$scratch/ref.trials")"
+  "$rpd" table "$b" --trials > "$scratch/killed.trials" 2>&1 ||
+    fail "rpd table --trials on the killed run: $(tail -1 "$scratch/killed.trials")"
+  if cmp -s "$scratch/ref.trials" "$scratch/killed.trials"; then
+    echo "  rpd table --trials: identical"
+  else
+    fail "rpd table --trials differs"
+  fi
+  dump() {
+    sqlite3 -readonly "$1" \
+      "select 'trials', cell, trial, seed, world_seed, status, error from trials order by cell, trial;
+       select 'metrics', cell, trial, system, name, printf('%!.17g', value) from metrics
+         order by cell, trial, system, name;
+       select 'dialog_cost', * from dialog_cost order by cell, trial, system;
+       select 'failures', * from failures order by cell, trial, system, seq;"
+  }
+  dump "$a/results.sqlite" > "$scratch/ref.rows" || fail "cannot read the reference's database"
+  dump "$b/results.sqlite" > "$scratch/killed.rows" || fail "cannot read the killed run's database"
+  if cmp -s "$scratch/ref.rows" "$scratch/killed.rows"; then
+    echo "  stored rows: identical ($(wc -l < "$scratch/ref.rows") rows of trials, metrics, dialog_cost, failures)"
+  else
+    fail "stored rows differ"; diff "$scratch/ref.rows" "$scratch/killed.rows" | head -10 || true
+  fi
+  for side in reference:"$a" killed:"$b"; do
+    name=${side%%:*} d=${side#*:}
+    read -r count distinct inrange crashed orphans < <(sqlite3 -readonly -separator ' ' "$d/results.sqlite" \
+      "select (select count(*) from trials),
+              (select count(*) from (select distinct cell, trial from trials)),
+              (select count(*) from trials where cell between 0 and ${#scenarios[@]} - 1
+                                             and trial between 0 and $trials - 1),
+              (select count(*) from trials where status != 'ok'),
+              (select count(*) from (select cell, trial from metrics union select cell, trial
+                 from dialog_cost union select cell, trial from failures)
+                 where (cell, trial) not in (select cell, trial from trials))")
+    printf '  %s trials: %d stored, %d distinct (cell, trial), %d of the expected keys, %d crashed, %d orphan rows\n' \
+      "$name" "$count" "$distinct" "$inrange" "$crashed" "$orphans"
+    if [ "$count" -ne "$expected" ] || [ "$distinct" -ne "$expected" ] ||
+       [ "$inrange" -ne "$expected" ] || [ "$orphans" -ne 0 ]; then
+      fail "$name: trials lost, doubled or out of place (expected $expected)"
+    fi
+  done
+fi
+printf 'wall: reference %.1f s; killed run %.1f s over %d attempts (%d kills)\n' "$ref_wall" \
+  "$killed_wall" "$attempt" "$landed"
+printf 'peak resident memory: reference %s MB, killed and resumed runs %s MB (max over attempts)\n' \
+  "$(mb "$ref_rss")" "$(mb "$peak_kb")"
+if [ "$failed" -eq 0 ]; then echo "soak: PASS"; else echo "soak: FAIL"; exit 1; fi
