@@ -135,6 +135,7 @@ dialog::PlaceAnswer PerfectOracle::Answer(const dialog::PlaceQuestion& q) {
     }
     // a position the goal also places in / on a support is not part of the task (TaskGoal
     // drops it): any free place there
+    // (no relation of the planning language means "next to": next_to only comes from an entry)
     kind = onto_support ? "free" : "point";
     if (kind == "free" &&
         std::none_of(q.options.begin(), q.options.end(),

@@ -10,11 +10,12 @@
 //    variables of its `variables`;
 //  - loop: accepts when a scenario loop lists exactly the offered groups' manipulations (group k
 //    is manipulation k+1), with its kind and condition; rejects otherwise;
-//  - place: the scenario's `places` entry for the object (point / free / on_top), else from the
-//    goal: free when it puts the object in / on the support it was released onto (on_top when
-//    that support is the object placed before), else point (a position the goal gives along with
-//    an in / on atom is not part of the task: execution::TaskGoal drops it); the offered option of
-//    that kind, point when none is offered;
+//  - place: the scenario's `places` entry for the object (point / free / on_top / next_to), else
+//    from the goal: free when it puts the object in / on the support it was released onto (on_top
+//    when that support is the object placed before), else point (a position the goal gives along
+//    with an in / on atom is not part of the task: execution::TaskGoal drops it; no goal relation
+//    means next to, so next_to comes from an entry only); the offered option of that kind, point
+//    when none is offered;
 //  - segmentation: like a person checking the seed's Figure 9, the fewest edits (relabel, insert,
 //    delete, move one boundary: dialog::ReviewEdits) that make the proposal agree with the ground
 //    truth in the order and kinds of its BOs and in every boundary within `boundary_tolerance`

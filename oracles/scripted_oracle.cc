@@ -301,23 +301,23 @@ dialog::LoopAnswer ScriptedOracle::Answer(const dialog::LoopQuestion& q) {
 
 dialog::PlaceAnswer ScriptedOracle::Answer(const dialog::PlaceQuestion& q) {
   dialog::PlaceAnswer a;
-  for (size_t i = 0; i < answers_.places.size(); ++i) {
-    const auto& p = answers_.places[i];
-    if (p.group != q.group_name) continue;
-    for (size_t k = 0; k < q.options.size(); ++k) {
-      if (q.options[k].kind == p.meaning) {
-        a.choice = static_cast<int>(k);
-        return a;
-      }
+  const Locator loc(file_, root_);
+  size_t i = 0;
+  const ScriptedPlace* p =
+      FindEntry(loc, root_, "places", answers_.places, q.group_name, q.reask.attempt + 1, &i);
+  if (!p) return a;  // no entry: the proposal (the demonstrated point)
+  for (size_t k = 0; k < q.options.size(); ++k) {
+    if (q.options[k].kind == p->meaning) {
+      a.choice = static_cast<int>(k);
+      return a;
     }
-    std::vector<std::string> offered;
-    for (const auto& m : q.options) offered.push_back(dialog::FormatPlaceMeaning(m));
-    Locator(file_, root_)
-        .Fail(root_["places"][i]["meaning"], fmt::format("places[{}].meaning", i),
-              fmt::format("expected one of the offered meanings ({}); got '{}'",
-                          fmt::join(offered, ", "), p.meaning));
   }
-  return a;  // no entry: the proposal (the demonstrated point)
+  std::vector<std::string> offered;
+  for (const auto& m : q.options) offered.push_back(dialog::FormatPlaceMeaning(m));
+  loc.Fail(root_["places"][i]["meaning"], fmt::format("places[{}].meaning", i),
+           fmt::format("expected one of the offered meanings ({}); got '{}'",
+                       fmt::join(offered, ", "), p->meaning));
+  return a;
 }
 
 }  // namespace rpd::oracles

@@ -27,7 +27,8 @@
 //   loops:
 //     - {groups: [OG1, OG2, OG3], accept: true, kind: repeat, condition: "not on(?x,tray)"}
 //   places:                                   # optional (issue 16); a group without an entry:
-//     - {group: OG2, meaning: free}           # point (the proposal); point | free | on_top
+//     - {group: OG2, meaning: free}           # point (the proposal); point | free | on_top |
+//                                             # next_to
 //
 // Re-asks (an answer that failed its check, dialog::Session::AskChecked): an entry may carry
 // `attempt: N` (default 1): it answers the N-th ask of its question (2: the first re-ask). An ask
@@ -172,10 +173,15 @@ struct ScriptedSegmentation {
 struct ScriptedPlace {
   std::string group;
   std::string meaning = "point";
+  int attempt = 1;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("group", &group, core::Required{});
-    a->Visit("meaning", &meaning, core::Required{}, core::OneOf{{"point", "free", "on_top"}});
+    a->Visit("attempt", &attempt, core::Range{1, 1e6},
+             core::Doc{"which ask this entry answers: 1 the first, 2 the first re-ask, ...; "
+                       "later asks reuse the entry of the highest attempt below them"});
+    a->Visit("meaning", &meaning, core::Required{},
+             core::OneOf{{"point", "free", "on_top", "next_to"}});
   }
 };
 struct AnswersFile {

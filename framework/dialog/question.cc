@@ -21,6 +21,7 @@ std::string_view QuestionKindName(QuestionKind kind) {
 std::string FormatPlaceMeaning(const PlaceMeaning& m) {
   if (m.kind == "free") return "free on " + m.reference;
   if (m.kind == "on_top") return "on_top of " + m.reference;
+  if (m.kind == "next_to") return "next_to " + m.reference;
   return m.kind;
 }
 

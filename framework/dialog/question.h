@@ -139,13 +139,17 @@ struct LoopAnswer {
 ///   free    any free place on/in `reference`, the support or compartment the object rested on /
 ///           in after the release (a compartment bound by a loop counts as the same meaning);
 ///   on_top  on top of the object `reference` names, "previous": the object the group run before
-///           released (the tower's current top), at the demonstrated offset from it.
+///           released (the tower's current top), at the demonstrated offset from it;
+///   next_to beside the object `reference` names, "previous" (as for on_top), on the support it
+///           stands on, at the demonstrated horizontal offset from it (world::kNextToDistance
+///           says how near "beside" is).
 struct PlaceMeaning {
   std::string kind = "point";
   std::string reference;  // empty for point
   bool operator==(const PlaceMeaning&) const = default;
 };
-/// "point", "free on tray", "on_top of previous" (for display and transcripts).
+/// "point", "free on tray", "on_top of previous", "next_to previous" (for display and
+/// transcripts).
 std::string FormatPlaceMeaning(const PlaceMeaning& meaning);
 
 /// "Group `group` released `object` at `place`, resting on/in `support`; what does that place
@@ -156,6 +160,8 @@ struct PlaceQuestion {
   std::string object;
   language::Term place;  // the release place (a position)
   std::string support;   // what the object rested on / in there
+  /// The object the group before it released ("previous" of on_top / next_to; empty: none)
+  std::string previous;
   std::vector<PlaceMeaning> options;
   Reask reask;
 };

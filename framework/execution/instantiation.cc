@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "framework/execution/backend.h"
+#include "framework/robot/inverse_kinematics.h"
 #include "framework/world/fact.h"
 #include "framework/world/relations.h"
 
@@ -294,11 +296,169 @@ std::string GroupObject(const induction::KnowledgeGroup& kg, const Binding& gb) 
   return bound == gb.end() ? kg.object : bound->second.name();
 }
 
+std::optional<Eigen::Vector3d> NextToPlace(const world::World& w, const std::string& object,
+                                           const std::string& type, double yaw,
+                                           const std::string& beside_name,
+                                           const Eigen::Vector3d& offset,
+                                           const world::RelationOptions& relations,
+                                           const PlaceSearch& search, std::string* reason) {
+  const auto fail = [&](std::string why) -> std::optional<Eigen::Vector3d> {
+    if (reason != nullptr) *reason = std::move(why);
+    return std::nullopt;
+  };
+  if (beside_name == object) {
+    return fail(fmt::format("{} cannot be put next to itself", object));
+  }
+  const world::Object* beside = w.FindObject(beside_name);
+  if (beside == nullptr || !beside->movable()) {
+    return fail(fmt::format("no object {} to put {} next to", beside_name, object));
+  }
+  const std::optional<world::RestingPlace> rest =
+      world::FindRestingPlace(w, beside_name, beside->X_WO, relations);
+  if (!rest)
+    return fail(fmt::format("{} rests on nothing to put {} next to it", beside_name, object));
+  // the surface S: a compartment's floor (inside its walls) or an object's top face
+  const std::string& where = rest->support;
+  const std::optional<world::CompartmentRef> compartment =
+      rest->in_compartment ? w.FindCompartment(where) : std::nullopt;
+  world::Pose X_WF;
+  Eigen::Vector2d half;
+  double z = 0.0;
+  double step = kCoarseStep;
+  double clearance = kSupportClearance;
+  if (compartment) {
+    X_WF = compartment->FloorPose();
+    half = 0.5 * compartment->compartment->size.head<2>() - Eigen::Vector2d::Constant(kPlaceInset);
+    z = X_WF.position.z();
+    step = kFineStep;
+    clearance = kPlaceClearance;
+  } else {
+    const world::Object* s = w.FindObject(where);
+    if (s == nullptr) return fail(fmt::format("no support {} under {}", where, beside_name));
+    const world::Aabb box = world::ComputeAabb(s->shape, s->X_WO);
+    X_WF = world::Pose(Eigen::Vector3d(0.5 * (box.min.x() + box.max.x()),
+                                       0.5 * (box.min.y() + box.max.y()), box.max.z()));
+    half = 0.5 * (box.max - box.min).head<2>();
+    z = box.max.z();
+  }
+  const world::Object* obj = object.empty() ? nullptr : w.FindObject(object);
+  const std::optional<world::Shape> own =
+      obj != nullptr ? std::optional(obj->shape) : w.TypeShape(type);
+  const std::optional<world::Shape> shape = PlacingShape(w, object, type, yaw, clearance);
+  if (!own || !shape) return fail(fmt::format("no shape for {}", object.empty() ? type : object));
+  const world::Aabb box = world::ComputeAabb(*shape, world::Pose(Eigen::Vector3d::Zero()));
+  const Eigen::Vector2d room = half - 0.5 * (box.max - box.min).head<2>();
+  const std::string what = fmt::format("next to {} on / in {}", beside_name, where);
+  if (room.minCoeff() < 0.0) return fail(fmt::format("{} does not fit {}", object, what));
+  // candidates: the demonstrated spot, then the grid by distance from it
+  const Eigen::Vector3d seed(beside->X_WO.position.x() + offset.x(),
+                             beside->X_WO.position.y() + offset.y(), z);
+  const auto inside = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d local = X_WF.Inverse() * Eigen::Vector3d(p.x(), p.y(), X_WF.position.z());
+    return std::abs(local.x()) <= room.x() + 1e-9 && std::abs(local.y()) <= room.y() + 1e-9;
+  };
+  const auto next_to = [&](const Eigen::Vector3d& p) {
+    return world::FootprintGap(*own, world::Pose::FromYaw(p, yaw), beside->shape, beside->X_WO) <=
+           world::kNextToDistance + 1e-9;
+  };
+  // the grid's values along one axis: -r, -r + step, ..., and r itself (the far edge)
+  const auto axis = [step](double r) {
+    std::vector<double> v;
+    for (double x = -r; x < r - 1e-9; x += step) v.push_back(x);
+    v.push_back(r);
+    return v;
+  };
+  std::vector<std::pair<double, Eigen::Vector3d>> spots;
+  for (double x : axis(room.x())) {
+    for (double y : axis(room.y())) {
+      Eigen::Vector3d p = X_WF * Eigen::Vector3d(x, y, 0.0);
+      p.z() = z;
+      if (next_to(p)) spots.push_back({(p - seed).norm(), p});
+    }
+  }
+  std::stable_sort(spots.begin(), spots.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (inside(seed) && next_to(seed)) spots.insert(spots.begin(), {0.0, seed});
+  int unreachable = 0;
+  for (size_t i = 0; i < spots.size();) {
+    // the run of equally distant candidates from i, in an order drawn from the stream
+    size_t j = i + 1;
+    while (j < spots.size() && spots[j].first - spots[i].first <= 1e-9) ++j;
+    if (search.rng != nullptr && j - i > 1) {
+      for (size_t k = j - i; k > 1; --k) {
+        const auto r =
+            static_cast<size_t>(core::UniformInt(*search.rng, 0, static_cast<std::int64_t>(k) - 1));
+        std::swap(spots[i + k - 1], spots[i + r]);
+      }
+    }
+    for (; i < j; ++i) {
+      const Eigen::Vector3d& p = spots[i].second;
+      if (!Room(w, *shape, p, object, relations)) continue;
+      if (search.reachable && !search.reachable(p)) {
+        ++unreachable;
+        continue;
+      }
+      return p;
+    }
+  }
+  if (unreachable > 0) {
+    return fail(
+        fmt::format("no place for {} {} that the robot reaches (within {:.0f} mm of it; "
+                    "{} free ones out of reach)",
+                    object, what, world::kNextToDistance * 1000.0, unreachable));
+  }
+  return fail(fmt::format("no free place for {} {} (within {:.0f} mm of it)", object, what,
+                          world::kNextToDistance * 1000.0));
+}
+
+bool ReleaseReachable(const robot::RobotModel& robot, const language::Operator& group,
+                      const induction::KnowledgeGroup& kg, const world::Shape& part,
+                      const Eigen::Vector3d& place) {
+  const std::vector<language::Operator>& body = group.body;
+  int grip = -1;
+  for (size_t k = 0; k < body.size() && grip < 0; ++k) {
+    if (body[k].kind == language::Operator::Kind::kBasic &&
+        body[k].basic.kind == trace::BoKind::kGrip) {
+      grip = static_cast<int>(k);
+    }
+  }
+  std::vector<Eigen::Vector3d> targets;
+  double demo_yaw = 0.0;  // the demonstrated tool yaw at the release (the last frame before it)
+  bool after_transfer = false;
+  bool released = false;
+  for (size_t k = 0; k < body.size(); ++k) {
+    if (body[k].kind != language::Operator::Kind::kBasic) continue;
+    const language::BasicOperation& b = body[k].basic;
+    if (grip >= 0 && int(k) > grip && b.kind == trace::BoKind::kTransfer) after_transfer = true;
+    if (grip >= 0 && int(k) > grip && b.kind == trace::BoKind::kUngrip) released = true;
+    if (!b.is_motion() || b.destination.kind() != Term::Kind::kFrame) continue;
+    const language::Frame& f = b.destination.frame();
+    if (!released) {
+      demo_yaw = f.q_WT ? world::YawOf(world::Pose(f.p_WT, f.q_WT->normalized())) : 0.0;
+    }
+    if (after_transfer && b.kind == trace::BoKind::kApproach) {
+      targets.push_back(f.p_WT - kg.place + place);
+    }
+  }
+  if (targets.empty()) return true;
+  for (double yaw : EquivalentYaws(demo_yaw, YawPeriod(part), demo_yaw, 4)) {
+    bool all = true;
+    for (const Eigen::Vector3d& t : targets) {
+      if (!robot::SolveIk(robot, IsometryOf(world::Pose::ToolDown(t, yaw)), robot.home).ok()) {
+        all = false;
+        break;
+      }
+    }
+    if (all) return true;
+  }
+  return false;
+}
+
 std::optional<Eigen::Vector3d> MeaningPlace(const world::World& w, const language::Operator& group,
                                             const induction::KnowledgeGroup& kg, const Binding& gb,
                                             const std::string& previous,
                                             const world::RelationOptions& relations,
-                                            std::string* reason) {
+                                            std::string* reason, const PlaceSearch& search) {
   if (kg.place_meaning.empty()) return TargetPlace(w, group, kg, gb, relations);
   if (kg.place_meaning == "point") return kg.place;
   const std::string object = GroupObject(kg, gb);
@@ -332,11 +492,26 @@ std::optional<Eigen::Vector3d> MeaningPlace(const world::World& w, const languag
     }
     return std::nullopt;
   }
-  // on_top
+  // on_top, next_to
   const std::string ref =
       kg.place_reference == "previous" || kg.place_reference.empty()
           ? previous
           : (gb.count(kg.place_reference) ? gb.at(kg.place_reference).name() : kg.place_reference);
+  if (kg.place_meaning == "next_to") {
+    if (ref.empty() || w.FindObject(ref) == nullptr) {
+      if (reason != nullptr) {
+        *reason =
+            fmt::format("{}: no object placed before {} to put it next to", group.name, object);
+      }
+      return std::nullopt;
+    }
+    const world::Object* obj = w.FindObject(object);
+    std::string why;
+    auto p = NextToPlace(w, object, obj != nullptr ? obj->type : kg.type, kg.place_yaw, ref,
+                         kg.place_offset, relations, search, &why);
+    if (!p && reason != nullptr) *reason = fmt::format("{}: {}", group.name, why);
+    return p;
+  }
   const world::Object* below = ref.empty() ? nullptr : w.FindObject(ref);
   if (below == nullptr) {
     if (reason != nullptr) {
@@ -369,10 +544,13 @@ Condition RestatePlaces(const Condition& pre, const std::vector<induction::Knowl
       if (!l.negated && l.atom.predicate == "space" && l.atom.args.size() == 2 &&
           l.atom.args[1].kind() == Term::Kind::kPosition) {
         for (const auto& kg : groups) {
-          if (kg.place_meaning != "free" && kg.place_meaning != "on_top") continue;
+          if (kg.place_meaning != "free" && kg.place_meaning != "on_top" &&
+              kg.place_meaning != "next_to") {
+            continue;
+          }
           if ((l.atom.args[1].position() - kg.place).norm() > world::kPositionTolerance) continue;
           if (l.atom.args[0].is_symbol() && l.atom.args[0].name() != kg.type) continue;
-          if (kg.place_meaning == "on_top") {
+          if (kg.place_meaning == "on_top" || kg.place_meaning == "next_to") {
             drop = true;
           } else if (auto p = FreeSpotAt(w, kg.place_reference, "", kg.type, kg.place_yaw, kg.place,
                                          relations)) {

@@ -86,6 +86,14 @@ class Instantiator {
                                                std::string* reason) = 0;
 };
 
+/// How a place search decides reachability and ties (NextToPlace).
+struct PlaceSearch {
+  /// Whether the robot can release the object at a place (empty: every place is).
+  std::function<bool(const Eigen::Vector3d&)> reachable;
+  /// Draws the order of equally good candidates (nullptr: grid order).
+  core::RandomGenerator* rng = nullptr;
+};
+
 /// The turn about world z (radians) that maps a shape's footprint onto itself: 0 for a cylinder
 /// (every turn does), pi/2 for a box with a square footprint, pi for any other box.
 double YawPeriod(const world::Shape& shape);
@@ -150,17 +158,48 @@ Eigen::Vector3d TargetPlace(const world::World& world, const language::Operator&
 ///           the compartment's floor or the support's top face, collision-checked
 ///           (world::HasSpace, the object itself ignored);
 ///   on_top  the top centre of `previous` (the object the group run before released; a named
-///           object for another reference) plus place_offset, when it has room there.
+///           object for another reference) plus place_offset, when it has room there;
+///   next_to beside `previous` (the reference as for on_top) where it stands now: NextToPlace.
 /// An empty meaning is TargetPlace. nullopt with `reason` when no such place exists.
-std::optional<Eigen::Vector3d> MeaningPlace(
-    const world::World& world, const language::Operator& group,
-    const induction::KnowledgeGroup& data, const language::Binding& binding,
-    const std::string& previous, const world::RelationOptions& relations, std::string* reason);
+std::optional<Eigen::Vector3d> MeaningPlace(const world::World& world,
+                                            const language::Operator& group,
+                                            const induction::KnowledgeGroup& data,
+                                            const language::Binding& binding,
+                                            const std::string& previous,
+                                            const world::RelationOptions& relations,
+                                            std::string* reason, const PlaceSearch& search = {});
+
+/// The next_to place of `object` (of `type` when the world has no such object; released turned to
+/// `yaw`) beside object `beside` where it is now, on the support / in the compartment S it rests
+/// on / in (world::FindRestingPlace). Candidates, in this order: the demonstrated spot (beside's
+/// reference point plus `offset` in x and y, on S's surface), then every point of a grid over S's
+/// top face (5 mm; a compartment's floor 2 mm inside its walls: 2.5 mm) by their distance from the
+/// demonstrated spot, equally distant ones in an order drawn from `search.rng` (grid order, x then
+/// y, without one). A candidate is taken when the object's footprint there lies on S, is next to
+/// beside's (world::FootprintGap at most world::kNextToDistance), collides with nothing
+/// (world::CollidesWith of the object's footprint grown by the clearance the free places keep:
+/// 4 mm on a support, 1 mm in a compartment; the object itself ignored) and
+/// `search.reachable` holds (when set). nullopt with `reason` when none is.
+std::optional<Eigen::Vector3d> NextToPlace(const world::World& world, const std::string& object,
+                                           const std::string& type, double yaw,
+                                           const std::string& beside, const Eigen::Vector3d& offset,
+                                           const world::RelationOptions& relations,
+                                           const PlaceSearch& search, std::string* reason);
+
+/// Whether the robot reaches a group's release at `place`: every approach of its place phase (the
+/// motions after the transfer that follows the grip), moved with the place, has an IK solution
+/// (robot::SolveIk from the home configuration) with the tool down at one common yaw among the
+/// equivalents of the demonstrated release yaw (EquivalentYaws with the part's YawPeriod, at most
+/// 4). A group without such approaches is reachable.
+bool ReleaseReachable(const robot::RobotModel& robot, const language::Operator& group,
+                      const induction::KnowledgeGroup& data, const world::Shape& part,
+                      const Eigen::Vector3d& place);
 
 /// `pre` with every space(T, p) literal at the demonstrated place p of a group whose place is not
-/// a point (free / on_top) stated over the place that group would take now: free, the free spot
-/// MeaningPlace finds on / in its reference in `world` (kept as it is when there is none);
-/// on_top, dropped (the top of a tower being built is decided when the group runs).
+/// a point (free / on_top / next_to) stated over the place that group would take now: free, the
+/// free spot MeaningPlace finds on / in its reference in `world` (kept as it is when there is
+/// none); on_top and next_to, dropped (the place beside or on the object placed before is decided
+/// when the group runs, where that object is then).
 language::Condition RestatePlaces(const language::Condition& pre,
                                   const std::vector<induction::KnowledgeGroup>& groups,
                                   const world::World& world,
@@ -168,11 +207,15 @@ language::Condition RestatePlaces(const language::Condition& pre,
 
 /// Execution's instantiator: choices by policy, no extra bindings, MeaningPlace (TargetPlace for
 /// groups without a place meaning); it remembers the object each group released, which is the
-/// next group's `previous` (a loop's per-iteration binding of "the tower's top").
+/// next group's `previous` (a loop's per-iteration binding of "the tower's top"). Place searches
+/// (next_to) check reachability with ReleaseReachable when options.robot is set, and break ties
+/// from their own stream, core::DeriveStream(seed, key, "places").
 class PolicyInstantiator final : public Instantiator {
  public:
   PolicyInstantiator(const ExecutionOptions& options, core::RandomGenerator* rng)
-      : o_(options), rng_(rng) {}
+      : o_(options),
+        rng_(rng),
+        places_rng_(core::DeriveStream(options.seed, options.key, "places")) {}
   std::size_t Choose(const std::vector<language::Binding>& candidates) override {
     return ChooseIndex(candidates.size(), o_.instantiation, rng_);
   }
@@ -183,7 +226,16 @@ class PolicyInstantiator final : public Instantiator {
   std::optional<Eigen::Vector3d> Place(const GroupVisit& visit, const world::World& world,
                                        const language::Binding& binding,
                                        std::string* reason) override {
-    auto p = MeaningPlace(world, visit.group, visit.data, binding, previous_, o_.relations, reason);
+    PlaceSearch search;
+    search.rng = &places_rng_;
+    const world::Object* part = world.FindObject(GroupObject(visit.data, binding));
+    if (o_.robot != nullptr && part != nullptr) {
+      search.reachable = [&](const Eigen::Vector3d& p) {
+        return ReleaseReachable(*o_.robot, visit.group, visit.data, part->shape, p);
+      };
+    }
+    auto p = MeaningPlace(world, visit.group, visit.data, binding, previous_, o_.relations, reason,
+                          search);
     auto it = binding.find(visit.data.object);
     previous_ = it == binding.end() ? visit.data.object : it->second.name();
     return p;
@@ -192,6 +244,7 @@ class PolicyInstantiator final : public Instantiator {
  private:
   const ExecutionOptions& o_;
   core::RandomGenerator* rng_;
+  core::RandomGenerator places_rng_;
   std::string previous_;  // the object the last group released
 };
 

@@ -79,11 +79,15 @@ std::optional<Binding> MatchGoal(const Condition& post, const Condition& goal) {
 
 namespace {
 
-// the dry-run TCP path of the plan under `b` (infinite when the dry run fails)
+// the dry-run TCP path of the plan under `b` (infinite when the dry run fails; then `why`, when
+// given and still empty, gets the dry run's reason)
 double EstimateCost(const ExecutablePlan& plan, const Binding& b, const world::World& world,
-                    const Condition& goal, const ExecutionOptions& o) {
+                    const Condition& goal, const ExecutionOptions& o, std::string* why = nullptr) {
   const ExecutionOutcome r = internal::RunInstantiated(plan, b, world, goal, o, /*dry_run=*/true);
-  if (r.outcome != OutcomeClass::kSucceeded) return std::numeric_limits<double>::infinity();
+  if (r.outcome != OutcomeClass::kSucceeded) {
+    if (why != nullptr && why->empty()) *why = r.reason;
+    return std::numeric_limits<double>::infinity();
+  }
   return r.path_length;
 }
 
@@ -97,6 +101,7 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
   best.estimated_cost = std::numeric_limits<double>::infinity();
   const language::SymbolicState state = language::StateOf(world, o.relations);
   core::RandomGenerator rng = core::DeriveStream(o.seed, o.key, "instantiation");
+  std::string first_failure;  // the first failed dry run's reason (joint refusals)
   for (size_t i = 0; i < plans.size(); ++i) {
     const Operator& main = plans[i].main();
     const std::optional<Binding> initial = MatchGoal(main.post, goal);
@@ -124,7 +129,7 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
       }
       std::optional<size_t> found;
       for (size_t k : order) {
-        const double c = EstimateCost(plans[i], bs[k], world, goal, o);
+        const double c = EstimateCost(plans[i], bs[k], world, goal, o, &first_failure);
         if (std::isfinite(c)) {
           found = k;
           cost = c;
@@ -141,7 +146,7 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
       ++best.applicable_plans;
       cost = std::numeric_limits<double>::infinity();
       for (size_t k = 0; k < bs.size() && k < o.max_bindings; ++k) {
-        const double c = EstimateCost(plans[i], bs[k], world, goal, o);
+        const double c = EstimateCost(plans[i], bs[k], world, goal, o, &first_failure);
         if (c < cost) {
           cost = c;
           chosen = k;
@@ -174,8 +179,9 @@ Selection SelectPlan(const std::vector<ExecutablePlan>& plans, const world::Worl
             ? fmt::format(
                   "no binding of the precondition of the {} plan(s) matching the goal "
                   "reaches the goal in a dry run on the world model (at most {} tried "
-                  "per plan)",
-                  best.goal_matches, o.max_bindings)
+                  "per plan){}",
+                  best.goal_matches, o.max_bindings,
+                  first_failure.empty() ? "" : "; the first stopped: " + first_failure)
         : best.goal_matches == 0
             ? fmt::format("no plan's postcondition matches the goal ({} plans)", plans.size())
             : fmt::format(

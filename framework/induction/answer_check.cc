@@ -9,6 +9,7 @@
 #include "framework/language/symbolic_state.h"
 #include "framework/language/text_format.h"
 #include "framework/language/world_state.h"
+#include "framework/world/relations.h"
 
 namespace rpd::induction {
 namespace {
@@ -304,6 +305,51 @@ std::string AnswerChecker::Loop(const dialog::LoopQuestion& q, const dialog::Loo
         }
       }
     }
+  }
+  return "";
+}
+
+std::string AnswerChecker::Place(const dialog::PlaceQuestion& q,
+                                 const dialog::PlaceAnswer& a) const {
+  if (a.choice < 0 || a.choice >= static_cast<int>(q.options.size())) return "";
+  const dialog::PlaceMeaning& m = q.options[static_cast<size_t>(a.choice)];
+  const std::string subject = Subject(q.group_name, q.object);
+  const std::string meaning = dialog::FormatPlaceMeaning(m);
+  if (m.kind == "free" && m.reference != q.support) {
+    return fmt::format("{}: {} contradicts the demonstration, which released {} on / in {}",
+                       subject, meaning, q.object, q.support);
+  }
+  if (m.kind != "on_top" && m.kind != "next_to") return "";
+  if (q.previous.empty()) {
+    return fmt::format("{}: {}: no object was placed before {}", subject, meaning, q.object);
+  }
+  if (m.kind == "on_top") {
+    if (q.support == q.previous) return "";
+    return fmt::format(
+        "{}: {} contradicts the demonstration, which released {} on / in {}, not on "
+        "{}",
+        subject, meaning, q.object, q.support, q.previous);
+  }
+  // next_to: beside the previous object, on the same support, in the world just after the group
+  const world::World& after = WorldBefore(q.group + 1);
+  const world::Object* o = after.FindObject(q.object);
+  const world::Object* p = after.FindObject(q.previous);
+  if (o == nullptr || p == nullptr) return "";
+  const std::optional<world::RestingPlace> rest =
+      world::FindRestingPlace(after, q.previous, p->X_WO, relations_);
+  const std::string p_support = rest ? rest->support : std::string("nothing");
+  if (p_support != q.support) {
+    return fmt::format(
+        "{}: {} contradicts the demonstration, which released {} on / in {} while {}, the object "
+        "placed before it, rests on / in {} (next to: on the same support)",
+        subject, meaning, q.object, q.support, q.previous, p_support);
+  }
+  const double gap = world::FootprintGap(o->shape, o->X_WO, p->shape, p->X_WO);
+  if (gap > world::kNextToDistance) {
+    return fmt::format(
+        "{}: {} contradicts the demonstration, which released {} {:.0f} mm from {}, the object "
+        "placed before it (next to: within {:.0f} mm of it)",
+        subject, meaning, q.object, gap * 1000.0, q.previous, world::kNextToDistance * 1000.0);
   }
   return "";
 }

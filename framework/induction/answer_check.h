@@ -34,8 +34,14 @@
 // agrees with the earlier intention answers: `while C` must not hold for the object of a group
 // the answers made needless (dropped), standing where that group found it (the plan does not
 // run that group, so the object stays there and the loop would move it too).
+// Place (one kept group k, its object O released onto / into S, in the world just after group k):
+//  - free on R: R is S;
+//  - on_top of previous: S is the object the group before released (q.previous);
+//  - next_to previous: there is such an object P, it rests on / in S too (the same support or
+//    compartment), and O's footprint lies within world::kNextToDistance of P's
+//    (world::FootprintGap): a release that is not beside P contradicts the meaning.
 //
-// Adding a question type (e.g. a place meaning): add a method `std::string NAME(const Q&, const
+// Adding a question type: add a method `std::string NAME(const Q&, const
 // A&) const` here, documented above, and pass it to Session::AskChecked where Induce asks the
 // question (see framework/dialog/session.h for the session side). A question that makes a
 // position variable on purpose (a place meaning: any free place) registers it with
@@ -71,6 +77,7 @@ class AnswerChecker {
   /// `dropped`: the groups the earlier answers made needless (GroupRole::kSuperfluous).
   std::string Loop(const dialog::LoopQuestion& q, const dialog::LoopAnswer& a,
                    const std::vector<int>& dropped = {}) const;
+  std::string Place(const dialog::PlaceQuestion& q, const dialog::PlaceAnswer& a) const;
 
   /// Accepts `constant` as a variable from now on (a question that generalizes it on purpose).
   void AllowVariable(const language::Term& constant);

@@ -630,16 +630,26 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
       const world::Object* support = initial.FindObject(g.support_end);
       const bool movable_support = support != nullptr && support->movable();
       if (!g.support_end.empty() && !movable_support) q.options.push_back({"free", g.support_end});
+      if (k > 0 && groups[k - 1].object != g.object) q.previous = groups[k - 1].object;
       // on top of the object the group before released (the tower's top)
       const world::Object* below = nullptr;
       if (movable_support && k > 0 && groups[k - 1].object == g.support_end) {
         below = support;
         q.options.push_back({"on_top", "previous"});
       }
-      // no place check exists yet (answer_check.h): every offered option is consistent with
-      // the demonstration, so the answer is used as given; asked through AskChecked so that a
-      // check can be added here without changing the dialog
-      const std::optional<dialog::PlaceAnswer> answer = session.AskChecked(q, {});
+      // next to it: offered when both rest on the same fixed support / in the same compartment;
+      // the answer check (answer_check.h) says whether the demonstration put it beside it
+      if (!q.previous.empty() && !g.support_end.empty() && !movable_support &&
+          groups[k - 1].support_end == g.support_end) {
+        q.options.push_back({"next_to", "previous"});
+      }
+      dialog::AnswerCheck<dialog::PlaceQuestion, dialog::PlaceAnswer> check;
+      if (checker) {
+        check = [&](const dialog::PlaceQuestion& pq, const dialog::PlaceAnswer& pa) {
+          return checker->Place(pq, pa);
+        };
+      }
+      const std::optional<dialog::PlaceAnswer> answer = session.AskChecked(q, check);
       if (!answer) return refuse();
       const dialog::PlaceAnswer& a = *answer;
       PlaceChoice& c = plan.places[static_cast<size_t>(k)];
@@ -648,6 +658,9 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
         Eigen::Vector3d top = groups[k - 1].X_WO_end.position;
         top.z() += below->shape.Height();
         c.offset = g.X_WO_end.position - top;
+      }
+      if (c.meaning.kind == "next_to") {
+        c.offset = g.X_WO_end.position - groups[k - 1].X_WO_end.position;
       }
     }
   }

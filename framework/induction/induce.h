@@ -99,9 +99,10 @@ struct InducedLoop {
 
 /// What a group's release place means (step 7).
 struct PlaceChoice {
-  dialog::PlaceMeaning meaning;  // point / free on REF / on_top of previous
+  dialog::PlaceMeaning meaning;  // point / free on REF / on_top of previous / next_to previous
   /// on_top: the demonstrated release point minus the top centre of the object it was put on
-  /// (the reference point of that object with z at its top), metres.
+  /// (the reference point of that object with z at its top); next_to: minus the reference point
+  /// of the object placed before it (where that group released it), metres.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
 };
 

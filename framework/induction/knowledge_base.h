@@ -27,10 +27,13 @@
 //           grasp_offset: [0, 0, 0.02]       # TCP at the grip minus the object's reference point,
 //           m place: [-0.068, 0.24, 0.53]      # the object's reference point after the ungrip, m
 //           place_support: shelf9            # what it rested on / in there
-//           place_meaning: point             # optional (issue 16): point | free | on_top; absent:
-//                                            # the place of its in/position literal (before 16)
-//           place_reference: shelf9          # free: the support/compartment; on_top: previous
-//           place_offset: [0, 0, 0]          # on_top: release point minus the reference's top
+//           place_meaning: point             # optional (issue 16): point | free | on_top |
+//                                            # next_to; absent: the place of its
+//                                            # in/position literal (before 16)
+//           place_reference: shelf9          # free: the support/compartment; on_top, next_to:
+//                                            # previous
+//           place_offset: [0, 0, 0]          # on_top: release point minus the reference's top;
+//                                            # next_to: minus the reference's reference point
 //
 // Which symbols are objects: the movable objects of the demonstration's world (supports,
 // containers and compartments such as tray and shelf9 stay constants: they are the fixed
@@ -56,9 +59,9 @@ struct KnowledgeGroup {
   Eigen::Vector3d grasp_offset = Eigen::Vector3d::Zero();
   Eigen::Vector3d place = Eigen::Vector3d::Zero();
   std::string place_support;
-  /// What the place means (dialog::PlaceMeaning): "point", "free", "on_top"; empty: as before
-  /// issue 16 (the compartment of an in literal of the postcondition, else its position, else
-  /// `place`).
+  /// What the place means (dialog::PlaceMeaning): "point", "free", "on_top", "next_to"; empty: as
+  /// before issue 16 (the compartment of an in literal of the postcondition, else its position,
+  /// else `place`).
   std::string place_meaning;
   std::string place_reference;
   Eigen::Vector3d place_offset = Eigen::Vector3d::Zero();
@@ -77,10 +80,12 @@ struct KnowledgeGroup {
     a->Visit("grasp_offset", &grasp_offset, core::Doc{"TCP minus object reference point, metres"});
     a->Visit("place", &place, core::Doc{"object reference point after the ungrip, metres"});
     a->Visit("place_support", &place_support);
-    a->Visit("place_meaning", &place_meaning, core::OneOf{{"", "point", "free", "on_top"}});
+    a->Visit("place_meaning", &place_meaning,
+             core::OneOf{{"", "point", "free", "on_top", "next_to"}});
     a->Visit("place_reference", &place_reference);
     a->Visit("place_offset", &place_offset,
-             core::Doc{"on_top: release point minus the reference's top centre, metres"});
+             core::Doc{"on_top: release point minus the reference's top centre; next_to: release "
+                       "point minus the reference's reference point, metres"});
 
     a->Visit("pick_yaw", &pick_yaw, core::Doc{"object yaw at the grip, radians (default 0)"});
     a->Visit("place_yaw", &place_yaw,

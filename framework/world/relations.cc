@@ -140,6 +140,18 @@ bool CollidesWith(const Shape& shape, const Pose& X_WO, const Object& other,
   return true;
 }
 
+double FootprintGap(const Shape& a, const Pose& X_a, const Shape& b, const Pose& X_b) {
+  if (a.kind == Shape::Kind::kCylinder && b.kind == Shape::Kind::kCylinder) {
+    const double d = (X_a.position - X_b.position).head<2>().norm();
+    return std::max(0.0, d - a.radius - b.radius);
+  }
+  const Aabb A = ComputeAabb(a, X_a);
+  const Aabb B = ComputeAabb(b, X_b);
+  const Eigen::Vector2d lo = A.min.head<2>().cwiseMax(B.min.head<2>());
+  const Eigen::Vector2d hi = A.max.head<2>().cwiseMin(B.max.head<2>());
+  return (lo - hi).cwiseMax(0.0).norm();
+}
+
 bool HasSpace(const World& world, std::string_view type, const Eigen::Vector3d& p_W,
               const RelationOptions& options, std::span<const std::string> ignore) {
   const Shape shape = GetTypeShape(world, type);

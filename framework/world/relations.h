@@ -83,6 +83,15 @@ bool IsEnclosed(const World& world, std::string_view object, const RelationOptio
 bool CollidesWith(const Shape& shape, const Pose& X_WO, const Object& other,
                   const RelationOptions& options = {});
 
+/// next to (the place meaning next_to, issue 16): two objects on the same support whose footprints
+/// do not overlap and lie at most this far apart horizontally (metres; FootprintGap).
+inline constexpr double kNextToDistance = 0.05;
+
+/// The horizontal gap between two footprints (metres, 0 when they overlap or touch): two cylinders
+/// by their axes' distance minus both radii; any other pair by the world bounding boxes' x-y
+/// rectangles (the distance between the rectangles).
+double FootprintGap(const Shape& a, const Pose& X_a, const Shape& b, const Pose& X_b);
+
 /// space(type, p): a shape of `type` with its reference point at p_W (identity orientation)
 /// collides with no object (CollidesWith) except those named in `ignore`. Throws rpd::DataError for
 /// a type whose shape the world does not know.

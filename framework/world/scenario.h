@@ -109,17 +109,21 @@ struct LoopConfig {
 /// What the release place of a manipulated object means (issue 16; the perfect oracle answers the
 /// dialog's place question from it): point (the demonstrated point), free (any free place on/in
 /// what the object was released onto / into: a support or a compartment), on_top (on top of the
-/// object placed before it: a tower). Objects without an entry: point when the goal gives their
-/// position, free when the goal puts them in / on a support or compartment, on_top when the
-/// goal puts them on the object manipulated before them, else point.
+/// object placed before it: a tower), next_to (beside the object placed before it, on the support
+/// it stands on, at the demonstrated offset: world::kNextToDistance). Objects without an entry:
+/// point when the goal gives their position, free when the goal puts them in / on a support or
+/// compartment, on_top when the goal puts them on the object manipulated before them, else point
+/// (no goal relation means next to: the planning language has none, so next_to is only ever
+/// chosen by an entry).
 struct PlaceConfig {
   std::string object;
   std::string meaning = "point";
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("object", &object, core::Required{}, core::Doc{"an object of the script"});
-    a->Visit("meaning", &meaning, core::Required{}, core::OneOf{{"point", "free", "on_top"}},
-             core::Doc{"point | free | on_top"});
+    a->Visit("meaning", &meaning, core::Required{},
+             core::OneOf{{"point", "free", "on_top", "next_to"}},
+             core::Doc{"point | free | on_top | next_to"});
   }
 };
 

@@ -12,3 +12,6 @@ rpd_add_test(execution_grasp_yaw_test SOURCES grasp_yaw_test.cc DEPS rpd::execut
 rpd_add_test(execution_transfer_ik_test SOURCES transfer_ik_test.cc DEPS rpd::execution)
 
 rpd_add_test(execution_scenario_reach_test SOURCES scenario_reach_test.cc DEPS rpd::execution)
+# issue 16: the place meaning next_to (hand-made worlds; the plan induced from
+# tests/data/execution/next_to.yaml)
+rpd_add_test(execution_next_to_test SOURCES next_to_test.cc DEPS rpd::execution rpd::oracles)

@@ -2,11 +2,17 @@
 // wrong answer through the scripted oracle, its re-ask (the answers file's `attempt: 2` entry),
 // the re-ask bound, and the perfect oracle, which is never asked again.
 
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
+#include "framework/core/atomic_file.h"
 #include "framework/core/error.h"
 #include "framework/dialog/session.h"
 #include "framework/induction/answer_check.h"
@@ -348,6 +354,173 @@ TEST(AnswerCheckTest, ThePerfectOracleIsNeverAskedAgain) {
     }
     EXPECT_EQ(plans[0], plans[1]);
   }
+}
+
+// --- place meanings: next_to (tests/data/execution/next_to.yaml: b2 released 35 mm beside b1)
+// -----
+
+std::string NextToText() {
+  return core::ReadFile(std::string(RPD_SOURCE_DIR) + "/tests/data/execution/next_to.yaml");
+}
+
+// the scenario with b2 released at `b2` (a "(x y z)" position in mm, also the goal's)
+world::Scenario NextToWith(const std::string& to_position, const std::string& goal) {
+  std::string text = NextToText();
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  };
+  replace("to_position: [0.215, 0.19, 0.46]", "to_position: " + to_position);
+  replace("position(b2,(215 190 460))", goal);
+  return world::LoadScenarioString(text, "next_to_variant.yaml");
+}
+
+// the perfect oracle, but the place question about `group` is answered `first`, and its re-asks
+// `then`; the re-asks' reasons and the offered meanings are kept
+class PlaceAnswerer final : public dialog::Oracle {
+ public:
+  PlaceAnswerer(const world::Scenario& s, std::string group, std::string first, std::string then)
+      : perfect_(s, {}),
+        group_(std::move(group)),
+        first_(std::move(first)),
+        then_(std::move(then)) {}
+  std::string name() const override { return "place_answerer"; }
+  dialog::SegmentationAnswer Answer(const dialog::SegmentationQuestion& q) override {
+    return perfect_.Answer(q);
+  }
+  dialog::IntentionAnswer Answer(const dialog::IntentionQuestion& q) override {
+    return perfect_.Answer(q);
+  }
+  dialog::CriterionAnswer Answer(const dialog::CriterionQuestion& q) override {
+    return perfect_.Answer(q);
+  }
+  dialog::LoopAnswer Answer(const dialog::LoopQuestion& q) override { return perfect_.Answer(q); }
+  dialog::PlaceAnswer Answer(const dialog::PlaceQuestion& q) override {
+    std::vector<std::string> kinds;
+    for (const auto& m : q.options) kinds.push_back(dialog::FormatPlaceMeaning(m));
+    offered[q.group_name] = kinds;
+    if (q.group_name != group_) return perfect_.Answer(q);
+    reasons.push_back(q.reask.reason);
+    const std::string& kind = q.reask.attempt == 0 ? first_ : then_;
+    for (size_t i = 0; i < q.options.size(); ++i) {
+      if (q.options[i].kind == kind) return dialog::PlaceAnswer{static_cast<int>(i)};
+    }
+    ADD_FAILURE() << kind << " is not offered to " << q.group_name;
+    return {};
+  }
+  std::vector<std::string> reasons;
+  std::map<std::string, std::vector<std::string>> offered;
+
+ private:
+  oracles::PerfectOracle perfect_;
+  std::string group_, first_, then_;
+};
+
+TEST(AnswerCheckTest, NextToIsOfferedOnTheSameSupportAndAcceptedBesideThePreviousObject) {
+  const world::Scenario s = world::LoadScenarioString(NextToText(), "next_to.yaml");
+  PlaceAnswerer oracle(s, "OG2", "next_to", "next_to");
+  dialog::Session session(oracle);
+  const InductionResult r = Induce(s.world, GroundTruthFromScenario(s), session);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(session.transcript().ReasksOf("place"), 0);
+  // OG1 has no object placed before it; OG2 rests on the tray like b1
+  EXPECT_EQ(oracle.offered["OG1"], (std::vector<std::string>{"point", "free on tray"}));
+  EXPECT_EQ(oracle.offered["OG2"],
+            (std::vector<std::string>{"point", "free on tray", "next_to previous"}));
+  ASSERT_EQ(r.plan.places.size(), 2u);
+  EXPECT_EQ(r.plan.places[1].meaning.kind, "next_to");
+  EXPECT_NEAR(r.plan.places[1].offset.x(), 0.035, 1e-3);
+  EXPECT_NEAR(r.plan.places[1].offset.y(), 0.0, 1e-3);
+}
+
+TEST(AnswerCheckTest, NextToAReleaseFarFromThePreviousObjectIsReasked) {
+  // b2 released at (300 270 460), 106 mm from b1's footprint (at (180 190 460))
+  const world::Scenario s = NextToWith("[0.30, 0.27, 0.46]", "position(b2,(300 270 460))");
+  const char* reason =
+      "OG2 (b2): next_to previous contradicts the demonstration, which released b2 106 mm from "
+      "b1, the object placed before it (next to: within 50 mm of it)";
+  {
+    PlaceAnswerer oracle(s, "OG2", "next_to", "free");
+    dialog::Session session(oracle);
+    const InductionResult r = Induce(s.world, GroundTruthFromScenario(s), session);
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_EQ(session.transcript().ReasksOf("place"), 1);
+    ASSERT_EQ(oracle.reasons.size(), 2u);
+    EXPECT_EQ(oracle.reasons[0], "");
+    EXPECT_EQ(oracle.reasons[1], reason);
+    EXPECT_EQ(r.plan.places[1].meaning.kind, "free");
+  }
+  {  // a user who insists: the induction refuses after the last re-ask
+    PlaceAnswerer oracle(s, "OG2", "next_to", "next_to");
+    dialog::Session session(oracle, dialog::SessionOptions{2});
+    const InductionResult r = Induce(s.world, GroundTruthFromScenario(s), session);
+    EXPECT_FALSE(r.ok);
+    EXPECT_THAT(r.reason, HasSubstr("the dialog refused"));
+    EXPECT_THAT(r.reason, HasSubstr(reason));
+    EXPECT_EQ(session.transcript().ReasksOf("place"), 2);
+  }
+}
+
+TEST(AnswerCheckTest, PlaceMeaningsMustAgreeWithWhatThePartWasReleasedOnto) {
+  // a shelf beside the tray: b1 at the tray's edge, b2 12.5 mm from it but on the shelf
+  std::string text = NextToText();
+  const std::string tray =
+      "    - {name: tray, type: tray, role: support, box: [0.24, 0.30, 0.01], position: [0.22, "
+      "0.16, 0.45]}\n";
+  const size_t at = text.find(tray);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + tray.size(),
+              "    - {name: shelf, type: shelf, role: support, box: [0.06, 0.30, 0.01], position: "
+              "[0.37, 0.16, 0.45]}\n");
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"to_position: [0.18, 0.19, 0.46]", "to_position: [0.32, 0.19, 0.46]"},
+           {"to_position: [0.215, 0.19, 0.46]", "to_position: [0.36, 0.19, 0.46]"},
+           {"position(b1,(180 190 460))", "position(b1,(320 190 460))"},
+           {"position(b2,(215 190 460))", "position(b2,(360 190 460))"},
+           {"on(b2,tray)", "on(b2,shelf)"}}) {
+    const size_t i = text.find(from);
+    ASSERT_NE(i, std::string::npos) << from;
+    text.replace(i, from.size(), to);
+  }
+  const world::Scenario s = world::LoadScenarioString(text, "shelf.yaml");
+  const trace::BoSequence bos = GroundTruthFromScenario(s);
+  const GroupingResult grouping = FormObjectGroups(bos.bos);
+  ASSERT_TRUE(grouping.ok);
+  const ForwardTrace forward = TraceForward(s.world, bos.bos, grouping.groups);
+  ASSERT_TRUE(forward.ok) << forward.reason;
+  ASSERT_EQ(forward.groups[1].support_end, "shelf");
+  const AnswerChecker checker(s.world, bos.bos, forward, {});
+  dialog::PlaceQuestion q;
+  q.group = 1;
+  q.group_name = "OG2";
+  q.object = "b2";
+  q.support = "shelf";
+  q.previous = "b1";
+  q.options = {{"point", ""},
+               {"free", "shelf"},
+               {"free", "tray"},
+               {"on_top", "previous"},
+               {"next_to", "previous"}};
+  EXPECT_EQ(checker.Place(q, {0}), "");
+  EXPECT_EQ(checker.Place(q, {1}), "");
+  EXPECT_EQ(
+      checker.Place(q, {2}),
+      "OG2 (b2): free on tray contradicts the demonstration, which released b2 on / in shelf");
+  EXPECT_EQ(checker.Place(q, {3}),
+            "OG2 (b2): on_top of previous contradicts the demonstration, which released b2 on / "
+            "in shelf, not on b1");
+  EXPECT_EQ(checker.Place(q, {4}),
+            "OG2 (b2): next_to previous contradicts the demonstration, which released b2 on / in "
+            "shelf while b1, the object placed before it, rests on / in tray (next to: on the "
+            "same support)");
+  q.previous.clear();
+  EXPECT_EQ(checker.Place(q, {4}), "OG2 (b2): next_to previous: no object was placed before b2");
+  // the induction itself offers next_to on the same support only
+  PlaceAnswerer oracle(s, "none", "", "");
+  dialog::Session session(oracle);
+  ASSERT_TRUE(Induce(s.world, bos, session).ok);
+  EXPECT_EQ(oracle.offered["OG2"], (std::vector<std::string>{"point", "free on shelf"}));
 }
 
 }  // namespace

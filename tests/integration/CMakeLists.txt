@@ -57,6 +57,15 @@ add_test(NAME integration_rpd_execute
 set_tests_properties(integration_rpd_execute PROPERTIES TIMEOUT 600
                      ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
 
+# the place meaning next_to end to end: rpd world check, induce, worlds, execute (world model and
+# simulated PUMA) on tests/data/execution/next_to.yaml
+add_test(NAME integration_rpd_next_to
+         COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rpd_next_to
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/rpd_next_to_test.cmake)
+set_tests_properties(integration_rpd_next_to PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "RPD_DATA_DIR=${PROJECT_SOURCE_DIR}")
+
 # names and output paths stay inside their folders: traversal, absolute names, symbolic links
 add_test(NAME integration_rpd_run_paths
          COMMAND ${CMAKE_COMMAND} -DRPD=$<TARGET_FILE:rpd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
