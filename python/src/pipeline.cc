@@ -353,7 +353,8 @@ void BindPipeline(py::module_& m) {
 
   py::class_<dialog::PlaceMeaning>(m, "PlaceMeaning",
                                    "What a release place means: kind 'point', 'free' (on / in "
-                                   "reference) or 'on_top' (of reference, 'previous').")
+                                   "reference), 'on_top' (of reference, 'previous') or 'next_to' "
+                                   "(reference, 'previous').")
       .def_readonly("kind", &dialog::PlaceMeaning::kind)
       .def_readonly("reference", &dialog::PlaceMeaning::reference)
       .def("__str__", &dialog::FormatPlaceMeaning);
