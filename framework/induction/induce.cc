@@ -637,10 +637,13 @@ InductionResult Induce(const world::World& initial, const trace::BoSequence& seq
         below = support;
         q.options.push_back({"on_top", "previous"});
       }
-      // next to it: offered when both rest on the same fixed support / in the same compartment;
-      // the answer check (answer_check.h) says whether the demonstration put it beside it
+      // next to it: offered when both rest on the same fixed support / in the same compartment
+      // and the plan runs the group before (execution's "previous" is the object the last group
+      // run released); the answer check (answer_check.h) says whether the demonstration put it
+      // beside it
       if (!q.previous.empty() && !g.support_end.empty() && !movable_support &&
-          groups[k - 1].support_end == g.support_end) {
+          groups[k - 1].support_end == g.support_end &&
+          back.roles[k - 1] != GroupRole::kSuperfluous) {
         q.options.push_back({"next_to", "previous"});
       }
       dialog::AnswerCheck<dialog::PlaceQuestion, dialog::PlaceAnswer> check;

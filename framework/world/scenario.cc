@@ -129,6 +129,19 @@ void CheckScenario(const ScenarioConfig& config, const World& world, const YAML:
              fmt::format("expected an object of the script (one of {}); got '{}'",
                          Join(manipulated), c.object));
     }
+    // on_top / next_to are relative to the object placed before: the first manipulation has none
+    const bool relative = c.meaning == "on_top" || c.meaning == "next_to";
+    bool after_another = false;
+    for (int i = 1; i < n; ++i) {
+      if (config.script[static_cast<size_t>(i)].object == c.object) after_another = true;
+    }
+    if (relative && !after_another) {
+      FailAt(Child(Element(places, k), "meaning"), file,
+             Indexed("intention.places", k) + ".meaning",
+             fmt::format("expected a manipulation before {}'s ({}: relative to the object placed "
+                         "before it); got {} manipulated first only",
+                         c.object, c.meaning, c.object));
+    }
   }
   const YAML::Node loops = Child(intention, "loops");
   for (size_t k = 0; k < config.intention.loops.size(); ++k) {

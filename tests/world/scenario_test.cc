@@ -387,6 +387,15 @@ TEST(WorldScenarioTest, MalformedScenariosGiveLocatedMessages) {
           "  grids: [{container: tray, rows: 1, cols: 2}]\n  compartments:\n    - {compartment"),
       "s.yaml:22:23: variations.grids[0].container: expected a container object (one of "
       "[case]); got 'tray'");
+  // place meanings (issue 16): next_to and on_top need a manipulation before the object's
+  EXPECT_EQ(ErrorOf("  criteria:", "  places: [{object: cub2, meaning: next_to}]\n  criteria:"),
+            "no error");
+  EXPECT_EQ(ErrorOf("  criteria:", "  places: [{object: cub2, meaning: beside}]\n  criteria:"),
+            "s.yaml:19:36: intention.places[0].meaning: expected one of [point, free, on_top, "
+            "next_to]; got 'beside'");
+  EXPECT_EQ(ErrorOf("  criteria:", "  places: [{object: cub1, meaning: next_to}]\n  criteria:"),
+            "s.yaml:19:36: intention.places[0].meaning: expected a manipulation before cub1's "
+            "(next_to: relative to the object placed before it); got cub1 manipulated first only");
   // world errors are located under world.
   EXPECT_EQ(ErrorOf("name: cub1,", "name: cub2,"),
             "s.yaml:13:14: world.objects[3].name: expected a unique name; got 'cub2' (already used "
