@@ -131,6 +131,54 @@ TEST(ScriptedOracleTest, AttemptsAnswerTheReasks) {
               HasSubstr("answers.yaml:2:"));
 }
 
+// place answers (issue 16) take attempts too: next_to first, free on the re-asks; a meaning that
+// was not offered is located; two entries for one attempt contradict each other
+TEST(ScriptedOracleTest, PlaceAnswersTakeAttempts) {
+  ScriptedOracle oracle(
+      "places:\n"
+      "  - {group: OG2, meaning: next_to}\n"
+      "  - {group: OG2, attempt: 2, meaning: free}\n",
+      "answers.yaml");
+  dialog::PlaceQuestion q;
+  q.group = 1;
+  q.group_name = "OG2";
+  q.object = "b2";
+  q.support = "tray";
+  q.previous = "b1";
+  q.options = {{"point", ""}, {"free", "tray"}, {"next_to", "previous"}};
+  const std::vector<int> expected = {2, 1, 1};
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    q.reask.attempt = attempt;
+    EXPECT_EQ(oracle.Answer(q).choice, expected[static_cast<size_t>(attempt)])
+        << "attempt " << attempt;
+  }
+  q.group_name = "OG3";  // no entry: the proposal (the point)
+  EXPECT_EQ(oracle.Answer(q).choice, 0);
+  q.group_name = "OG2";
+  q.reask.attempt = 0;
+  q.options = {{"point", ""}, {"free", "tray"}};
+  try {
+    oracle.Answer(q);
+    ADD_FAILURE() << "a meaning that was not offered was used";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("answers.yaml:2:27: places[0].meaning: expected one of the "
+                                    "offered meanings (point, free on tray); got 'next_to'"));
+  }
+  ScriptedOracle twice(
+      "places:\n  - {group: OG2, meaning: free}\n  - {group: OG2, attempt: 1, meaning: point}\n",
+      "answers.yaml");
+  try {
+    twice.Answer(q);
+    ADD_FAILURE() << "two answers for one attempt were used";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("places[1]: contradictory answers: OG2 is answered twice for "
+                                    "attempt 1 (also by places[0])"));
+  }
+  EXPECT_THAT(ErrorOf("places:\n  - {group: OG2, meaning: beside}\n"),
+              HasSubstr("answers.yaml:2:27: places[0].meaning: expected one of [point, free, "
+                        "on_top, next_to]; got 'beside'"));
+}
+
 TEST(ScriptedOracleTest, MissingAnswerIsAnError) {
   EXPECT_THAT(ErrorOf(kOg1),
               HasSubstr("answers.yaml: no answer for the intention question about OG2 (cub1)"));
