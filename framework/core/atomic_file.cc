@@ -69,4 +69,18 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
   }
 }
 
+bool WriteFileIfChanged(const std::string& path, std::string_view contents) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) &&
+      std::filesystem::file_size(path, ec) == contents.size() && !ec) {
+    try {
+      if (ReadFile(path) == contents) return false;
+    } catch (const IoError&) {
+      // unreadable: write it anew (which reports what is wrong)
+    }
+  }
+  WriteFileAtomically(path, contents);
+  return true;
+}
+
 }  // namespace rpd::core

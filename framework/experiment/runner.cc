@@ -681,11 +681,12 @@ RunSummary RunExperiment(const Experiment& experiment, const TrialFunction& run_
     }
     db = std::make_unique<ResultsDb>(summary.database);
     db->InitializeOrCheck(experiment, options.provenance);
-    // the config as given, and each cell's resolved config, beside the results
-    core::WriteFileAtomically(config_path, experiment.text);
+    // the config as given, and each cell's resolved config, beside the results; a resumed run
+    // leaves them alone when they did not change (a kill then leaves no temporary beside them)
+    core::WriteFileIfChanged(config_path, experiment.text);
     fs::create_directories(cells_dir);
     for (const Cell& cell : experiment.cells) {
-      core::WriteFileAtomically(
+      core::WriteFileIfChanged(
           cell_paths[static_cast<std::size_t>(cell.index)],
           fmt::format("# cell {}: {}\n{}", cell.index, cell.key, cell.resolved_yaml));
     }

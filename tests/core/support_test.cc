@@ -1,6 +1,7 @@
 // Errors, files, logging, progress, provenance and config distributions.
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -43,6 +44,29 @@ TEST(AtomicFileTest, WritesAndReadsBack) {
     others += e.path().filename().string().rfind("rpd_atomic.txt.tmp", 0) == 0;
   }
   EXPECT_EQ(others, 0);
+}
+
+TEST(AtomicFileTest, WriteIfChangedLeavesAnIdenticalFileAlone) {
+  namespace fs = std::filesystem;
+  const std::string path = testing::TempDir() + "/rpd_if_changed.txt";
+  fs::remove(path);
+  EXPECT_TRUE(WriteFileIfChanged(path, "one\n"));  // missing: written
+  const auto inode = [&path] {
+    struct stat st {};
+    EXPECT_EQ(::stat(path.c_str(), &st), 0);
+    return st.st_ino;
+  };
+  const auto first = inode();
+  EXPECT_FALSE(WriteFileIfChanged(path, "one\n"));  // the same text: untouched
+  EXPECT_EQ(inode(), first);
+  EXPECT_TRUE(WriteFileIfChanged(path, "two\n"));  // same size, other text: replaced
+  EXPECT_EQ(ReadFile(path), "two\n");
+  EXPECT_NE(inode(), first);
+  EXPECT_TRUE(WriteFileIfChanged(path, "three\n"));  // other size
+  EXPECT_EQ(ReadFile(path), "three\n");
+  EXPECT_TRUE(WriteFileIfChanged(path, ""));  // empty
+  EXPECT_EQ(ReadFile(path), "");
+  EXPECT_FALSE(WriteFileIfChanged(path, ""));
 }
 
 TEST(AtomicFileTest, FailureNamesThePathAndLeavesNothing) {

@@ -4,6 +4,7 @@
 
 #include "framework/experiment/runner.h"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "framework/core/atomic_file.h"
 #include "framework/core/random.h"
 #include "framework/experiment/report.h"
 
@@ -134,6 +136,34 @@ TEST(RunnerTest, ResumeSkipsFinishedTrials) {
   const RunSummary again = RunExperiment(e, SyntheticTrial, o);
   EXPECT_EQ(again.skipped, 12);
   EXPECT_EQ(again.ran, 0);
+}
+
+// a resumed run does not rewrite config.yaml and cells/*.yaml when they did not change: a kill -9
+// at its start-up (bench/experiment/soak.sh found it) left their temporaries behind
+TEST(RunnerTest, ResumeLeavesUnchangedConfigFilesAlone) {
+  const Experiment e = ParseExperiment(kConfig, "synthetic.yaml");
+  RunOptions o;
+  o.results_dir = Dir("resume_files");
+  RunExperiment(e, SyntheticTrial, o);
+  const auto inode = [](const std::string& path) {
+    struct stat st {};
+    EXPECT_EQ(::stat(path.c_str(), &st), 0) << path;
+    return st.st_ino;
+  };
+  const std::vector<std::string> files = {o.results_dir + "/config.yaml",
+                                          o.results_dir + "/cells/0.yaml",
+                                          o.results_dir + "/cells/2.yaml"};
+  std::vector<ino_t> before;
+  for (const auto& f : files) before.push_back(inode(f));
+  RunExperiment(e, SyntheticTrial, o);
+  for (std::size_t i = 0; i < files.size(); ++i) EXPECT_EQ(inode(files[i]), before[i]) << files[i];
+  // a changed report: section is taken over and written
+  const Experiment restyled = ParseExperiment(
+      std::string(kConfig) + "report: {headline: [success_rate]}\n", "synthetic.yaml");
+  RunExperiment(restyled, SyntheticTrial, o);
+  EXPECT_NE(inode(files[0]), before[0]);
+  EXPECT_NE(inode(files[1]), before[1]);
+  EXPECT_THAT(core::ReadFile(files[0]), ::testing::HasSubstr("headline: [success_rate]"));
 }
 
 TEST(RunnerTest, KilledRunResumesToTheSameResults) {
