@@ -95,7 +95,7 @@ TEST(InduceCliTest, ScriptedAndConsoleThroughAPipeGiveTheSamePlan) {
 // one simulated demonstration of paper_case (`rpd generate`, labelled) and a ground-truth
 // segmenter model (`rpd train`, an untrained kind), made once for the tests below
 struct Demonstration {
-  std::string dir, trace, model;
+  std::string dir, trace, model, rules_model;
   Demonstration() {
     dir = Dir() + "/demo";
     std::filesystem::create_directories(dir);
@@ -107,6 +107,10 @@ struct Demonstration {
     model = dir + "/model.json";
     const RunResult t = Rpd("train --data " + dir + "/traces --segmenter ground_truth -o " + model);
     EXPECT_EQ(t.status, 0) << t.out;
+    // the rules heuristic: a proposal the review must correct
+    rules_model = dir + "/rules.json";
+    const RunResult r = Rpd("train --data " + dir + "/traces --segmenter rules -o " + rules_model);
+    EXPECT_EQ(r.status, 0) << r.out;
   }
 };
 const Demonstration& Demo() {
@@ -153,7 +157,10 @@ TEST(InduceCliTest, SegmentedTraceIsReviewedFirstAndItsBoFileInducesTheSame) {
           " --oracle perfect -o " + d + "/seg.txt --transcript " + d + "/seg.yaml");
   ASSERT_EQ(r.status, 0) << r.out;
   ExpectFigure12Structure(r.out);
-  EXPECT_THAT(r.out, ::testing::StartsWith("BO sequence (Figure 8), review:\n  (0 0) transfer(("));
+  // the ground-truth segmenter's proposal passes the review as it is (the trace's final
+  // standstill after its last BO is not a correction)
+  EXPECT_THAT(r.out, ::testing::StartsWith("BO sequence (Figure 8), segmenter ground_truth "
+                                           "(model.json, fnv1a64 "));
   const dialog::Transcript t = dialog::LoadTranscript(d + "/seg.yaml");
   ASSERT_FALSE(t.entries.empty());
   EXPECT_EQ(t.entries[0].kind, "segmentation");
@@ -200,14 +207,16 @@ TEST(InduceCliTest, BosOutWritesTheReviewedSequenceThatTrainReads) {
   const std::string d = Dir() + "/bos_out";
   std::filesystem::create_directories(d);
   const RunResult r =
-      Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().model +
+      Rpd("induce" + kScenario + " --trace " + Demo().trace + " --model " + Demo().rules_model +
           " --oracle perfect -o " + d + "/plan.txt --bos-out " + d + "/reviewed.bos.yaml");
   ASSERT_EQ(r.status, 0) << r.out;
+  ExpectFigure12Structure(r.out);
+  EXPECT_THAT(r.out, ::testing::StartsWith("BO sequence (Figure 8), review:\n  (0 0) transfer(("));
   const trace::BoSequence bos = trace::ReadBoSequence(d + "/reviewed.bos.yaml");
   EXPECT_EQ(bos.scenario, "paper_case");
   EXPECT_EQ(std::filesystem::weakly_canonical(bos.trace),
             std::filesystem::weakly_canonical(Demo().trace));
-  EXPECT_EQ(bos.source, "review");  // the perfect oracle moved boundaries of the filtered spans
+  EXPECT_EQ(bos.source, "review");  // the perfect oracle corrected the heuristic's sequence
   EXPECT_FALSE(bos.bos.empty());
   for (const auto& bo : bos.bos) EXPECT_GE(bo.first_sample, 0);
   const RunResult t = Rpd("train --reviewed " + d +
