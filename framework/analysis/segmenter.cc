@@ -368,6 +368,12 @@ void ReadWeights(const nlohmann::json& j, const char* key, Eigen::Index rows, Ei
     if (!std::isfinite(x)) {
       throw ModelError(file, fmt::format("{}field '{}'[{}]: not finite", where, key, i));
     }
+    // weights are floats: a larger number would become infinite (and be written as null)
+    if (std::abs(x) > static_cast<double>(std::numeric_limits<float>::max())) {
+      throw ModelError(file, fmt::format("{}field '{}'[{}]: expected a float weight (|w| <= "
+                                         "{:g}); got {:g}",
+                                         where, key, i, std::numeric_limits<float>::max(), x));
+    }
     out->data()[i] = static_cast<float>(x);
   }
 }

@@ -136,6 +136,15 @@ TEST(SegmenterTest, CorruptOrMismatchedModelFilesAreClearErrors) {
               "m.json: nets[2]: field 'b2'[0]: expected a number; got \"x\"");
   }
   {
+    // finite as a double, infinite as the float weight (fuzz finding: it was written back as
+    // null, a model that did not read again)
+    nlohmann::json k = j;
+    k["nets"][1]["w1"][301] = 7.473266124725e+40;
+    EXPECT_EQ(ModelErrorOf(k.dump()),
+              "m.json: nets[1]: field 'w1'[301]: expected a float weight (|w| <= 3.40282e+38); "
+              "got 7.47327e+40");
+  }
+  {
     nlohmann::json k = j;
     k.erase("scaling");
     EXPECT_EQ(ModelErrorOf(k.dump()), "m.json: missing field 'scaling'");
