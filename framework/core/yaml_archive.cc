@@ -41,18 +41,41 @@ YAML::Node ParseYaml(std::string_view text, std::string_view file_name) {
   }
   // a directive line ("%..."): yaml-cpp ignores an unknown one and the document after it without
   // "---" (rpd's files never need directives other than %YAML and %TAG)
+  // and directives must be followed by the document start "---" (YAML 1.2, 9.2); without it
+  // yaml-cpp reads an empty document, which has no position to name
   {
     std::size_t start = 0;
+    int directive_line = 0;  // the last directive not yet followed by "---"
     for (int line = 1; start <= text.size(); ++line) {
       const std::size_t end = std::min(text.find('\n', start), text.size());
       const std::string_view l = text.substr(start, end - start);
-      if (!l.empty() && l[0] == '%' && l.substr(0, 6) != "%YAML " && l.substr(0, 5) != "%TAG ") {
-        throw ParseError(fmt::format("{}: expected a YAML setting; got the directive '{}'",
-                                     FormatLocation(file_name, line, 1),
-                                     l.substr(0, std::min<std::size_t>(l.size(), 40))));
+      if (!l.empty() && l[0] == '%') {
+        if (l.substr(0, 6) != "%YAML " && l.substr(0, 5) != "%TAG ") {
+          throw ParseError(fmt::format("{}: expected a YAML setting; got the directive '{}'",
+                                       FormatLocation(file_name, line, 1),
+                                       l.substr(0, std::min<std::size_t>(l.size(), 40))));
+        }
+        directive_line = line;
+      } else if (directive_line > 0) {
+        const std::size_t first = l.find_first_not_of(" \t\r");
+        if (first != std::string_view::npos && l[first] != '#') {
+          if (l.substr(0, 3) != "---") {
+            throw ParseError(fmt::format(
+                "{}: expected the document start '---' after the directive on line {}; got '{}'",
+                FormatLocation(file_name, line, 1), directive_line,
+                l.substr(0, std::min<std::size_t>(l.size(), 40))));
+          }
+          directive_line = 0;
+        }
       }
       if (end == text.size()) break;
       start = end + 1;
+    }
+    if (directive_line > 0) {
+      throw ParseError(
+          fmt::format("{}: expected the document start '---' after this directive; "
+                      "got the end of the file",
+                      FormatLocation(file_name, directive_line, 1)));
     }
   }
   try {

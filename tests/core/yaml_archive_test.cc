@@ -264,6 +264,27 @@ TEST(YamlArchiveTest, NulByteIsAParseErrorWithPosition) {
   }
 }
 
+// a %TAG or %YAML directive needs the document start after it; without one yaml-cpp read an
+// empty document, refused without a position (fuzz finding,
+// tests/fuzz/regressions/experiment_config/directive_without_document_start)
+TEST(YamlArchiveTest, ADirectiveNeedsTheDocumentStart) {
+  const auto error = [](const std::string& text) -> std::string {
+    try {
+      LoadYamlString<ExperimentConfig>(text, "experiment.yaml");
+    } catch (const ParseError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(error("%TAG !e! tag:example.com,2000:\n# c\n"),
+            "experiment.yaml:1:1: expected the document start '---' after this directive; got "
+            "the end of the file");
+  EXPECT_EQ(error("%YAML 1.2\n\nname: x\n"),
+            "experiment.yaml:3:1: expected the document start '---' after the directive on line "
+            "1; got 'name: x'");
+  EXPECT_EQ(LoadYamlString<ExperimentConfig>("%YAML 1.2\n# c\n---\nname: x\n", "e.yaml").name, "x");
+}
+
 TEST(YamlArchiveTest, MissingFileIsAnIoError) {
   EXPECT_THROW(LoadYamlFile<ExperimentConfig>("/nonexistent/x.yaml"), IoError);
 }
