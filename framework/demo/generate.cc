@@ -28,11 +28,18 @@ std::string DataRoot() {
   return RPD_DEMO_SOURCE_DIR;
 }
 
+// the non-throwing forms: a name too long for the file system (or a path through a file) is
+// "no such file", not a std::filesystem_error escaping as an internal error (fuzz finding)
+static bool IsRegularFile(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
 std::string ResolveScenarioPath(const std::string& name_or_path) {
-  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  if (IsRegularFile(name_or_path)) return name_or_path;
   const fs::path dir = fs::path(DataRoot()) / "datasets" / "scenarios";
   const fs::path candidate = dir / (name_or_path + ".yaml");
-  if (name_or_path.find('/') == std::string::npos && fs::is_regular_file(candidate)) {
+  if (name_or_path.find('/') == std::string::npos && IsRegularFile(candidate)) {
     return candidate.string();
   }
   std::vector<std::string> names;
@@ -47,7 +54,8 @@ std::string ResolveScenarioPath(const std::string& name_or_path) {
 }
 
 std::string ResolveDataPath(const std::string& path) {
-  if (fs::exists(path)) return path;
+  std::error_code ec;
+  if (fs::exists(path, ec)) return path;
   return (fs::path(DataRoot()) / path).string();
 }
 

@@ -1,6 +1,7 @@
 #include "framework/demo/operator_profile.h"
 
 #include <filesystem>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -108,7 +109,8 @@ OperatorProfile LoadOperatorProfile(const std::string& name_or_path) {
   for (const std::string& name : BuiltinProfileNames()) {
     if (name == name_or_path) return BuiltinProfile(name);
   }
-  if (!std::filesystem::exists(name_or_path)) {
+  std::error_code ec;  // a name too long for the file system is "no such file" too
+  if (!std::filesystem::exists(name_or_path, ec)) {
     throw ConfigError(
         fmt::format("profile: expected one of [expert, novice] or an existing YAML file; got '{}'",
                     name_or_path));

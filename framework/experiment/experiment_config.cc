@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <system_error>
 #include <set>
 
 #include <fmt/format.h>
@@ -90,7 +91,8 @@ void CheckInputFiles(const ExperimentConfig& config, const YAML::Node& original_
   const auto check = [&](const std::string& path, const std::string& value, const char* what) {
     if (value.empty() || !checked->insert(path + "=" + value).second) return;
     const std::string resolved = demo::ResolveDataPath(value);
-    if (!fs::is_regular_file(resolved)) {
+    std::error_code ec;
+    if (!fs::is_regular_file(resolved, ec)) {
       core::ThrowConfigErrorAt(file_name, mark(path), path,
                                fmt::format("expected {} file; got '{}' (not found; relative paths "
                                            "are tried in the working folder, then in {})",

@@ -100,6 +100,17 @@ TEST(ExperimentConfigTest, CorrectionsNeedABatchSize) {
             "1 with reviewed: 2; got 0 (off)");
 }
 
+// a name too long for the file system is a scenario that is not there, not a filesystem_error
+// (fuzz finding, tests/fuzz/regressions/experiment_config/scenario_name_too_long)
+TEST(ExperimentConfigTest, AScenarioNameTooLongForTheFileSystemIsNotFound) {
+  const std::string name(300, 'x');
+  EXPECT_THAT(ErrorOf("name: x\nscenario: " + name + "\n"),
+              ::testing::StartsWith("exp.yaml:2:11: scenario: expected a scenario file or one of "
+                                    "["));
+  EXPECT_THAT(ErrorOf("name: x\nrobot: " + name + "\n"),
+              ::testing::StartsWith("exp.yaml:2:8: robot: expected a robot URDF file; got '"));
+}
+
 TEST(ExperimentConfigTest, BadSweepsArePositional) {
   EXPECT_EQ(ErrorOf("name: x\nsweep:\n  oracle.eror_rate: [0.1]\n"),
             "exp.yaml:3:3: sweep.oracle.eror_rate: unknown config path; see `rpd list config` "
