@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <system_error>
 #include <set>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -120,8 +120,11 @@ Experiment ParseExperiment(const std::string& text, const std::string& file_name
   experiment.text = text;
   YAML::Node root = core::ParseYaml(text, file_name);
   if (!root.IsMap()) {
+    // a document yaml-cpp reads as empty though it has bytes (a byte-order mark and a stray
+    // byte: a fuzz finding) has no mark: its start names it
+    const YAML::Mark mark = root.Mark().is_null() ? YAML::Mark() : root.Mark();
     core::ThrowConfigErrorAt(
-        file_name, root.Mark(), "",
+        file_name, mark, "",
         fmt::format("expected a map of settings; got {}", core::DescribeYamlNode(root)));
   }
 

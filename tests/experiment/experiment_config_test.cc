@@ -111,6 +111,13 @@ TEST(ExperimentConfigTest, AScenarioNameTooLongForTheFileSystemIsNotFound) {
               ::testing::StartsWith("exp.yaml:2:8: robot: expected a robot URDF file; got '"));
 }
 
+// bytes yaml-cpp reads as an empty document (a UTF-16 byte-order mark and a stray byte: fuzz
+// finding, tests/fuzz/regressions/experiment_config/bom_and_a_stray_byte) are named at 1:1
+TEST(ExperimentConfigTest, ADocumentReadAsEmptyIsNamedAtItsStart) {
+  EXPECT_EQ(ErrorOf("\xfe\xff\xf2"), "exp.yaml:1:1: expected a map of settings; got null");
+  EXPECT_EQ(ErrorOf("[1, 2]\n"), "exp.yaml:1:1: expected a map of settings; got a sequence");
+}
+
 TEST(ExperimentConfigTest, BadSweepsArePositional) {
   EXPECT_EQ(ErrorOf("name: x\nsweep:\n  oracle.eror_rate: [0.1]\n"),
             "exp.yaml:3:3: sweep.oracle.eror_rate: unknown config path; see `rpd list config` "
