@@ -115,13 +115,19 @@ inline std::size_t Categorical(RandomGenerator& rng, std::span<const double> wei
 }
 #endif
 
-/// Fisher-Yates shuffle (from the back, UniformInt(0, i) per position).
+/// Fisher-Yates shuffle of [first, last) (from the back, UniformInt(0, i) per position).
+template <class RandomIt>
+void Shuffle(RandomGenerator& rng, RandomIt first, RandomIt last) {
+  for (auto i = static_cast<std::size_t>(last - first); i > 1; --i) {
+    const auto j = static_cast<std::size_t>(UniformInt(rng, 0, static_cast<std::int64_t>(i - 1)));
+    std::swap(first[i - 1], first[j]);
+  }
+}
+
+/// The same over a whole vector.
 template <typename T>
 void Shuffle(RandomGenerator& rng, std::vector<T>& items) {
-  for (std::size_t i = items.size(); i > 1; --i) {
-    const auto j = static_cast<std::size_t>(UniformInt(rng, 0, static_cast<std::int64_t>(i - 1)));
-    std::swap(items[i - 1], items[j]);
-  }
+  Shuffle(rng, items.begin(), items.end());
 }
 
 }  // namespace rpd::core

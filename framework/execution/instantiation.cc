@@ -188,6 +188,20 @@ bool Room(const world::World& w, const world::Shape& shape, const Eigen::Vector3
 // Compartments are searched on a 2.5 mm grid, supports (larger) on a 5 mm one.
 constexpr double kFineStep = 0.0025;
 constexpr double kCoarseStep = 0.005;
+
+// the grid's values along one axis: -r, -r + step, ..., and r itself (the far edge)
+std::vector<double> GridAxis(double r, double step) {
+  std::vector<double> v;
+  for (double x = -r; x < r - 1e-9; x += step) v.push_back(x);
+  v.push_back(r);
+  return v;
+}
+
+// p's footprint centre within `room` (half sizes) of the rectangle centred at X_WF
+bool InRoom(const world::Pose& X_WF, const Eigen::Vector2d& room, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d local = X_WF.Inverse() * Eigen::Vector3d(p.x(), p.y(), X_WF.position.z());
+  return std::abs(local.x()) <= room.x() + 1e-9 && std::abs(local.y()) <= room.y() + 1e-9;
+}
 std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string& object,
                                         const world::Shape& shape, const world::Pose& X_WF,
                                         const Eigen::Vector2d& half_size, double z,
@@ -196,22 +210,11 @@ std::optional<Eigen::Vector3d> FreeSpot(const world::World& w, const std::string
   const world::Aabb box = world::ComputeAabb(shape, world::Pose(Eigen::Vector3d::Zero()));
   const Eigen::Vector2d room = half_size - 0.5 * (box.max - box.min).head<2>();
   if (room.minCoeff() < 0.0) return std::nullopt;
-  // the grid's values along one axis: -r, -r + step, ..., and r itself (the far edge)
-  const auto axis = [step](double r) {
-    std::vector<double> v;
-    for (double x = -r; x < r - 1e-9; x += step) v.push_back(x);
-    v.push_back(r);
-    return v;
-  };
   std::vector<std::pair<double, Eigen::Vector3d>> spots;
   // the seed itself first when the shape fits there (the demonstrated place on a support)
-  const Eigen::Vector3d local =
-      X_WF.Inverse() * Eigen::Vector3d(seed.x(), seed.y(), X_WF.position.z());
-  if (std::abs(local.x()) <= room.x() + 1e-9 && std::abs(local.y()) <= room.y() + 1e-9) {
-    spots.push_back({0.0, Eigen::Vector3d(seed.x(), seed.y(), z)});
-  }
-  for (double x : axis(room.x())) {
-    for (double y : axis(room.y())) {
+  if (InRoom(X_WF, room, seed)) spots.push_back({0.0, Eigen::Vector3d(seed.x(), seed.y(), z)});
+  for (double x : GridAxis(room.x(), step)) {
+    for (double y : GridAxis(room.y(), step)) {
       Eigen::Vector3d p = X_WF * Eigen::Vector3d(x, y, 0.0);
       p.z() = z;
       spots.push_back({(p - seed).norm(), p});
@@ -353,24 +356,13 @@ std::optional<Eigen::Vector3d> NextToPlace(const world::World& w, const std::str
   // candidates: the demonstrated spot, then the grid by distance from it
   const Eigen::Vector3d seed(beside->X_WO.position.x() + offset.x(),
                              beside->X_WO.position.y() + offset.y(), z);
-  const auto inside = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d local = X_WF.Inverse() * Eigen::Vector3d(p.x(), p.y(), X_WF.position.z());
-    return std::abs(local.x()) <= room.x() + 1e-9 && std::abs(local.y()) <= room.y() + 1e-9;
-  };
   const auto next_to = [&](const Eigen::Vector3d& p) {
     return world::FootprintGap(*own, world::Pose::FromYaw(p, yaw), beside->shape, beside->X_WO) <=
            world::kNextToDistance + 1e-9;
   };
-  // the grid's values along one axis: -r, -r + step, ..., and r itself (the far edge)
-  const auto axis = [step](double r) {
-    std::vector<double> v;
-    for (double x = -r; x < r - 1e-9; x += step) v.push_back(x);
-    v.push_back(r);
-    return v;
-  };
   std::vector<std::pair<double, Eigen::Vector3d>> spots;
-  for (double x : axis(room.x())) {
-    for (double y : axis(room.y())) {
+  for (double x : GridAxis(room.x(), step)) {
+    for (double y : GridAxis(room.y(), step)) {
       Eigen::Vector3d p = X_WF * Eigen::Vector3d(x, y, 0.0);
       p.z() = z;
       if (next_to(p)) spots.push_back({(p - seed).norm(), p});
@@ -378,18 +370,15 @@ std::optional<Eigen::Vector3d> NextToPlace(const world::World& w, const std::str
   }
   std::stable_sort(spots.begin(), spots.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  if (inside(seed) && next_to(seed)) spots.insert(spots.begin(), {0.0, seed});
+  if (InRoom(X_WF, room, seed) && next_to(seed)) spots.insert(spots.begin(), {0.0, seed});
   int unreachable = 0;
   for (size_t i = 0; i < spots.size();) {
     // the run of equally distant candidates from i, in an order drawn from the stream
     size_t j = i + 1;
     while (j < spots.size() && spots[j].first - spots[i].first <= 1e-9) ++j;
     if (search.rng != nullptr && j - i > 1) {
-      for (size_t k = j - i; k > 1; --k) {
-        const auto r =
-            static_cast<size_t>(core::UniformInt(*search.rng, 0, static_cast<std::int64_t>(k) - 1));
-        std::swap(spots[i + k - 1], spots[i + r]);
-      }
+      core::Shuffle(*search.rng, spots.begin() + static_cast<std::ptrdiff_t>(i),
+                    spots.begin() + static_cast<std::ptrdiff_t>(j));
     }
     for (; i < j; ++i) {
       const Eigen::Vector3d& p = spots[i].second;
